@@ -12,8 +12,10 @@
 
 mod baselines;
 pub mod camera;
+mod fit;
 mod gaps;
 mod geodesic;
+mod kinks;
 pub mod input;
 mod knots;
 mod path;
@@ -21,9 +23,11 @@ mod rotation;
 mod speed;
 mod spline;
 pub mod wasm;
+pub mod wasm_fit;
 
 pub use baselines::{linear_eye_poi, transformation, EuclideanCatmullRom};
 pub use camera::{focal_from_vfov, rotation_error, Camera};
+pub use fit::{deviation, fit_keyframes, Fit, FitOptions, RecordedCamera, DEFAULT_TOLERANCE};
 pub use gaps::{find_gaps, repair_gaps, Gap, GapLevel, Insertion, Repair, Side};
 pub use geodesic::{distance, Geodesic, PAPER_RHO};
 pub use knots::{parametrized_knots, KnotError, Parametrization};

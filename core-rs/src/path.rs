@@ -174,7 +174,7 @@ fn sorted(times: &[f64]) -> bool {
 }
 
 /// Barry–Goldman Catmull-Rom of scalars with the end conditions of Eqs. (38)/(39).
-fn scalar_catmull_rom(values: &[f64], knots: &[f64], t: f64) -> f64 {
+pub(crate) fn scalar_catmull_rom(values: &[f64], knots: &[f64], t: f64) -> f64 {
     let n = values.len();
     let (i, _) = locate(knots, t);
     let t = t.clamp(knots[0], knots[n - 1]);
