@@ -3,12 +3,18 @@
 //!
 //! # Deviation
 //!
-//! The deviation of the fitted path from recorded camera `i` (time `t_i`) is
+//! A recording fixes each camera's eye, orientation and FOV — what it shows —
+//! but not its point of interest: every POI on the view ray gives the same
+//! image. The deviation of the fitted path from recorded camera `i` (time
+//! `t_i`) is therefore measured to the nearest of those cameras:
 //!
-//! `dev_i = max( dist(C(t_i), c_i),  |λ(t_i) − λ_i| / ρ² )`
+//! `dev_i = max( min_σ dist(C(t_i), c_i(σ)),  |λ(t_i) − λ_i| / ρ² )`
 //!
-//! * `dist` is the paper's geodesic distance (Eq. 36, Eq. 37 for `d = 0`)
-//!   between the spline's camera `C(t_i)` and the recorded `c_i = (m, s, R)`;
+//! * `dist` is the paper's geodesic distance (Eq. 36, Eq. 37 for `d = 0`);
+//!   `c_i(σ) = (e_i + f_i·σ·a_i, σ, R_i)` are the cameras with the recorded eye
+//!   `e_i`, orientation `R_i` and focal factor `f_i`; the minimum has a closed
+//!   form (`nearest_zoom_pan`). The POI the importer chose for a recorded
+//!   camera matters only where that camera becomes a keyframe.
 //! * `λ = ln tan(vfov/2)` is the lens; the fitted lens `λ(t)` is the scalar
 //!   Catmull-Rom on the same knots that `crate::path` plays. A lens change by
 //!   `Δλ` at a fixed eye scales `s` by `e^{Δλ}`, a pure zoom whose distance is
@@ -52,9 +58,9 @@
 
 use crate::camera::{focal_from_vfov, Camera};
 use crate::gaps::find_gaps;
-use crate::geodesic::distance;
 use crate::kinks::kink_candidates;
 use crate::path::scalar_catmull_rom;
+use crate::rotation::angle_between;
 use crate::spline::CatmullRom;
 use glam::{DMat3, DVec3};
 use std::ops::RangeInclusive;
@@ -82,6 +88,8 @@ pub struct RecordedCamera {
     pub camera: Camera,
     /// `ln tan(vfov/2)`.
     pub lens: f64,
+    /// `f` of Eq. (9) for this camera's FOV and the output aspect.
+    pub focal: f64,
 }
 
 impl RecordedCamera {
@@ -96,16 +104,53 @@ impl RecordedCamera {
         let a = -offset / dist;
         let r = up.cross(a).normalize();
         let u = a.cross(r);
-        let f = focal_from_vfov(vfov, aspect);
-        Self { time, camera: Camera::from_msr(poi, dist / f, DMat3::from_cols(r, u, a)), lens: (0.5 * vfov).tan().ln() }
+        let camera = Camera::from_msr(poi, dist / focal_from_vfov(vfov, aspect), DMat3::from_cols(r, u, a));
+        Self::from_camera(time, camera, vfov, aspect)
+    }
+
+    /// A paper camera with its vertical FOV (rad) at `time`.
+    #[must_use]
+    pub fn from_camera(time: f64, camera: Camera, vfov: f64, aspect: f64) -> Self {
+        Self { time, camera, lens: (0.5 * vfov).tan().ln(), focal: focal_from_vfov(vfov, aspect) }
     }
 }
 
-/// The deviation of a path camera and lens from a recorded camera (module docs).
+/// The `(m, s)` part of the distance from `camera` to the nearest camera that
+/// shows the recorded image: the same eye, view direction `a` and focal factor
+/// `f`, any POI `e + f·σ·a` on the view ray (scale `σ > 0`).
+///
+/// With `w = s/ρ²` the `(m, s)` metric is the hyperbolic half-space metric over
+/// `ρ⁴`, so `dist = acosh(1 + X)/ρ²` with `X = (ρ⁴|Δm|² + Δs²)/(2 s σ)`
+/// (this is Eq. 36's `|Δr|/κ`). With `p = m − e`, `X(σ)` is
+/// `(Aσ − 2B + C/σ)/(2s)` for `A = ρ⁴f² + 1`, `B = ρ⁴f(p·a) + s`,
+/// `C = ρ⁴|p|² + s²`, smallest at `σ = √(C/A)`, where
+/// `X = (AC − B²)/(s(√(AC) + B))` and `AC − B² = ρ⁸f²|p × a|² + ρ⁴|p − f·s·a|²`
+/// (no cancellation). `acosh(1 + X) = 2·asinh(√(X/2))`.
+fn nearest_zoom_pan(camera: &Camera, recorded: &RecordedCamera, rho: f64) -> f64 {
+    let rho4 = (rho * rho) * (rho * rho);
+    let (a, f, s) = (recorded.camera.view(), recorded.focal, camera.s);
+    // p = m − e = (m − m_rec) + f·s_rec·a: no large coordinates are subtracted from each other.
+    let dm = camera.m - recorded.camera.m;
+    let p = dm + (f * recorded.camera.s) * a;
+    let q = dm + (f * (recorded.camera.s - s)) * a; // p − f·s·a
+    let (big_a, big_b, big_c) = (rho4 * f * f + 1.0, rho4 * f * p.dot(a) + s, rho4 * p.length_squared() + s * s);
+    let root = (big_a * big_c).sqrt();
+    let x = if root + big_b > 0.0 {
+        (rho4 * rho4 * f * f * p.cross(a).length_squared() + rho4 * q.length_squared()) / (s * (root + big_b))
+    } else {
+        (root - big_b) / s // the POI of `camera` lies straight behind the recorded eye
+    };
+    2.0 * (0.5 * x).sqrt().asinh() / (rho * rho)
+}
+
+/// The deviation of a path camera and lens from a recorded camera (module docs):
+/// the distance to the nearest camera with the recorded image, or the lens term.
 #[must_use]
 pub fn deviation(camera: &Camera, lens: f64, recorded: &RecordedCamera, rho: f64) -> f64 {
-    let zoom = (lens - recorded.lens).abs() / (rho * rho);
-    distance(camera, &recorded.camera, rho).max(zoom)
+    let zoom_pan = nearest_zoom_pan(camera, recorded, rho);
+    let xi = angle_between(camera.q, recorded.camera.q);
+    let view = (zoom_pan * zoom_pan + xi * xi / 6.0).sqrt();
+    view.max((lens - recorded.lens).abs() / (rho * rho))
 }
 
 /// What to fit.
@@ -270,7 +315,7 @@ fn worst_of(deviations: &[f64]) -> (usize, f64) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geodesic::PAPER_RHO;
+    use crate::geodesic::{distance, PAPER_RHO};
 
     const ASPECT: f64 = 16.0 / 9.0;
 
@@ -332,7 +377,7 @@ mod tests {
         let spline = CatmullRom::new(&cams, &knots, PAPER_RHO);
         let replay: Vec<RecordedCamera> = rec
             .iter()
-            .map(|r| RecordedCamera { time: r.time, camera: spline.at(r.time), lens: scalar_catmull_rom(&lenses, &knots, r.time) })
+            .map(|r| RecordedCamera::from_camera(r.time, spline.at(r.time), 2.0 * scalar_catmull_rom(&lenses, &knots, r.time).exp().atan(), ASPECT))
             .collect();
         let fit = fit_keyframes(&replay, options(DEFAULT_TOLERANCE));
         assert_eq!(fit.keys, source, "the keyframes of a 5-key path");
@@ -364,6 +409,32 @@ mod tests {
         assert_eq!(fit.keys.len(), 3);
         assert!(fit.worst().1 > 1e-6);
         assert!((fit.worst().1 - check(&rec, &fit.keys)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_poi_along_the_view_ray_does_not_matter() {
+        let rec = RecordedCamera::new(0.0, DVec3::new(1.0, 2.0, 3.0), DVec3::new(0.5, 1.0, 4.0), DVec3::Y, 0.7, ASPECT);
+        for scale in [1e-6, 0.3, 1.0, 7.0, 1e5] {
+            let moved = RecordedCamera::new(0.0, DVec3::new(1.0, 2.0, 3.0) - DVec3::new(0.5, 1.0, 4.0) * (scale - 1.0), DVec3::new(0.5, 1.0, 4.0) * scale, DVec3::Y, 0.7, ASPECT);
+            let d = deviation(&moved.camera, moved.lens, &rec, PAPER_RHO);
+            assert!(d < 1e-7, "POI at {scale}× the distance: deviation {d}");
+        }
+    }
+
+    #[test]
+    fn the_nearest_camera_minimises_the_geodesic_distance() {
+        let rec = RecordedCamera::new(0.0, DVec3::new(1.0, 2.0, 3.0), DVec3::new(0.5, 1.0, 4.0), DVec3::Y, 0.7, ASPECT);
+        let other = RecordedCamera::new(0.0, DVec3::new(1.3, 1.8, 3.1), DVec3::new(0.2, 1.3, 3.0), DVec3::new(0.1, 1.0, 0.0), 0.7, ASPECT);
+        let closed = deviation(&other.camera, other.lens, &rec, PAPER_RHO);
+        // Brute force over σ with the geodesic's own distance (Eq. 36).
+        let a = rec.camera.view();
+        let eye = rec.camera.eye(rec.focal);
+        let brute = (0..20_000)
+            .map(|i| rec.camera.s * (f64::from(i) / 2_000.0 - 5.0).exp())
+            .map(|sigma| distance(&other.camera, &Camera { m: eye + rec.focal * sigma * a, s: sigma, q: rec.camera.q }, PAPER_RHO))
+            .fold(f64::INFINITY, f64::min);
+        assert!((closed - brute).abs() < 1e-6 * brute, "closed form {closed} vs brute force {brute}");
+        assert!(closed > 0.05, "a visibly different camera: {closed}");
     }
 
     #[test]

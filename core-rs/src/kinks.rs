@@ -115,7 +115,7 @@ mod tests {
         (0..frames)
             .map(|i| {
                 let time = end * i as f64 / (frames - 1) as f64;
-                RecordedCamera { time, camera: spline.at(time), lens: -0.4 }
+                RecordedCamera::from_camera(time, spline.at(time), 0.8, 1.5)
             })
             .collect()
     }
@@ -135,7 +135,7 @@ mod tests {
             .map(|i| {
                 let t = f64::from(i) / 30.0;
                 let camera = Camera { m: DVec3::new(t.sin(), 0.2 * t, t.cos()), s: (0.3 * t).exp(), q: DQuat::from_rotation_y(0.4 * t) };
-                RecordedCamera { time: t, camera, lens: -0.4 }
+                RecordedCamera::from_camera(t, camera, 0.8, 1.5)
             })
             .collect();
         assert_eq!(kink_candidates(&rec, PAPER_RHO, 1e-9), Vec::<usize>::new());
