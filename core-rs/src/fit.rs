@@ -28,15 +28,23 @@
 //!
 //! # Algorithm and what it guarantees
 //!
+//! Keyframes are recorded samples; each keeps the recorded image but may slide
+//! its POI along the view ray (its *depth*, ×/÷ 1000 of the importer's choice),
+//! because the spline through the keyframes depends on the POIs.
+//!
 //! 0. **Seeds**: the first and last samples, and every sample where the
 //!    recording's second derivative jumps (`crate::kinks`): the keyframes of a
-//!    recorded spline (ours, or Blender's F-curves) are found there.
-//! 1. **Greedy insertion**: starting from the seeds, while the
-//!    worst deviation exceeds the tolerance, make its sample a keyframe.
-//!    A Catmull-Rom segment depends only on its four nearest keyframes, so an
-//!    insertion re-evaluates only the samples of the four segments it touches.
+//!    recorded spline (ours, or Blender's F-curves) are found there. Their
+//!    depths are settled by a coarse scan and a joint Levenberg–Marquardt fit
+//!    (`crate::fit_depths`): for a recording of an OptFlowCam path this finds
+//!    the original POIs, and the original keyframes reproduce it exactly.
+//! 1. **Greedy insertion**: while the worst deviation exceeds the tolerance,
+//!    its sample becomes a keyframe. A Catmull-Rom segment depends only on its
+//!    four nearest keyframes, so every step re-evaluates only the samples of
+//!    the segments it touches. Then all depths are fitted jointly again.
 //! 2. **Removal pass**: each interior keyframe, left to right, is dropped if
-//!    every sample of the segments it touched stays within the tolerance.
+//!    every sample of the segments it touched stays within the tolerance —
+//!    if need be after sliding the POIs of the two keyframes beside it.
 //! 3. **Gaps** (Sec. 4.5, Fig. 4): a gap between recorded samples would be
 //!    invisible to the deviation check, so the samples on both sides of every
 //!    gap of the result become keyframes and steps 1 and 3 repeat.
@@ -44,11 +52,10 @@
 //! The result is within the tolerance at **every recorded sample** (unless
 //! `max_keys` stops the insertion first, which the result reports), always
 //! terminates (with every sample a keyframe the spline interpolates them all),
-//! and is **1-minimal**: no single keyframe can be removed without exceeding
-//! the tolerance somewhere. It is not guaranteed to be the global minimum
-//! (that is a combinatorial search); on smooth recordings it needs a small
-//! multiple of the keyframes a hand-made path has. Between samples nothing is
-//! known about the recording, so nothing is checked there.
+//! and is **1-minimal** for its POIs: no single keyframe can be removed without
+//! exceeding the tolerance somewhere. It is not guaranteed to be the global
+//! minimum (a combinatorial search). Between samples nothing is known about
+//! the recording, so nothing is checked there.
 //!
 //! # Input
 //!
@@ -57,13 +64,8 @@
 //! `s = |offset|/f` and `a = −offset/|offset|` never subtract large numbers.
 
 use crate::camera::{focal_from_vfov, Camera};
-use crate::gaps::find_gaps;
-use crate::kinks::kink_candidates;
-use crate::path::scalar_catmull_rom;
-use crate::rotation::angle_between;
-use crate::spline::CatmullRom;
+use crate::rotation::{angle_between, to_positive_hemisphere};
 use glam::{DMat3, DVec3};
-use std::ops::RangeInclusive;
 
 /// Default tolerance, metric units: `2.5·10⁻⁴`.
 ///
@@ -72,13 +74,6 @@ use std::ops::RangeInclusive;
 /// by 0.7 px, or a turn (yaw/pitch) of 6.1·10⁻⁴ rad that moves the image
 /// centre by 1.0 px at a 60° horizontal FOV: the fitted shot looks identical.
 pub const DEFAULT_TOLERANCE: f64 = 2.5e-4;
-
-/// Kinks of the recording smaller than this fraction of the tolerance (per step², see
-/// `crate::kinks`) are not worth a keyframe: missing a knot by the segment length `L`
-/// costs about `|Δc''|·L²/8`, and `L` is rarely below 30 steps.
-const KINK_FLOOR: f64 = 1e-3;
-/// How many times gap repair and re-insertion may alternate.
-const MAX_GAP_PASSES: usize = 8;
 
 /// One recorded camera in the paper's form, with its lens `ln tan(vfov/2)`.
 #[derive(Clone, Copy, Debug)]
@@ -106,6 +101,20 @@ impl RecordedCamera {
         let u = a.cross(r);
         let camera = Camera::from_msr(poi, dist / focal_from_vfov(vfov, aspect), DMat3::from_cols(r, u, a));
         Self::from_camera(time, camera, vfov, aspect)
+    }
+
+    /// The same image with the POI `depth` times as far from the eye (`depth > 0`).
+    #[must_use]
+    pub fn at_depth(&self, depth: f64) -> Camera {
+        let c = self.camera;
+        // The eye is m − f·s·a; the POI moves along a by (depth − 1)·f·s.
+        Camera { m: c.m + ((depth - 1.0) * self.focal * c.s) * c.view(), s: depth * c.s, q: c.q }
+    }
+
+    /// The eye, `m − f·s·a` (Eq. 9).
+    #[must_use]
+    pub fn eye(&self) -> DVec3 {
+        self.camera.eye(self.focal)
     }
 
     /// A paper camera with its vertical FOV (rad) at `time`.
@@ -153,6 +162,22 @@ pub fn deviation(camera: &Camera, lens: f64, recorded: &RecordedCamera, rho: f64
     view.max((lens - recorded.lens).abs() / (rho * rho))
 }
 
+/// Coordinates of [`view_chart`].
+pub(crate) const VIEW_CHART: usize = 7;
+
+/// A camera (with its focal factor and lens) in a chart around a recorded one that
+/// sees only what the image shows — never the POI: the eye `(e − e_o)/s_o` (a pan
+/// by the view's width is 1, as in the metric), the rotation vector of `q·q_o⁻¹`
+/// over `√6` (the metric's rotation weight), and the lens difference over `ρ²`.
+pub(crate) fn view_chart(origin: &RecordedCamera, camera: &Camera, focal: f64, lens: f64, rho: f64) -> [f64; VIEW_CHART] {
+    let o = origin.camera;
+    // e − e_o = (m − m_o) − f·s·a + f_o·s_o·a_o: no large coordinates cancel.
+    let eye = ((camera.m - o.m) - (focal * camera.s) * camera.view() + (origin.focal * o.s) * o.view()) / o.s;
+    let (rel, _) = to_positive_hemisphere(camera.q * o.q.conjugate());
+    let r = rel.to_scaled_axis() / 6f64.sqrt();
+    [eye.x, eye.y, eye.z, r.x, r.y, r.z, (lens - origin.lens) / (rho * rho)]
+}
+
 /// What to fit.
 #[derive(Clone, Copy, Debug)]
 pub struct FitOptions {
@@ -164,11 +189,20 @@ pub struct FitOptions {
     pub rho: f64,
 }
 
+/// A keyframe of the fit: a recorded sample, its POI moved along the view ray.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Key {
+    /// Index of the recorded sample.
+    pub sample: usize,
+    /// The POI's distance from the eye as a multiple of the recorded one (the image is the same).
+    pub depth: f64,
+}
+
 /// The fitted keyframes.
 #[derive(Clone, Debug)]
 pub struct Fit {
-    /// Indices of the recorded samples that are keyframes, increasing; first and last included.
-    pub keys: Vec<usize>,
+    /// The keyframes, in time order; the first and last recorded samples included.
+    pub keys: Vec<Key>,
     /// Deviation of the fitted path at every recorded sample.
     pub deviations: Vec<f64>,
     /// Gaps the fitted path still has (0 unless `max_keys` stopped the repair).
@@ -187,135 +221,15 @@ impl Fit {
 #[must_use]
 pub fn fit_keyframes(recorded: &[RecordedCamera], options: FitOptions) -> Fit {
     debug_assert!(recorded.len() >= 2 && options.tolerance > 0.0 && options.max_keys >= 2);
-    let fitter = Fitter { recorded, times: recorded.iter().map(|r| r.time).collect(), options };
-    let n = recorded.len();
-    let mut keys = vec![0];
-    let kinks = kink_candidates(recorded, options.rho, options.tolerance * KINK_FLOOR);
-    if kinks.len() + 2 <= options.max_keys {
-        keys.extend(kinks.into_iter().filter(|&k| k > 0 && k < n - 1));
-    }
-    keys.push(n - 1);
-    let mut deviations = vec![0.0; n];
-    fitter.evaluate(&keys, 0..=keys.len() - 2, &mut deviations);
-    fitter.insert_until_within(&mut keys, &mut deviations);
-    fitter.remove_redundant(&mut keys, &mut deviations);
-    let mut gaps = 0;
-    for _ in 0..MAX_GAP_PASSES {
-        gaps = fitter.insert_at_gaps(&mut keys, &mut deviations);
-        if gaps == 0 {
-            break;
-        }
-        fitter.insert_until_within(&mut keys, &mut deviations);
-    }
-    if gaps > 0 {
-        gaps = find_gaps(&fitter.spline(&keys)).len();
-    }
-    Fit { keys, deviations, gaps }
-}
-
-struct Fitter<'a> {
-    recorded: &'a [RecordedCamera],
-    times: Vec<f64>,
-    options: FitOptions,
-}
-
-impl Fitter<'_> {
-    fn spline(&self, keys: &[usize]) -> CatmullRom {
-        let cams: Vec<Camera> = keys.iter().map(|&k| self.recorded[k].camera).collect();
-        let knots: Vec<f64> = keys.iter().map(|&k| self.times[k]).collect();
-        CatmullRom::new(&cams, &knots, self.options.rho)
-    }
-
-    /// Writes the deviation of every sample in segments `segs` (segment `j` runs
-    /// from `keys[j]` to `keys[j + 1]`) into `out`; returns their maximum.
-    ///
-    /// A segment depends on its four nearest keyframes only, so a spline over
-    /// the segments' keys plus one on each side gives exactly the full spline there.
-    fn evaluate(&self, keys: &[usize], segs: RangeInclusive<usize>, out: &mut [f64]) -> f64 {
-        let (first, last) = (*segs.start(), *segs.end());
-        let lo = first.saturating_sub(1);
-        let hi = (last + 2).min(keys.len() - 1);
-        let window = &keys[lo..=hi];
-        let spline = self.spline(window);
-        let knots: Vec<f64> = window.iter().map(|&k| self.times[k]).collect();
-        let lenses: Vec<f64> = window.iter().map(|&k| self.recorded[k].lens).collect();
-        let from = keys[first];
-        let mut i = from;
-        let mut worst = 0.0_f64;
-        spline.sample_sorted(&self.times[from..=keys[last + 1]], |t, camera| {
-            let lens = scalar_catmull_rom(&lenses, &knots, t);
-            let d = deviation(&camera, lens, &self.recorded[i], self.options.rho);
-            out[i] = d;
-            worst = worst.max(d);
-            i += 1;
-        });
-        worst
-    }
-
-    /// Inserts `sample` as a keyframe and re-evaluates what it changed.
-    fn insert(&self, keys: &mut Vec<usize>, sample: usize, deviations: &mut [f64]) {
-        let p = keys.partition_point(|&k| k < sample);
-        debug_assert!(p > 0 && p < keys.len() && keys[p] != sample);
-        keys.insert(p, sample);
-        // Segment j depends on keyframes j−1 ..= j+2: keyframe p on segments p−2 ..= p+1.
-        let segs = p.saturating_sub(2)..=(p + 1).min(keys.len() - 2);
-        self.evaluate(keys, segs, deviations);
-    }
-
-    /// Step 1: the worst sample becomes a keyframe until all are within the tolerance.
-    fn insert_until_within(&self, keys: &mut Vec<usize>, deviations: &mut [f64]) {
-        while keys.len() < self.options.max_keys {
-            let (worst, d) = worst_of(deviations);
-            if d <= self.options.tolerance {
-                return;
-            }
-            self.insert(keys, worst, deviations);
-        }
-    }
-
-    /// Step 2: drops every interior keyframe the tolerance allows, left to right.
-    fn remove_redundant(&self, keys: &mut Vec<usize>, deviations: &mut [f64]) {
-        let mut trial_deviations = deviations.to_vec();
-        let mut p = 1;
-        while p + 1 < keys.len() {
-            let mut trial = keys.clone();
-            trial.remove(p);
-            // In `trial`, the segments that had keyframe p among their four are p−2 ..= p.
-            let segs = p.saturating_sub(2)..=p.min(trial.len() - 2);
-            let (from, to) = (trial[*segs.start()], trial[*segs.end() + 1]);
-            if self.evaluate(&trial, segs, &mut trial_deviations) <= self.options.tolerance {
-                deviations[from..=to].copy_from_slice(&trial_deviations[from..=to]);
-                *keys = trial;
-            } else {
-                trial_deviations[from..=to].copy_from_slice(&deviations[from..=to]);
-                p += 1;
-            }
-        }
-    }
-
-    /// Step 3: makes the samples around every gap keyframes; returns how many gaps there were.
-    fn insert_at_gaps(&self, keys: &mut Vec<usize>, deviations: &mut [f64]) -> usize {
-        let gaps = find_gaps(&self.spline(keys));
-        for gap in &gaps {
-            let after = self.times.partition_point(|&t| t <= gap.time).min(self.times.len() - 1);
-            for sample in [after.saturating_sub(1), after] {
-                if keys.len() < self.options.max_keys && keys.binary_search(&sample).is_err() {
-                    self.insert(keys, sample, deviations);
-                }
-            }
-        }
-        gaps.len()
-    }
-}
-
-fn worst_of(deviations: &[f64]) -> (usize, f64) {
-    deviations.iter().copied().enumerate().fold((0, f64::NEG_INFINITY), |best, (i, d)| if d > best.1 { (i, d) } else { best })
+    crate::fitter::fit(recorded, options)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::geodesic::{distance, PAPER_RHO};
+    use crate::path::scalar_catmull_rom;
+    use crate::spline::CatmullRom;
 
     const ASPECT: f64 = 16.0 / 9.0;
 
@@ -337,11 +251,15 @@ mod tests {
         FitOptions { tolerance, max_keys: 100_000, rho: PAPER_RHO }
     }
 
+    fn samples(keys: &[Key]) -> Vec<usize> {
+        keys.iter().map(|k| k.sample).collect()
+    }
+
     /// Deviations of the spline through `keys`, evaluated independently of the fitter (full spline, pointwise).
-    fn check(recorded: &[RecordedCamera], keys: &[usize]) -> f64 {
-        let cams: Vec<Camera> = keys.iter().map(|&k| recorded[k].camera).collect();
-        let knots: Vec<f64> = keys.iter().map(|&k| recorded[k].time).collect();
-        let lenses: Vec<f64> = keys.iter().map(|&k| recorded[k].lens).collect();
+    fn check(recorded: &[RecordedCamera], keys: &[Key]) -> f64 {
+        let cams: Vec<Camera> = keys.iter().map(|k| recorded[k.sample].at_depth(k.depth)).collect();
+        let knots: Vec<f64> = keys.iter().map(|k| recorded[k.sample].time).collect();
+        let lenses: Vec<f64> = keys.iter().map(|k| recorded[k.sample].lens).collect();
         let spline = CatmullRom::new(&cams, &knots, PAPER_RHO);
         recorded
             .iter()
@@ -357,9 +275,9 @@ mod tests {
             let worst = check(&rec, &fit.keys);
             assert!(worst <= tol * (1.0 + 1e-9), "tol {tol}: worst {worst} with {} keys", fit.keys.len());
             assert!((fit.worst().1 - worst).abs() <= 1e-9 * tol.max(worst), "reported {} vs checked {worst}", fit.worst().1);
-            assert_eq!(fit.keys.first(), Some(&0));
-            assert_eq!(fit.keys.last(), Some(&(rec.len() - 1)));
-            assert!(fit.keys.windows(2).all(|w| w[0] < w[1]));
+            assert_eq!(fit.keys.first().map(|k| k.sample), Some(0));
+            assert_eq!(fit.keys.last().map(|k| k.sample), Some(rec.len() - 1));
+            assert!(fit.keys.windows(2).all(|w| w[0].sample < w[1].sample));
             assert_eq!(fit.gaps, 0);
         }
     }
@@ -380,7 +298,27 @@ mod tests {
             .map(|r| RecordedCamera::from_camera(r.time, spline.at(r.time), 2.0 * scalar_catmull_rom(&lenses, &knots, r.time).exp().atan(), ASPECT))
             .collect();
         let fit = fit_keyframes(&replay, options(DEFAULT_TOLERANCE));
-        assert_eq!(fit.keys, source, "the keyframes of a 5-key path");
+        assert_eq!(samples(&fit.keys), source, "the keyframes of a 5-key path");
+        assert!(fit.worst().1 < 1e-9, "worst {}", fit.worst().1);
+    }
+
+    #[test]
+    fn finds_the_keyframes_and_pois_of_a_spline_recording_whose_pois_are_unknown() {
+        let rec = orbit(451, 1.0);
+        let source: Vec<usize> = vec![0, 120, 240, 330, 450];
+        let cams: Vec<Camera> = source.iter().map(|&k| rec[k].camera).collect();
+        let knots: Vec<f64> = source.iter().map(|&k| rec[k].time).collect();
+        let spline = CatmullRom::new(&cams, &knots, PAPER_RHO);
+        // The same images, with POIs at a smoothly varying wrong depth (as a raycast would give).
+        let replay: Vec<RecordedCamera> = rec
+            .iter()
+            .map(|r| {
+                let exact = RecordedCamera::from_camera(r.time, spline.at(r.time), 0.7, ASPECT);
+                RecordedCamera { camera: exact.at_depth(1.5 + 0.4 * (0.7 * r.time).sin()), ..exact }
+            })
+            .collect();
+        let fit = fit_keyframes(&replay, options(DEFAULT_TOLERANCE));
+        assert_eq!(samples(&fit.keys), source, "the keyframes of a 5-key path");
         assert!(fit.worst().1 < 1e-9, "worst {}", fit.worst().1);
     }
 
@@ -388,7 +326,7 @@ mod tests {
     fn is_scale_invariant() {
         let small = fit_keyframes(&orbit(300, 1e-9), options(DEFAULT_TOLERANCE));
         let large = fit_keyframes(&orbit(300, 1e12), options(DEFAULT_TOLERANCE));
-        assert_eq!(small.keys, large.keys);
+        assert_eq!(samples(&small.keys), samples(&large.keys));
     }
 
     #[test]
@@ -398,7 +336,7 @@ mod tests {
         for p in 1..fit.keys.len() - 1 {
             let mut fewer = fit.keys.clone();
             fewer.remove(p);
-            assert!(check(&rec, &fewer) > 1e-3, "key {} (sample {}) is redundant", p, fit.keys[p]);
+            assert!(check(&rec, &fewer) > 1e-3, "key {} (sample {}) is redundant", p, fit.keys[p].sample);
         }
     }
 
@@ -442,7 +380,7 @@ mod tests {
         let rec: Vec<RecordedCamera> =
             (0..50).map(|i| RecordedCamera::new(f64::from(i), DVec3::ZERO, DVec3::new(0.0, 0.0, 5.0), DVec3::Y, 0.8, ASPECT)).collect();
         let fit = fit_keyframes(&rec, options(DEFAULT_TOLERANCE));
-        assert_eq!(fit.keys, vec![0, 49]);
+        assert_eq!(samples(&fit.keys), vec![0, 49]);
         assert!(fit.worst().1 < 1e-12);
     }
 

@@ -9,17 +9,17 @@
 //! `T_k = x_{k+2} − 2·x_{k+1} + 2·x_{k−1} − x_{k−2}`
 //!
 //! (`≈ |Δc''|·h²` at a keyframe, `≈ 2·|c'''|·h³` elsewhere). The cameras
-//! `x_j` are written in a chart around `c_k` that is scale invariant and has
-//! the metric's units: `(m_j − m_k)/s_k`, `ln(s_j/s_k)/ρ²`, the rotation vector
-//! of `q_j·q_k⁻¹` over `√6`, and the lens difference over `ρ²`.
+//! `x_j` are written in the chart around `c_k` of `crate::fit::view_chart`:
+//! scale invariant, close to the metric's units, and independent of the POIs
+//! the importer chose (a POI depth that jumps where a ray crosses a silhouette
+//! is not a kink of the shot).
 //!
 //! Starting the fit from these samples lets it find the keyframes a recording
 //! was made from (a round trip of our own exports needs no more keyframes than
 //! the original), and costs nothing on recordings without kinks: candidates
 //! that are not needed are removed by the fit's removal pass.
 
-use crate::fit::RecordedCamera;
-use crate::rotation::to_positive_hemisphere;
+use crate::fit::{view_chart, RecordedCamera, VIEW_CHART as CHART};
 
 /// A spike counts when it is this many times the median of its neighbourhood.
 const SPIKE_RATIO: f64 = 8.0;
@@ -33,18 +33,8 @@ const ECHO: usize = 2 * TREND_OFFSET;
 /// Time steps in a stencil may differ by this fraction (the stencil assumes a constant rate).
 const STEP_VARIATION: f64 = 1e-3;
 
-/// The camera `c` in the chart around `origin` (module docs), 8 coordinates.
-fn chart(origin: &RecordedCamera, c: &RecordedCamera, rho: f64) -> [f64; 8] {
-    let kappa = rho * rho;
-    let m = (c.camera.m - origin.camera.m) / origin.camera.s;
-    let (rel, _) = to_positive_hemisphere(c.camera.q * origin.camera.q.conjugate());
-    let r = rel.to_scaled_axis() / 6f64.sqrt();
-    let z = (c.camera.s / origin.camera.s).ln() / kappa;
-    [m.x, m.y, m.z, z, r.x, r.y, r.z, (c.lens - origin.lens) / kappa]
-}
-
 /// `T_k` (module docs) for every sample, in the chart around `c_k`; `None` where the stencil does not fit.
-fn third_differences(recorded: &[RecordedCamera], rho: f64) -> Vec<Option<[f64; 8]>> {
+fn third_differences(recorded: &[RecordedCamera], rho: f64) -> Vec<Option<[f64; CHART]>> {
     let n = recorded.len();
     let mut out = vec![None; n];
     for k in 2..n.saturating_sub(2) {
@@ -52,7 +42,7 @@ fn third_differences(recorded: &[RecordedCamera], rho: f64) -> Vec<Option<[f64; 
         if (k - 2..k + 2).any(|j| (recorded[j + 1].time - recorded[j].time - h).abs() > STEP_VARIATION * h) {
             continue;
         }
-        let x = |j: usize| chart(&recorded[k], &recorded[j], rho);
+        let x = |j: usize| view_chart(&recorded[k], &recorded[j].camera, recorded[j].focal, recorded[j].lens, rho);
         let (a, b, d, e) = (x(k - 2), x(k - 1), x(k + 1), x(k + 2));
         out[k] = Some(std::array::from_fn(|i| e[i] - 2.0 * d[i] + 2.0 * b[i] - a[i]));
     }
@@ -70,7 +60,7 @@ fn spikes(recorded: &[RecordedCamera], rho: f64) -> Vec<f64> {
     let mut out = vec![0.0; n];
     for k in TREND_OFFSET..n.saturating_sub(TREND_OFFSET) {
         if let (Some(a), Some(c), Some(b)) = (t[k - TREND_OFFSET], t[k], t[k + TREND_OFFSET]) {
-            out[k] = (0..8).map(|i| c[i] - 0.5 * (a[i] + b[i])).map(|v| v * v).sum::<f64>().sqrt();
+            out[k] = (0..CHART).map(|i| c[i] - 0.5 * (a[i] + b[i])).map(|v| v * v).sum::<f64>().sqrt();
         }
     }
     out

@@ -13,6 +13,8 @@
 mod baselines;
 pub mod camera;
 mod fit;
+mod fit_depths;
+mod fitter;
 mod gaps;
 mod geodesic;
 mod kinks;
@@ -27,7 +29,7 @@ pub mod wasm_fit;
 
 pub use baselines::{linear_eye_poi, transformation, EuclideanCatmullRom};
 pub use camera::{focal_from_vfov, rotation_error, Camera};
-pub use fit::{deviation, fit_keyframes, Fit, FitOptions, RecordedCamera, DEFAULT_TOLERANCE};
+pub use fit::{deviation, fit_keyframes, Fit, FitOptions, Key, RecordedCamera, DEFAULT_TOLERANCE};
 pub use gaps::{find_gaps, repair_gaps, Gap, GapLevel, Insertion, Repair, Side};
 pub use geodesic::{distance, Geodesic, PAPER_RHO};
 pub use knots::{parametrized_knots, KnotError, Parametrization};

@@ -5,10 +5,11 @@
 //!   (`eye − POI`), up xyz, vertical FOV (rad);
 //! * fit out: a header of [`FIT_HEADER`] = 4 numbers — keyframe count `K`, worst deviation,
 //!   index of the worst sample, gaps left — then the `K` sample indices of the keyframes,
-//!   then one deviation per recorded camera (metric units).
+//!   then their `K` depths (the keyframe's POI is `depth` times as far from the eye as the
+//!   recorded one, on the same ray), then one deviation per recorded camera (metric units).
 //!
-//! Worked example: with `n` cameras, keyframe `j` is recorded camera `out[4 + j]`, and
-//! camera `i`'s deviation is `out[4 + K + i]`.
+//! Worked example: with `n` cameras, keyframe `j` is recorded camera `out[4 + j]` with its
+//! POI at `eye − out[4 + K + j]·offset`, and camera `i`'s deviation is `out[4 + 2K + i]`.
 
 use crate::fit::{deviation, fit_keyframes as fit, FitOptions, RecordedCamera};
 use crate::input::{check_settings, MAX_SAMPLES};
@@ -95,9 +96,10 @@ pub fn fit_keyframes(recorded: &[f64], rho: f64, aspect: f64, tolerance: f64, ma
     let cameras = parse_recorded(recorded, aspect).map_err(err)?;
     let result = fit(&cameras, FitOptions { tolerance, max_keys: max_keys as usize, rho });
     let (worst_index, worst) = result.worst();
-    let mut out = Vec::with_capacity(FIT_HEADER + result.keys.len() + result.deviations.len());
+    let mut out = Vec::with_capacity(FIT_HEADER + 2 * result.keys.len() + result.deviations.len());
     out.extend_from_slice(&[result.keys.len() as f64, worst, worst_index as f64, result.gaps as f64]);
-    out.extend(result.keys.iter().map(|&k| k as f64));
+    out.extend(result.keys.iter().map(|k| k.sample as f64));
+    out.extend(result.keys.iter().map(|k| k.depth));
     out.extend_from_slice(&result.deviations);
     Ok(out)
 }

@@ -10,8 +10,10 @@ import init, * as wasm from './pkg/optflowcam_core.js';
 import type { CameraView, Keyframe, Method, Parametrization, Settings, Vec3 } from '../model/document';
 import { errorMessage } from '../model/errors';
 import { GAP_STRIDE, KEY_STRIDE, MSR_STRIDE, SAMPLE_STRIDE } from './layout';
+import { cameraDeviations, checkFitLayout, fitKeyframes, type FitOptions, type KeyframeFit } from './fit';
 
 export { GAP_STRIDE, KEY_STRIDE, MSR_STRIDE, SAMPLE, SAMPLE_STRIDE } from './layout';
+export { DEFAULT_FIT_TOLERANCE, packRecorded, RECORDED, RECORDED_STRIDE, type FitOptions, type KeyframeFit, type RecordedCameraView } from './fit';
 
 /** A failure reported by the core (bad input); the module stays usable. */
 export class CoreError extends Error {
@@ -65,6 +67,10 @@ export interface Core {
   /** Reference-vector access on paper cameras (m xyz, s, R row-major per camera). */
   splineMsr(knots: Float64Array, cameras: Float64Array, times: Float64Array, rho: number): Float64Array;
   geodesicMsr(c0: Float64Array, c1: Float64Array, ts: Float64Array, rho: number): { distance: number; cameras: Float64Array };
+  /** Fewest keyframes at recorded cameras (RECORDED_STRIDE) whose spline stays within the tolerance (web/core/fit.ts). */
+  fitKeyframes(recorded: Float64Array, settings: Pick<Settings, 'rho' | 'aspect'>, options: FitOptions): KeyframeFit;
+  /** Deviation (metric units, as the fit measures it) of each camera of `a` from the same camera of `b`. */
+  cameraDeviations(a: Float64Array, b: Float64Array, settings: Pick<Settings, 'rho' | 'aspect'>): Float64Array;
 }
 
 const METHOD_CODE: Record<Method, number> = { optflowcam: 0, linear: 1, transformation: 2, 'euclidean-catmull-rom': 3 };
@@ -109,6 +115,8 @@ function makeCore(): Core {
   if (layout.join() !== expected.join()) {
     throw new CoreError(`the wasm core's layout ${layout.join()} does not match this editor's ${expected.join()}; rebuild it (npm run prepare-core)`);
   }
+  const fitLayout = checkFitLayout();
+  if (fitLayout) throw new CoreError(`${fitLayout}; rebuild it (npm run prepare-core)`);
   return {
     samplePath: (keys, s, times) =>
       call('Sampling the path', () => wasm.sample_path(packKeys(keys), METHOD_CODE[s.method], s.rho, s.aspect, times)),
@@ -153,6 +161,8 @@ function makeCore(): Core {
         const a = wasm.geodesic_msr(c0, c1, ts, rho);
         return { distance: a[0]!, cameras: a.subarray(1) };
       }),
+    fitKeyframes: (recorded, s, options) => call('Fitting keyframes', () => fitKeyframes(recorded, s, options)),
+    cameraDeviations: (a, b, s) => call('Comparing cameras', () => cameraDeviations(a, b, s)),
   };
 }
 
