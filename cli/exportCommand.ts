@@ -8,11 +8,10 @@
  */
 import { errorMessage } from '../web/model/errors';
 import { parseDocumentText } from '../web/model/parseText';
+import { EXIT_INVALID, EXIT_IO, EXIT_OK, positiveNumber, UsageError } from './args';
 import { EXPORT_FORMATS, exportDocument, type ExportFormat, type PathSampler } from '../web/export/exportDocument';
 
-export const EXIT_OK = 0;
-export const EXIT_IO = 1;
-export const EXIT_INVALID = 2;
+export { EXIT_INVALID, EXIT_IO, EXIT_OK } from './args';
 
 export interface CliIo {
   readText(path: string): string;
@@ -34,13 +33,6 @@ interface Args {
   unitScale?: number;
 }
 
-class UsageError extends Error {}
-
-function positiveNumber(flag: string, raw: string | undefined): number {
-  const n = Number(raw);
-  if (raw === undefined || raw.trim() === '' || !Number.isFinite(n) || n <= 0) throw new UsageError(`${flag} needs a positive number, got "${raw ?? ''}"`);
-  return n;
-}
 
 export function parseArgs(argv: readonly string[]): Args {
   let input: string | undefined;

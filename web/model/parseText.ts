@@ -48,3 +48,8 @@ export function issueLines(issues: readonly Issue[], max: number): string[] {
   if (issues.length > max) lines.push(`… and ${issues.length - max} more`);
   return lines;
 }
+
+/** The document as the project JSON file holds it: pretty-printed, two spaces, final newline. */
+export function documentFileText(doc: CameraDocument): string {
+  return `${JSON.stringify(doc, null, 2)}\n`;
+}

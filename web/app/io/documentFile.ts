@@ -28,7 +28,4 @@ export function readDocumentText(text: string, fileName: string): DocumentReadRe
   return { ok: false, message: `"${fileName}" ${what}. The current document is unchanged.`, details: issueLines(parsed.issues, DETAILED_ISSUES) };
 }
 
-/** The document as the project JSON file holds it: pretty-printed, two spaces, final newline. */
-export function documentFileText(doc: CameraDocument): string {
-  return `${JSON.stringify(doc, null, 2)}\n`;
-}
+export { documentFileText } from '../../model/parseText';

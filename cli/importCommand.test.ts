@@ -1,0 +1,99 @@
+import { readFileSync } from 'node:fs';
+import { describe, expect, test } from 'vitest';
+import { loadCoreSync } from '../web/core/index';
+import { exportDocument } from '../web/export/exportDocument';
+import { parseDocumentText } from '../web/model/parseText';
+import { editorLikeDocument } from '../web/export/testing/documents';
+import { EXIT_INVALID, EXIT_IO, EXIT_OK } from './args';
+import { runImport, type ImportIo } from './importCommand';
+
+const core = loadCoreSync(readFileSync(new URL('../web/core/pkg/optflowcam_core_bg.wasm', import.meta.url)));
+// Keyframes on frames (a recording can return keyframes only where it has samples).
+const source = editorLikeDocument(4);
+const doc = { ...source, keyframes: source.keyframes.map((k) => ({ ...k, time: Math.round(k.time * 30) / 30 })) };
+const glb = exportDocument(doc, core, 'glb').content as Uint8Array;
+const csv = new TextEncoder().encode(exportDocument(doc, core, 'csv').content as string);
+
+function fakeIo(files: Record<string, Uint8Array>) {
+  const written = new Map<string, string>();
+  const out: string[] = [];
+  const err: string[] = [];
+  const io: ImportIo = {
+    readBytes: (p) => {
+      const bytes = files[p];
+      if (!bytes) throw new Error(`ENOENT: no such file '${p}'`);
+      return bytes;
+    },
+    writeFile: (p, c) => {
+      if (p.startsWith('/readonly/')) throw new Error('EACCES');
+      written.set(p, c);
+    },
+    loadCore: () => core,
+    out: (l) => out.push(l),
+    err: (l) => err.push(l),
+  };
+  return { io, written, out, err };
+}
+
+describe('import CLI', () => {
+  test('a glTF export comes back as a project with its keyframe count, one summary line', () => {
+    const f = fakeIo({ 'shot.glb': glb });
+    expect(runImport(['shot.glb'], f.io), f.err.join('\n')).toBe(EXIT_OK);
+    const parsed = parseDocumentText(f.written.get('shot.project.json')!);
+    if (!parsed.ok) throw new Error(parsed.reason);
+    expect(parsed.document.keyframes).toHaveLength(doc.keyframes.length);
+    expect(parsed.document.settings.fps).toBe(30);
+    expect(f.out).toHaveLength(1);
+    expect(f.out[0]).toMatch(/^wrote shot\.project\.json: 4 keyframes from \d+ frames at 30 fps .* within the tolerance 0\.00025$/);
+    expect(f.err.join('\n')).toMatch(/POI: where the view rays/);
+  });
+
+  test('--tolerance, --max-keys and --out are honoured; CSV keeps its POIs', () => {
+    const f = fakeIo({ 'c.csv': csv });
+    expect(runImport(['c.csv', '--out', 'p.json', '--max-keys', '2', '--tolerance', '1e-6'], f.io)).toBe(EXIT_OK);
+    const parsed = parseDocumentText(f.written.get('p.json')!);
+    expect(parsed.ok && parsed.document.keyframes.length).toBe(2);
+    expect(f.out[0]).toMatch(/ABOVE the tolerance 0\.000001/);
+    expect(f.err.join('\n')).toMatch(/--max-keys 2 stopped the fit/);
+    const g = fakeIo({ 'c.csv': csv });
+    expect(runImport(['c.csv', '--out', 'p.json'], g.io)).toBe(EXIT_OK);
+    const exact = parseDocumentText(g.written.get('p.json')!);
+    expect(exact.ok && exact.document.keyframes.map((k) => k.poi)).toEqual(doc.keyframes.map((k) => k.poi));
+  });
+
+  test('bad arguments and files that are no recording exit 2 and write nothing', () => {
+    const cases: [string[], RegExp][] = [
+      [[], /missing <recording>/],
+      [['shot.glb', '--tolerance', '0'], /--tolerance needs a positive number/],
+      [['shot.glb', '--max-keys', '1'], /--max-keys needs a whole number of at least 2/],
+      [['shot.glb', '--max-keys', '5000'], /at most 1000/],
+      [['shot.glb', '--camera', '2'], /has 1 animated camera/],
+      [['shot.glb', '--bogus'], /unknown option --bogus/],
+      [['project.json'], /a project document, not a recorded camera path; open it with Import JSON/],
+      [['empty.glb'], /cannot import empty\.glb/],
+      [['broken.csv'], /CSV header must be/],
+    ];
+    const files = {
+      'shot.glb': glb,
+      'project.json': new TextEncoder().encode(JSON.stringify(doc)),
+      'empty.glb': exportDocument(doc, core, 'glb').content as Uint8Array,
+      'broken.csv': new TextEncoder().encode('a,b\n1,2\n'),
+    };
+    files['empty.glb'] = files['empty.glb'].slice(0, 16);
+    for (const [argv, pattern] of cases) {
+      const f = fakeIo(files);
+      expect(runImport(argv, f.io), argv.join(' ')).toBe(EXIT_INVALID);
+      expect(f.err.join('\n'), argv.join(' ')).toMatch(pattern);
+      expect(f.written.size).toBe(0);
+    }
+  });
+
+  test('I/O failures exit 1', () => {
+    const missing = fakeIo({});
+    expect(runImport(['nope.glb'], missing.io)).toBe(EXIT_IO);
+    expect(missing.err[0]).toMatch(/cannot read nope\.glb: ENOENT/);
+    const readonly = fakeIo({ 'shot.glb': glb });
+    expect(runImport(['shot.glb', '--out', '/readonly/p.json'], readonly.io)).toBe(EXIT_IO);
+    expect(readonly.err.join('\n')).toMatch(/cannot write \/readonly\/p\.json: EACCES/);
+  });
+});
