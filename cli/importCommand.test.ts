@@ -58,7 +58,15 @@ describe('import CLI', () => {
     const g = fakeIo({ 'c.csv': csv });
     expect(runImport(['c.csv', '--out', 'p.json'], g.io)).toBe(EXIT_OK);
     const exact = parseDocumentText(g.written.get('p.json')!);
-    expect(exact.ok && exact.document.keyframes.map((k) => k.poi)).toEqual(doc.keyframes.map((k) => k.poi));
+    if (!exact.ok) throw new Error(exact.reason);
+    expect(exact.document.keyframes.map((k) => k.time)).toEqual(doc.keyframes.map((k) => k.time));
+    exact.document.keyframes.forEach((k, i) => {
+      const want = doc.keyframes[i]!;
+      for (const field of ['eye', 'poi'] as const) {
+        const error = Math.hypot(...k[field].map((c, j) => c - want[field][j]!));
+        expect(error, `keyframe ${i + 1} ${field}`).toBeLessThan(1e-12);
+      }
+    });
   });
 
   test('bad arguments and files that are no recording exit 2 and write nothing', () => {

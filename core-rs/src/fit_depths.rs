@@ -32,6 +32,9 @@ pub(crate) const MAX_KEYS: usize = 300;
 /// range, and this many passes over the keyframes.
 const SCAN_STEP: f64 = 0.5;
 const SCAN_PASSES: usize = 2;
+/// How far (samples) a seed may slide: a kink whose third derivative also jumps is only
+/// located to about a sample (`crate::kinks`).
+const SLIDE: usize = 2;
 /// Rounds of scan and joint fit for the seeds, and the most seeds they are run for.
 const SETTLE_ROUNDS: usize = 3;
 const SETTLE_MAX_KEYS: usize = 40;
@@ -85,6 +88,37 @@ impl Fitter<'_> {
         }
         keys.copy_from_slice(&best.1);
         self.evaluate(keys, 0..=keys.len() - 2, dev);
+        if best.0 > self.options.tolerance && self.slide_seeds(keys, dev) {
+            self.fit_depths(keys, dev);
+        }
+    }
+
+    /// Moves each interior seed by up to [`SLIDE`] samples (its depth re-optimised) where
+    /// that lowers the squared deviations of its segments. Returns whether any moved.
+    fn slide_seeds(&self, keys: &mut [Key], dev: &mut [f64]) -> bool {
+        let mut moved = false;
+        for p in 1..keys.len() - 1 {
+            let segs = segments_of(p, keys.len());
+            let mut best = (self.cost(keys, segs.clone()).0, keys[p]);
+            let (lo, hi) = (keys[p - 1].sample + 1, keys[p + 1].sample - 1);
+            let home = keys[p].sample;
+            for sample in home.saturating_sub(SLIDE).max(lo)..=(home + SLIDE).min(hi) {
+                if sample == home {
+                    continue;
+                }
+                let mut trial = keys.to_vec();
+                trial[p] = Key { sample, depth: keys[p].depth };
+                self.optimize_depth(&mut trial, p, dev);
+                let c = self.cost(&trial, segs.clone()).0;
+                if c < best.0 {
+                    best = (c, trial[p]);
+                }
+            }
+            moved |= best.1 != keys[p];
+            keys[p] = best.1;
+        }
+        self.evaluate(keys, 0..=keys.len() - 2, dev);
+        moved
     }
 
     /// The samples the residuals use, and per segment the range of them it covers.

@@ -155,7 +155,7 @@ impl Fitter<'_> {
     /// `ln depth`, within ×/÷ `e^MAX_LN_DEPTH` of the recorded depth. The move is kept only
     /// if the worst deviation of those segments stays within `max(before, tolerance)`.
     /// Returns that worst deviation (all samples, written to `dev`).
-    fn optimize_depth(&self, keys: &mut [Key], p: usize, dev: &mut [f64]) -> f64 {
+    pub(crate) fn optimize_depth(&self, keys: &mut [Key], p: usize, dev: &mut [f64]) -> f64 {
         let segs = segments_of(p, keys.len());
         let at = |keys: &mut [Key], x: f64| {
             keys[p].depth = x.exp();

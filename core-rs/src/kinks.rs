@@ -49,28 +49,76 @@ fn third_differences(recorded: &[RecordedCamera], rho: f64) -> Vec<Option<[f64; 
     out
 }
 
-/// The part of `T_k` that its smooth trend does not explain: `|T_k − (T_{k−3} + T_{k+3})/2|`.
+/// The part of `T_k` that its smooth trend does not explain: `T_k − (T_{k−3} + T_{k+3})/2`.
 ///
 /// Inside a segment `T` varies smoothly and the residual is of order `h⁵`; at a
 /// keyframe on sample `k` it is `|Δc''|·h²` (the spike's neighbours `T_{k±1}`
 /// carry half of it, `T_{k±3}` none).
-fn spikes(recorded: &[RecordedCamera], rho: f64) -> Vec<f64> {
+fn residuals(recorded: &[RecordedCamera], rho: f64) -> Vec<Option<[f64; CHART]>> {
     let t = third_differences(recorded, rho);
     let n = t.len();
-    let mut out = vec![0.0; n];
+    let mut out = vec![None; n];
     for k in TREND_OFFSET..n.saturating_sub(TREND_OFFSET) {
         if let (Some(a), Some(c), Some(b)) = (t[k - TREND_OFFSET], t[k], t[k + TREND_OFFSET]) {
-            out[k] = (0..CHART).map(|i| c[i] - 0.5 * (a[i] + b[i])).map(|v| v * v).sum::<f64>().sqrt();
+            out[k] = Some(std::array::from_fn(|i| c[i] - 0.5 * (a[i] + b[i])));
         }
     }
     out
+}
+
+fn norm(v: &Option<[f64; CHART]>) -> f64 {
+    v.map_or(0.0, |v| v.iter().map(|x| x * x).sum::<f64>().sqrt())
+}
+
+/// What the residual operator makes of a pattern of `T` centred on a keyframe (`d` = offset):
+/// a jump of `c''` is a spike of `T` (1 at the keyframe, ½ beside it), a jump of `c'''` a
+/// step (−½ before, 0 at, +½ after the keyframe).
+fn pattern(raw: fn(i64) -> f64, d: i64) -> f64 {
+    let o = TREND_OFFSET as i64;
+    raw(d) - 0.5 * (raw(d - o) + raw(d + o))
+}
+
+fn spike_shape(d: i64) -> f64 {
+    match d.abs() {
+        0 => 1.0,
+        1 => 0.5,
+        _ => 0.0,
+    }
+}
+
+fn step_shape(d: i64) -> f64 {
+    0.5 * d.signum() as f64
+}
+
+/// The keyframe near a spike of `|R|` at `k`: the sample within ±2 whose spike and step
+/// patterns explain most of the residuals around it (they are orthogonal: one even, one odd).
+fn locate(r: &[Option<[f64; CHART]>], k: usize) -> usize {
+    let reach = 2 * TREND_OFFSET as i64;
+    let explained = |c: usize| {
+        let mut total = 0.0;
+        for shape in [spike_shape as fn(i64) -> f64, step_shape] {
+            let (mut dot, mut energy) = ([0.0; CHART], 0.0);
+            for d in -reach..=reach {
+                let Some(Some(v)) = usize::try_from(c as i64 + d).ok().and_then(|j| r.get(j)) else { continue };
+                let w = pattern(shape, d);
+                energy += w * w;
+                (0..CHART).for_each(|i| dot[i] += w * v[i]);
+            }
+            if energy > 0.0 {
+                total += dot.iter().map(|x| x * x).sum::<f64>() / energy;
+            }
+        }
+        total
+    };
+    (k.saturating_sub(2)..=(k + 2).min(r.len() - 1)).max_by(|&a, &b| explained(a).total_cmp(&explained(b))).unwrap_or(k)
 }
 
 /// Samples where the recording's second derivative jumps by more than `floor`
 /// (metric units per step², see the module docs), in increasing order.
 #[must_use]
 pub fn kink_candidates(recorded: &[RecordedCamera], rho: f64, floor: f64) -> Vec<usize> {
-    let t = spikes(recorded, rho);
+    let r = residuals(recorded, rho);
+    let t: Vec<f64> = r.iter().map(norm).collect();
     let n = t.len();
     let mut out = Vec::new();
     let mut around: Vec<f64> = Vec::with_capacity(2 * NEIGHBOURHOOD);
@@ -85,7 +133,10 @@ pub fn kink_candidates(recorded: &[RecordedCamera], rho: f64, floor: f64) -> Vec
         around.sort_by(f64::total_cmp);
         let median = around.get(around.len() / 2).copied().unwrap_or(0.0);
         if v > SPIKE_RATIO * median {
-            out.push(k);
+            let at = locate(&r, k);
+            if out.last() != Some(&at) {
+                out.push(at);
+            }
         }
     }
     out
