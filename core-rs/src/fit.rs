@@ -39,9 +39,9 @@
 //!    (`crate::fit_depths`): for a recording of an OptFlowCam path this finds
 //!    the original POIs, and the original keyframes reproduce it exactly.
 //! 1. **Greedy insertion**: while the worst deviation exceeds the tolerance,
-//!    its sample becomes a keyframe. A Catmull-Rom segment depends only on its
-//!    four nearest keyframes, so every step re-evaluates only the samples of
-//!    the segments it touches. Then all depths are fitted jointly again.
+//!    its sample becomes a keyframe, its POI distance interpolated from its
+//!    neighbours'. A Catmull-Rom segment depends only on its four nearest
+//!    keyframes, so every step re-evaluates only the samples it touches.
 //! 2. **Removal pass**: each interior keyframe, left to right, is dropped if
 //!    every sample of the segments it touched stays within the tolerance —
 //!    if need be after sliding the POIs of the two keyframes beside it.

@@ -19,13 +19,13 @@ use std::ops::Range;
 /// Samples per segment in the residuals.
 const SAMPLES_PER_SEGMENT: usize = 24;
 /// Iterations, forward-difference step in `ln depth`, first damping.
-const ITERATIONS: usize = 30;
+const ITERATIONS: usize = 20;
 const STEP: f64 = 1e-6;
 const FIRST_DAMPING: f64 = 1e-3;
 /// Give up on a step once the damping exceeds this.
 const MAX_DAMPING: f64 = 1e10;
 /// Stop when an iteration improves the squared residuals by less than this fraction.
-const CONVERGED: f64 = 1e-12;
+const CONVERGED: f64 = 1e-6;
 /// The dense normal equations are solved only up to this many keyframes.
 pub(crate) const MAX_KEYS: usize = 300;
 /// The coarse scan before the joint fit: this step in `ln depth` over the whole allowed

@@ -49,7 +49,6 @@ pub(crate) fn fit(recorded: &[RecordedCamera], options: FitOptions) -> Fit {
     f.evaluate(&keys, 0..=keys.len() - 2, &mut dev);
     f.settle_seed_depths(&mut keys, &mut dev);
     f.insert_until_within(&mut keys, &mut dev);
-    f.fit_depths(&mut keys, &mut dev);
     f.remove_redundant(&mut keys, &mut dev);
     let mut gaps = 0;
     for _ in 0..MAX_GAP_PASSES {
@@ -104,11 +103,24 @@ impl Fitter<'_> {
         worst
     }
 
-    /// Inserts `sample` as a keyframe (at its recorded depth) and re-evaluates what it changed.
+    /// The eye-to-POI distance of keyframe `k`.
+    fn poi_distance(&self, k: Key) -> f64 {
+        let r = &self.recorded[k.sample];
+        k.depth * r.focal * r.camera.s
+    }
+
+    /// Inserts `sample` as a keyframe and re-evaluates what it changed. Its POI distance is
+    /// interpolated (in log, by time) from its neighbours', so the spline between them keeps
+    /// their scale whatever the importer's POI rule said for this sample.
     fn insert(&self, keys: &mut Vec<Key>, sample: usize, dev: &mut [f64]) {
         let p = keys.partition_point(|k| k.sample < sample);
         debug_assert!(p > 0 && p < keys.len() && keys[p].sample != sample);
-        keys.insert(p, Key { sample, depth: 1.0 });
+        let (a, b) = (keys[p - 1], keys[p]);
+        let u = (self.times[sample] - self.times[a.sample]) / (self.times[b.sample] - self.times[a.sample]);
+        let distance = (self.poi_distance(a).ln() * (1.0 - u) + self.poi_distance(b).ln() * u).exp();
+        let own = &self.recorded[sample];
+        let depth = (distance / (own.focal * own.camera.s)).clamp((-MAX_LN_DEPTH).exp(), MAX_LN_DEPTH.exp());
+        keys.insert(p, Key { sample, depth });
         self.evaluate(keys, segments_of(p, keys.len()), dev);
     }
 
@@ -201,6 +213,11 @@ impl Fitter<'_> {
             // The segments that had keyframe p among their four, and those of its neighbours.
             let segs = p.saturating_sub(3)..=(p + 1).min(trial.len() - 2);
             let (from, to) = (trial[*segs.start()].sample, trial[*segs.end() + 1].sample);
+            // A subset of the samples already too far off rules the removal out (cheaply).
+            if self.cost(&trial, segs.clone()).1 >= REPAIRABLE * self.options.tolerance {
+                p += 1;
+                continue;
+            }
             let mut worst = self.evaluate(&trial, segs.clone(), &mut trial_dev);
             // Sliding the neighbours' POIs can make up for a small excess, rarely for a large one.
             if worst > self.options.tolerance && worst < REPAIRABLE * self.options.tolerance {
