@@ -1,5 +1,5 @@
-// Bundles a command-line entry (cli/<entry>.ts and the TypeScript it imports from web/) into
-// cli/dist/<name>.mjs with vite's SSR build: node_modules dependencies (fflate, …) stay
+// Bundles a command-line entry (cli/<entry>.ts and the TypeScript it imports from web/; main =
+// the exporter, serve = the share server) into cli/dist/<name>.mjs with vite's SSR build: node_modules dependencies (fflate, …) stay
 // external imports. Next to the bundle, <name>.inputs.json lists every source file the
 // bundler read (rollup's own module list), so staleness is decided from what the bundle
 // really contains, never from a hand-kept folder list.
@@ -12,7 +12,7 @@ export const ROOT = resolve(dirname(fileURLToPath(import.meta.url)), '..');
 export const OUT_DIR = resolve(ROOT, 'cli/dist');
 
 /** The command-line bundles: name → entry module. */
-export const ENTRIES = Object.freeze({ main: 'cli/main.ts', import: 'cli/importMain.ts' });
+export const ENTRIES = Object.freeze({ main: 'cli/main.ts', serve: 'cli/serve.ts', import: 'cli/importMain.ts' });
 
 /** Paths of bundle `name` in `outDir`: the bundle and its list of inputs. */
 export function bundlePaths(name, outDir = OUT_DIR) {

@@ -15,6 +15,7 @@ const stages = [
   ['Rust tests', 'cargo', ['test', '--workspace']],
   ['type check', 'npx', ['tsc', '--noEmit', '-p', 'tsconfig.json']],
   ['headless layers type check (no DOM)', 'npx', ['tsc', '-p', 'tsconfig.headless.json']],
+  ['share server type check (Node, no DOM)', 'npx', ['tsc', '-p', 'tsconfig.server.json']],
   ['unit tests (vitest)', 'npx', ['vitest', 'run']],
   ['browser check', 'node', ['scripts/ensure-chromium.mjs']],
   ['e2e tests (Playwright)', 'npx', ['playwright', 'test']],
