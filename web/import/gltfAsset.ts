@@ -1,11 +1,11 @@
 /**
- * Reading a glTF 2.0 asset far enough for its cameras and animations: the container (`.glb`
- * header and chunks, or `.gltf` JSON with `data:` buffers; glTF 2.0 spec §4.4, §3.6) and
- * accessors (every component type, normalized integers, byte strides, sparse substitution;
+ * Reading a glTF 2.0 asset far enough for its cameras and animations: the container (read
+ * by web/gltf; `.gltf` buffers from `data:` URIs, glTF 2.0 spec §3.6) and accessors (every component type, normalized integers, byte strides, sparse substitution;
  * §3.6.2, §3.6.2.3). Meshes, images and compressed extensions are never decoded, so a file
  * that needs Draco or KTX2 to be drawn still yields its camera path.
  */
 import { base64ToBytes } from '../export/base64';
+import { readGltfContainer } from '../gltf/container';
 import { errorMessage } from '../model/errors';
 import { ImportError } from './recording';
 
@@ -78,10 +78,6 @@ export interface GltfAsset {
   buffers: (Uint8Array | null)[];
 }
 
-const GLB_MAGIC = 0x46546c67; // "glTF"
-const CHUNK_JSON = 0x4e4f534a; // "JSON"
-const CHUNK_BIN = 0x004e4942; // "BIN\0"
-
 const COMPONENT: Record<number, { bytes: number; read: (v: DataView, o: number) => number; normalize: (x: number) => number }> = {
   5120: { bytes: 1, read: (v, o) => v.getInt8(o), normalize: (x) => Math.max(x / 127, -1) },
   5121: { bytes: 1, read: (v, o) => v.getUint8(o), normalize: (x) => x / 255 },
@@ -93,38 +89,13 @@ const COMPONENT: Record<number, { bytes: number; read: (v: DataView, o: number) 
 
 const TYPE_SIZE: Record<string, number> = { SCALAR: 1, VEC2: 2, VEC3: 3, VEC4: 4, MAT2: 4, MAT3: 9, MAT4: 16 };
 
-function parseJson(text: string): GltfJson {
-  let json: unknown;
-  try {
-    json = JSON.parse(text);
-  } catch (e) {
-    throw new ImportError(`the glTF JSON cannot be read (${errorMessage(e)})`);
-  }
-  if (typeof json !== 'object' || json === null || Array.isArray(json)) throw new ImportError('the glTF JSON is not an object');
-  const version = (json as GltfJson).asset?.version;
+/** The JSON must be glTF 2.0. */
+function checkVersion(json: GltfJson): GltfJson {
+  const version = json.asset?.version;
   if (typeof version !== 'string' || !version.startsWith('2.')) {
     throw new ImportError(`this is not a glTF 2.0 file (asset.version is ${JSON.stringify(version ?? null)})`);
   }
-  return json as GltfJson;
-}
-
-function readGlb(bytes: Uint8Array): GltfAsset {
-  const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
-  if (bytes.byteLength < 20 || view.getUint32(8, true) > bytes.byteLength) throw new ImportError('the .glb file is truncated');
-  let json: GltfJson | undefined;
-  let bin: Uint8Array | null = null;
-  for (let at = 12; at + 8 <= view.getUint32(8, true); ) {
-    const length = view.getUint32(at, true);
-    const type = view.getUint32(at + 4, true);
-    const data = bytes.subarray(at + 8, at + 8 + length);
-    if (data.byteLength < length) throw new ImportError('a .glb chunk runs past the end of the file');
-    if (type === CHUNK_JSON && !json) json = parseJson(new TextDecoder().decode(data));
-    else if (type === CHUNK_BIN && !bin) bin = data;
-    at += 8 + length;
-  }
-  if (!json) throw new ImportError('the .glb file has no JSON chunk');
-  const buffers = (json.buffers ?? []).map((b, i) => (i === 0 && b.uri === undefined ? bin : dataUri(b.uri)));
-  return { json, buffers };
+  return json;
 }
 
 function dataUri(uri: string | undefined): Uint8Array | null {
@@ -136,11 +107,17 @@ function dataUri(uri: string | undefined): Uint8Array | null {
   return bytes;
 }
 
-/** Reads a `.glb` or `.gltf` file's bytes. Throws ImportError. */
+/** Reads a `.glb` or `.gltf` file's bytes (the container by web/gltf). Throws ImportError. */
 export function readGltfAsset(bytes: Uint8Array): GltfAsset {
-  if (bytes.byteLength >= 4 && new DataView(bytes.buffer, bytes.byteOffset).getUint32(0, true) === GLB_MAGIC) return readGlb(bytes);
-  const json = parseJson(new TextDecoder().decode(bytes));
-  return { json, buffers: (json.buffers ?? []).map((b) => dataUri(b.uri)) };
+  let container;
+  try {
+    container = readGltfContainer(bytes);
+  } catch (e) {
+    throw new ImportError(errorMessage(e).replace(/\.$/, ''));
+  }
+  const json = checkVersion(container.json as GltfJson);
+  const buffers = (json.buffers ?? []).map((b, i) => (i === 0 && b.uri === undefined && container.bin ? container.bin : dataUri(b.uri)));
+  return { json, buffers };
 }
 
 function bufferViewBytes(asset: GltfAsset, index: number): { bytes: Uint8Array; stride?: number } {
