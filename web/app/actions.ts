@@ -9,6 +9,7 @@ import type { Commands } from './commands';
 import type { PathCommands } from './pathCommands';
 import type { Playback } from './playback';
 import type { EditorIo } from './io/editorIo';
+import type { CameraPathImport } from './importPath/cameraPathImport';
 import { isTextInput } from './dom';
 
 export type ActionId =
@@ -16,6 +17,7 @@ export type ActionId =
   | 'previous-keyframe' | 'next-keyframe' | 'play-pause' | 'previous-frame' | 'next-frame' | 'go-to-start' | 'go-to-end'
   | 'loop' | 'camera-view' | 'undo' | 'redo' | 'fix-gaps' | 'frame-scene' | 'frame-path' | 'open-scene' | 'help' | 'cancel'
   | 'import-json' | 'export-json' | 'export-gltf' | 'export' | 'copy-share-link' | 'publish'
+  | 'import-camera-path' | 'copy-player-link'
   | 'constant-speed' | 'ease-in-out' | 'compare' | 'speed-heatmap';
 
 export type ActionGroup = 'Keyframes' | 'Playback' | 'Edit' | 'View' | 'File';
@@ -53,12 +55,13 @@ export interface ActionContext {
   playback: Playback;
   openScene: () => void;
   io: EditorIo;
+  importPath: CameraPathImport;
 }
 
 const fixed = (text: string) => () => text;
 
 /** Builds the registry for one editor instance. */
-export function createActions({ commands, paths, playback, openScene, io }: ActionContext): Action[] {
+export function createActions({ commands, paths, playback, openScene, io, importPath }: ActionContext): Action[] {
   const editor = commands.editor;
   const hasSelection = () => editor.selected !== undefined;
   const hasKeys = () => editor.doc.keyframes.length > 0;
@@ -97,6 +100,8 @@ export function createActions({ commands, paths, playback, openScene, io }: Acti
     { id: 'export', group: 'File', label: fixed('Export…'), shortcut: 'Ctrl+E', keys: [{ key: 'e', ctrl: true }], enabled: () => notDragging() && io.canExportPath(), perform: () => io.openExportDialog() },
     { id: 'publish', group: 'File', label: fixed('Publish'), keys: [], icon: 'publish', enabled: notDragging, unavailable: () => io.publisher.unavailableReason(), perform: () => void io.publisher.publish() },
     { id: 'copy-share-link', group: 'File', label: fixed('Copy share link'), keys: [], icon: 'link', enabled: notDragging, perform: () => void io.shares.copy() },
+    { id: 'import-camera-path', group: 'File', label: fixed('Import camera path…'), keys: [], icon: 'importPath', enabled: () => notDragging() && editor.core !== null, perform: () => importPath.choose() },
+    { id: 'copy-player-link', group: 'File', label: fixed('Copy player link'), keys: [], icon: 'player', enabled: () => notDragging() && editor.doc.keyframes.length >= 2, perform: () => void io.shares.copy('player') },
     { id: 'cancel', group: 'Edit', label: fixed('Cancel drag / pick / close'), shortcut: 'Esc', keys: [{ key: 'Escape' }], enabled: () => true, perform: () => commands.escape() },
   ];
 }

@@ -31,6 +31,8 @@ const PATHS = {
   download: 'M12 4v11M7 10l5 5 5-5M5 20h14',
   upload: 'M12 16V5M7 10l5-5 5 5M5 20h14',
   publish: 'M7 18a5 5 0 0 1-.5-10A6 6 0 0 1 18 9a4.5 4.5 0 0 1-1 9M12 20v-8M9 15l3-3 3 3',
+  importPath: 'M4 19c3-1 4-6 8-7s5-5 8-8M16 4h4v4M4 15v4h4',
+  player: 'M4 5h16v14H4zM10 9v6l5-3z',
   link: 'M10 14a4 4 0 0 0 5.7 0l3-3a4 4 0 0 0-5.7-5.7l-1 1M14 10a4 4 0 0 0-5.7 0l-3 3a4 4 0 0 0 5.7 5.7l1-1',
 } as const;
 

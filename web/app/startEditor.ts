@@ -36,6 +36,7 @@ import { createPathPanel } from './panels/pathPanel';
 import { installTestApi, type TestTargets } from './testApi';
 import { installAnalysis } from './speed/installAnalysis';
 import { EditorIo } from './io/editorIo';
+import { CameraPathImport } from './importPath/cameraPathImport';
 
 async function loadCoreOrExplain(): Promise<{ core: Core | null; error: string | null }> {
   try {
@@ -138,7 +139,9 @@ async function build(host: HTMLElement): Promise<TestTargets> {
   const scenes = new SceneController(editor, viewport, app, listings);
   const io = new EditorIo(editor, scenes, listings, app);
   scenes.openDocumentFile = (file) => void io.files.importFile(file);
-  const actions = createActions({ commands, paths, playback, openScene: () => scenes.chooseFile(), io });
+  const importPath = new CameraPathImport(commands, app);
+  scenes.openCameraPathFile = (file) => void importPath.importFile(file);
+  const actions = createActions({ commands, paths, playback, openScene: () => scenes.chooseFile(), io, importPath });
   const button = (id: ActionId, text = false, className?: string) => actionButton(actions.find((a) => a.id === id)!, { text, className });
 
   toolbar.append(
@@ -154,10 +157,12 @@ async function build(host: HTMLElement): Promise<TestTargets> {
     button('fix-gaps', true, 'btn-warning'),
     el('span', { className: 'toolbar-spacer' }),
     button('import-json'),
+    button('import-camera-path', true),
     button('export-json'),
     button('export-gltf', true),
     button('export', true),
     button('copy-share-link'),
+    button('copy-player-link'),
     button('publish', true),
     el('span', { className: 'toolbar-sep', 'aria-hidden': 'true' }),
     button('camera-view', true),

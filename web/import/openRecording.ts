@@ -62,14 +62,12 @@ export function openRecording(name: string, bytes: Uint8Array): RecordingSource 
     throw new ImportError(`"${name}" is a project document, not a recorded camera path; open it with Import JSON`);
   }
   const label = format === 'gsc' ? 'Gaia Sky camera path' : `Baked cameras (${format.toUpperCase()})`;
-  return {
-    format,
-    choices: [label],
-    record: (_i, options = {}) =>
-      format === 'gsc'
-        ? recordGsc(body, name, { unitScale: options.gscUnitScale, fovDeg: options.gscFovDeg ?? DEFAULT_FOV })
-        : recordBaked(body, name, format),
-  };
+  const record = (_i: number, options: RecordingOptions = {}) =>
+    format === 'gsc'
+      ? recordGsc(body, name, { unitScale: options.gscUnitScale, fovDeg: options.gscFovDeg ?? DEFAULT_FOV })
+      : recordBaked(body, name, format);
+  record(0); // a file that is no camera path is refused here, before any dialog
+  return { format, choices: [label], record };
 }
 
 /** The message for a file that cannot be imported. */

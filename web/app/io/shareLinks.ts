@@ -13,6 +13,14 @@ import { confirmDialog } from '../dialogs/confirmDialog';
 import { openLinkDialog } from '../dialogs/linkDialog';
 import type { DocumentLoader } from './documentLoader';
 
+/** The page's address with `?player` as its only query (the player's entry, web/main.ts). */
+export function playerUrl(href: string): string {
+  const url = new URL(href);
+  url.search = '?player';
+  url.hash = '';
+  return url.href;
+}
+
 /** Above this many characters some chat tools and browsers cut links off. */
 export const LONG_LINK_CHARS = 8192;
 
@@ -28,9 +36,14 @@ export class ShareLinks {
     return this.loader.editor;
   }
 
-  /** Encodes the document into a link and copies it; shows it in a dialog if the clipboard refuses. */
-  async copy(): Promise<void> {
-    const link = encodeShareLink(this.editor.doc, window.location.href);
+  /**
+   * Encodes the document into a link and copies it; shows it in a dialog if the clipboard
+   * refuses. `player`: the link opens the shot in the player (`?player`, web/player).
+   */
+  async copy(kind: 'share' | 'player' = 'share'): Promise<void> {
+    const base = kind === 'player' ? playerUrl(window.location.href) : window.location.href;
+    const link = encodeShareLink(this.editor.doc, base);
+    const what = kind === 'player' ? 'Player link' : 'Share link';
     const notes = [`${link.url.length.toLocaleString('en-US')} characters`];
     if (link.url.length > LONG_LINK_CHARS) notes.push(`longer than ${LONG_LINK_CHARS.toLocaleString('en-US')}, which some apps cut off`);
     const fileNote = link.sceneFileRequired
@@ -38,10 +51,10 @@ export class ShareLinks {
       : '';
     try {
       await navigator.clipboard.writeText(link.url);
-      this.editor.setStatus(`Share link copied (${notes.join('; ')}).${fileNote}`, fileNote ? 'warning' : 'success');
+      this.editor.setStatus(`${what} copied (${notes.join('; ')}).${fileNote}`, fileNote ? 'warning' : 'success');
     } catch {
       const message = `The clipboard is not available, so copy the link below (${notes.join('; ')}).${fileNote}`;
-      this.editor.setStatus(`Share link ready (${notes.join('; ')}); copy it from the dialog.${fileNote}`, fileNote ? 'warning' : 'info');
+      this.editor.setStatus(`${what} ready (${notes.join('; ')}); copy it from the dialog.${fileNote}`, fileNote ? 'warning' : 'info');
       openLinkDialog(this.dialogHost, link.url, message);
     }
   }

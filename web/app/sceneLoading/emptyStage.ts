@@ -6,9 +6,12 @@
 import * as THREE from 'three';
 import { sceneContent, type SceneContent } from '../../render/scenes/scene-content';
 
+/** The name of the empty stage's root: a stand-in, not a scene to aim at. */
+export const EMPTY_STAGE_NAME = 'empty-stage';
+
 export function buildEmptyStage(): SceneContent {
   const root = new THREE.Group();
-  root.name = 'empty-stage';
+  root.name = EMPTY_STAGE_NAME;
   const grid = new THREE.GridHelper(20, 20, 0x5a606b, 0x3a3f47);
   root.add(grid);
   const axes = new THREE.AxesHelper(1.5);

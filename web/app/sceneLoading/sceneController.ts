@@ -33,6 +33,8 @@ export class SceneController {
   private loadToken = 0;
   /** Where a dropped camera document (.json) goes; other files open as scenes. */
   openDocumentFile: ((file: File) => void) | null = null;
+  /** Where a dropped recorded camera path (.gsc, .csv) goes (Import camera path…). */
+  openCameraPathFile: ((file: File) => void) | null = null;
   /** The scene file last opened or received (Publish uploads it; a document naming its hash shows it). */
   private sceneFile: { file: File; sha256: string } | null = null;
 
@@ -201,6 +203,7 @@ export class SceneController {
       const contents = dropContents(event.dataTransfer);
       const single = contents.entries.length === 0 && contents.files.length === 1 ? contents.files[0]! : null;
       if (single && this.openDocumentFile && isDocumentFileName(single.name)) return this.openDocumentFile(single);
+      if (single && this.openCameraPathFile && /\.(gsc|csv)$/i.test(single.name)) return this.openCameraPathFile(single);
       if (contents.entries.length === 0 && contents.files.length === 0) return;
       void droppedFiles(contents).then(
         (files) => this.openFiles(files),

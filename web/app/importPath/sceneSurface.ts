@@ -1,0 +1,25 @@
+/**
+ * The scene surface along recorded view rays, for the importer's POI rule (web/import/poi.ts):
+ * raycast against the viewport's scene content at the probe frames, as picking does. The
+ * empty stage (no scene, or a scene file not opened again) is no surface to aim at.
+ */
+import * as THREE from 'three';
+import type { SceneContent } from '../../render/scenes/scene-content';
+import { surfaceProbes, type PoiContext } from '../../import/poi';
+import type { Recording } from '../../import/recording';
+import { EMPTY_STAGE_NAME } from '../sceneLoading/emptyStage';
+import { surfaceDistance } from '../viewport/picking';
+
+/** The POI context of `rec` in `content`: probed surface distances and the scene's bounds; {} without a scene. */
+export function sceneContext(content: SceneContent | null, rec: Recording): PoiContext {
+  if (!content || content.root.name === EMPTY_STAGE_NAME) return {};
+  content.root.updateMatrixWorld(true);
+  const surface: (number | null | undefined)[] = rec.frames.map(() => undefined);
+  const origin = new THREE.Vector3();
+  const direction = new THREE.Vector3();
+  for (const i of surfaceProbes(rec.frames.length, rec.fps)) {
+    const f = rec.frames[i]!;
+    surface[i] = surfaceDistance(content.root, origin.set(...f.eye), direction.set(...f.forward));
+  }
+  return { surface, bounds: content.bounds };
+}
