@@ -26,6 +26,7 @@ export default defineConfig({
       'three/examples/jsm/controls/TransformControls.js',
       'three/examples/jsm/geometries/TeapotGeometry.js',
       'three/examples/jsm/loaders/GLTFLoader.js',
+      'three/examples/jsm/exporters/GLTFExporter.js',
       // Imported on demand when a glTF file needs them (web/app/sceneLoading/gltfDecoders.ts).
       'three/examples/jsm/loaders/DRACOLoader.js',
       'three/examples/jsm/loaders/KTX2Loader.js',

@@ -35,6 +35,8 @@ export interface ExportOptions {
   fps?: number;
   /** glTF only: subtract the last POI from all eyes (see gltf.ts). */
   originShift?: boolean;
+  /** glTF only: a scene `.glb` to include with the camera (sceneMerge.ts). */
+  scene?: Uint8Array;
   /** .gsc only: scene units → Gaia Sky internal units, origin, epoch. */
   gsc?: Omit<GscOptions, 'fps'>;
 }
@@ -87,7 +89,7 @@ export function exportDocument(doc: CameraDocument, core: PathSampler, format: E
   const samples = sampleFrames(doc, core, fps);
   const frames = sampleCount(samples);
   const base = { mimeType: MIME[format], extension: format, frames, fps };
-  const gltfOptions = { aspect: doc.settings.aspect, originShift: options.originShift ?? false };
+  const gltfOptions = { aspect: doc.settings.aspect, originShift: options.originShift ?? false, ...(options.scene ? { scene: options.scene } : {}) };
   switch (format) {
     case 'glb': {
       const r = writeGlb(samples, gltfOptions);

@@ -11,6 +11,9 @@ const CHUNK_BIN = 0x004e4942; // "BIN\0"
 const HEADER_BYTES = 12;
 const CHUNK_HEADER_BYTES = 8;
 
+/** The extension whose animation channels target JSON pointers (the FOV, gltf.ts). */
+export const ANIMATION_POINTER_EXTENSION = 'KHR_animation_pointer';
+
 /** A glTF JSON object whose `buffers[0]` is the binary payload (its `uri` is set by the writers). */
 export type GltfJson = Record<string, unknown> & { buffers: { byteLength: number; uri?: string }[] };
 

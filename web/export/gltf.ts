@@ -25,12 +25,13 @@
  * origin is recorded in both nodes' `extras.originShift`.
  */
 import { float32Precision, type PrecisionReport } from './float32Precision';
-import { packEmbeddedGltf, packGlb, type GltfJson } from './glb';
+import { ANIMATION_POINTER_EXTENSION, packEmbeddedGltf, packGlb, type GltfJson } from './glb';
 import { distance, dot4, posesOf, type Quat } from './pose';
+import { mergeSceneWithCamera } from './sceneMerge';
 import type { Vec3 } from '../model/document';
 
 export const YFOV_POINTER = '/cameras/0/perspective/yfov';
-export const ANIMATION_POINTER_EXTENSION = 'KHR_animation_pointer';
+export { ANIMATION_POINTER_EXTENSION };
 
 /** znear = this fraction of the smallest eye–POI distance, unless given. */
 const ZNEAR_FRACTION_OF_POI_DISTANCE = 1e-3;
@@ -46,6 +47,8 @@ export interface GltfCameraOptions {
   znear?: number;
   /** Node / camera / animation name. */
   name?: string;
+  /** A scene `.glb` to include: the file then holds the scene and the camera (sceneMerge.ts). */
+  scene?: Uint8Array;
 }
 
 export interface GltfCameraExport {
@@ -161,12 +164,18 @@ export function buildCameraGltf(samples: Float64Array, options: GltfCameraOption
   return { json, bin, warnings, origin, precision };
 }
 
-export function writeGlb(samples: Float64Array, options: GltfCameraOptions): { bytes: Uint8Array; warnings: string[] } {
+/** The camera glTF, merged into `options.scene` when one is given. */
+function buildWithScene(samples: Float64Array, options: GltfCameraOptions): GltfCameraExport {
   const e = buildCameraGltf(samples, options);
+  return options.scene ? { ...e, ...mergeSceneWithCamera(options.scene, e) } : e;
+}
+
+export function writeGlb(samples: Float64Array, options: GltfCameraOptions): { bytes: Uint8Array; warnings: string[] } {
+  const e = buildWithScene(samples, options);
   return { bytes: packGlb(e.json, e.bin), warnings: e.warnings };
 }
 
 export function writeEmbeddedGltf(samples: Float64Array, options: GltfCameraOptions): { text: string; warnings: string[] } {
-  const e = buildCameraGltf(samples, options);
+  const e = buildWithScene(samples, options);
   return { text: packEmbeddedGltf(e.json, e.bin), warnings: e.warnings };
 }

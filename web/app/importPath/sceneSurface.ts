@@ -7,12 +7,13 @@ import * as THREE from 'three';
 import type { SceneContent } from '../../render/scenes/scene-content';
 import { surfaceProbes, type PoiContext } from '../../import/poi';
 import type { Recording } from '../../import/recording';
-import { EMPTY_STAGE_NAME } from '../sceneLoading/emptyStage';
+import { realScene } from '../sceneLoading/emptyStage';
 import { surfaceDistance } from '../viewport/picking';
 
 /** The POI context of `rec` in `content`: probed surface distances and the scene's bounds; {} without a scene. */
-export function sceneContext(content: SceneContent | null, rec: Recording): PoiContext {
-  if (!content || content.root.name === EMPTY_STAGE_NAME) return {};
+export function sceneContext(onScreen: SceneContent | null, rec: Recording): PoiContext {
+  const content = realScene(onScreen);
+  if (!content) return {};
   content.root.updateMatrixWorld(true);
   const surface: (number | null | undefined)[] = rec.frames.map(() => undefined);
   const origin = new THREE.Vector3();

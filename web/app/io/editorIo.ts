@@ -25,7 +25,7 @@ export class EditorIo {
 
   constructor(
     private readonly editor: Editor,
-    scenes: SceneController,
+    private readonly scenes: SceneController,
     listings: readonly SceneListing[],
     private readonly dialogHost: HTMLElement,
   ) {
@@ -42,7 +42,7 @@ export class EditorIo {
   }
 
   openExportDialog(format: ExportFormat = 'glb'): void {
-    openExportDialog(this.dialogHost, this.editor, format);
+    openExportDialog(this.dialogHost, this.editor, format, () => this.scenes.includableContent());
   }
 
   /**

@@ -2,7 +2,8 @@
  * The export dialog ("Export…"): one place for every camera-path format — glTF (.glb,
  * .gltf), baked cameras (CSV, JSON) and the Gaia Sky camera path (.gsc) — with the frame
  * count and fps, and for glTF the float32 precision warning of web/export with an
- * "Origin shift" checkbox when the warning applies.
+ * "Origin shift" checkbox when the warning applies, and "Include scene" (the scene on
+ * screen in the same file, web/export/sceneMerge.ts).
  */
 
 import type { ExportFormat } from '../../export/exportDocument';
@@ -12,6 +13,9 @@ import { el } from '../dom';
 import { downloadName } from './fileNames';
 import { openModal } from '../dialogs/modal';
 import { exportAndDownload, exportBlocker, tryExport } from './pathExport';
+import { sceneToGlb } from './sceneGlb';
+import { errorMessage } from '../../model/errors';
+import type { SceneContent } from '../../render/scenes/scene-content';
 
 interface FormatChoice {
   format: ExportFormat;
@@ -48,8 +52,8 @@ export function gltfNeedsOriginShift(editor: Editor): boolean {
   return precisionOutlook(editor).plain !== null;
 }
 
-/** Opens the dialog with `initial` selected. */
-export function openExportDialog(host: HTMLElement, editor: Editor, initial: ExportFormat = 'glb'): void {
+/** Opens the dialog with `initial` selected; `scene` is the content on screen, for "Include scene" (null: none to include). */
+export function openExportDialog(host: HTMLElement, editor: Editor, initial: ExportFormat = 'glb', scene: () => SceneContent | null = () => null): void {
   const blocker = exportBlocker(editor);
   if (blocker) {
     editor.setStatus(`Nothing to export: ${blocker}.`, 'error');
@@ -79,6 +83,14 @@ export function openExportDialog(host: HTMLElement, editor: Editor, initial: Exp
     el('label', { className: 'export-check', for: originShift.id }, originShift, el('span', { text: 'Origin shift' })),
     el('p', { className: 'export-hint', text: 'Subtracts the last POI from every eye; the camera hangs under an “origin” node, so world poses stay the same and the animated values stay precise.' }),
   );
+  const content = scene();
+  const includeScene = el('input', { type: 'checkbox', id: 'export-include-scene' });
+  const sceneOptions = el(
+    'div',
+    { className: 'export-scene-options' },
+    el('label', { className: 'export-check', for: includeScene.id }, includeScene, el('span', { text: 'Include scene' })),
+    el('p', { className: 'export-hint', text: 'One .glb with the scene’s meshes, materials, textures and lights together with the animated camera, for Blender or a three.js app.' }),
+  );
   const fileName = el('span', { className: 'export-file-name' });
   const frames = frameCount(doc);
   const summary = el('p', { className: 'export-summary' }, `${frames} frames at ${doc.settings.fps} fps (${duration(doc).toFixed(2)} s), sampled as the camera view shows them.`);
@@ -87,6 +99,7 @@ export function openExportDialog(host: HTMLElement, editor: Editor, initial: Exp
     summary,
     el('fieldset', { className: 'export-formats' }, el('legend', { text: 'Format' }), ...radios),
     gltfOptions,
+    sceneOptions,
     el(
       'div',
       { className: 'dialog-buttons export-buttons' },
@@ -96,9 +109,25 @@ export function openExportDialog(host: HTMLElement, editor: Editor, initial: Exp
         type: 'button',
         className: 'btn btn-text btn-primary',
         text: 'Download',
-        onclick: () => {
+        onclick: (event: Event) => {
           const options = isGltf(format) ? { originShift: originShift.checked && outlook.plain !== null } : {};
-          if (exportAndDownload(editor, format, options)) close();
+          if (!(isGltf(format) && content && includeScene.checked)) {
+            if (exportAndDownload(editor, format, options)) close();
+            return;
+          }
+          const button = event.currentTarget as HTMLButtonElement;
+          button.disabled = true;
+          editor.setStatus('Writing the scene as glTF…');
+          void sceneToGlb(content.root).then(
+            (glb) => {
+              if (exportAndDownload(editor, format, { ...options, scene: glb.bytes }, glb.warnings.map((w) => `Scene: ${w}`))) close();
+              else button.disabled = false;
+            },
+            (error: unknown) => {
+              editor.setStatus(`The export failed: ${errorMessage(error)}.`, 'error');
+              button.disabled = false;
+            },
+          );
         },
       }),
     ),
@@ -106,6 +135,7 @@ export function openExportDialog(host: HTMLElement, editor: Editor, initial: Exp
 
   function update(): void {
     fileName.textContent = downloadName(doc, format);
+    sceneOptions.hidden = !isGltf(format) || content === null;
     gltfOptions.hidden = !isGltf(format) || outlook.plain === null;
     const remaining = originShift.checked ? outlook.shifted : outlook.plain;
     warning.textContent = remaining

@@ -28,8 +28,8 @@ export function tryExport(editor: Editor, format: ExportFormat, options: ExportO
   }
 }
 
-/** Exports and downloads; reports the outcome in the status line. Returns true when a file was written. */
-export function exportAndDownload(editor: Editor, format: ExportFormat, options: ExportOptions = {}): boolean {
+/** Exports and downloads; reports the outcome (and `notes`, e.g. what the scene lost) in the status line. Returns true when a file was written. */
+export function exportAndDownload(editor: Editor, format: ExportFormat, options: ExportOptions = {}, notes: readonly string[] = []): boolean {
   const blocker = exportBlocker(editor);
   if (blocker) {
     editor.setStatus(`Nothing to export: ${blocker}.`, 'error');
@@ -44,8 +44,9 @@ export function exportAndDownload(editor: Editor, format: ExportFormat, options:
   }
   const name = downloadName(editor.doc, format);
   downloadFile(name, result.content, result.mimeType);
-  const summary = `Exported ${name}: ${result.frames} frames at ${result.fps} fps.`;
-  if (result.warnings.length > 0) editor.setStatus(`${summary} Warning: ${result.warnings.join(' ')}`, 'warning');
+  const summary = `Exported ${name}: ${result.frames} frames at ${result.fps} fps${options.scene ? ', with the scene' : ''}.`;
+  const warnings = [...result.warnings, ...notes];
+  if (warnings.length > 0) editor.setStatus(`${summary} Warning: ${warnings.join(' ')}`, 'warning');
   else editor.setStatus(summary, 'success');
   return true;
 }

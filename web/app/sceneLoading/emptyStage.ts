@@ -6,8 +6,13 @@
 import * as THREE from 'three';
 import { sceneContent, type SceneContent } from '../../render/scenes/scene-content';
 
-/** The name of the empty stage's root: a stand-in, not a scene to aim at. */
-export const EMPTY_STAGE_NAME = 'empty-stage';
+/** The name of the empty stage's root: a stand-in, not a scene to aim at or export. */
+const EMPTY_STAGE_NAME = 'empty-stage';
+
+/** `content` when it is a real scene (a sample or an opened file), null for the empty stage or none. */
+export function realScene(content: SceneContent | null): SceneContent | null {
+  return content && content.root.name !== EMPTY_STAGE_NAME ? content : null;
+}
 
 export function buildEmptyStage(): SceneContent {
   const root = new THREE.Group();

@@ -14,7 +14,8 @@ import type { Viewport } from '../viewport/viewport';
 import { el } from '../dom';
 import { asSentence, errorMessage } from '../../model/errors';
 import { confirmDialog } from '../dialogs/confirmDialog';
-import { buildEmptyStage } from './emptyStage';
+import { buildEmptyStage, realScene } from './emptyStage';
+import type { SceneContent } from '../../render/scenes/scene-content';
 import { openGltfFiles, SceneOpenError, type ChosenFile } from './gltfScene';
 import { dropContents, droppedFiles } from './droppedFiles';
 import { baseName } from '../../gltf/uri';
@@ -57,6 +58,11 @@ export class SceneController {
     });
     this.installDrop(viewport.element);
     editor.onRefresh(() => this.syncSelect());
+  }
+
+  /** The scene on screen, when there is one to include in an export (not the empty stage). */
+  includableContent(): SceneContent | null {
+    return realScene(this.viewport.content);
   }
 
   /** Opens the file chooser for "Open scene…". */
