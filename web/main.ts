@@ -1,14 +1,22 @@
 /**
- * Browser entry: starts the camera-path editor inside #app. The editor is
- * imported dynamically so that even a module that fails to load ends in the
- * in-page error card instead of a blank page.
+ * Browser entry: starts the camera-path editor inside #app — or, for a player link
+ * (`?player`), the player. Both are imported dynamically so that even a module that fails
+ * to load ends in the in-page error card instead of a blank page.
  */
 import './app/styles.css';
 import { runStartup, showErrorCard } from './app/errorCard';
 import { errorMessage } from './model/errors';
 
 const host = document.getElementById('app');
-if (host) {
+if (host && new URLSearchParams(window.location.search).has('player')) {
+  // A player link (web/app/player): the shot alone, no editing panels.
+  import('./app/player/playerPage')
+    .then(({ startPlayerPage }) => runStartup(host, async () => void (await startPlayerPage(host))))
+    .catch((error: unknown) => {
+      console.error(error);
+      showErrorCard(host, 'The player could not be loaded', errorMessage(error), 'Reload the page.');
+    });
+} else if (host) {
   import('./app/startEditor')
     .then(({ startEditor }) => runStartup(host, () => startEditor(host)))
     .catch((error: unknown) => {

@@ -75,7 +75,7 @@ export class Publisher {
       }
       const absolute = (path: string) => new URL(path, window.location.origin).href;
       const sceneNote = doc.scene.kind === 'file' ? (uploaded ? `The scene "${doc.scene.name}" was uploaded with it.` : `The scene "${doc.scene.name}" was already on the server.`) : 'The sample scene travels as its name.';
-      dialog.published({ url: absolute(result.url), deleteUrl: absolute(result.deleteUrl) }, `${sceneNote} Editing afterwards does not change it: publish again for a new link.`, copyText);
+      dialog.published({ url: absolute(result.url), playerUrl: absolute(result.playerUrl), deleteUrl: absolute(result.deleteUrl) }, `${sceneNote} Editing afterwards does not change it: publish again for a new link.`, copyText);
       editor.setStatus(`Published: ${absolute(result.url)}`, 'success');
     } catch (error) {
       if ((error as Error).name === 'AbortError' || !dialog.isOpen) {
