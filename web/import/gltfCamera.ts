@@ -5,7 +5,10 @@
  * translation, rotation or scale of that node or of any ancestor (its world transform), by
  * ordinary channels or by `KHR_animation_pointer` (`/nodes/N/translation|rotation|scale`),
  * and zooms when a pointer channel targets `/cameras/C/perspective/yfov`. Each (camera,
- * animation) pair that does either is one choice.
+ * animation) pair that does either is one choice; when several animations move or zoom the
+ * same camera (Blender's "Scene" export writes the object's motion and the lens as two), the
+ * first choice plays them together, as an app that plays every clip does (where two animate
+ * the same property, the first animation's channel counts).
  *
  * The recording samples the animation at its own rate: the median spacing of the keys of
  * the channels involved (rounded to a whole fps when within 0.5 %); keys sparser than
@@ -31,8 +34,8 @@ type TrsPath = 'translation' | 'rotation' | 'scale';
 export interface CameraChoice {
   /** Index of the camera node. */
   node: number;
-  /** Index of the animation that moves or zooms it. */
-  animation: number;
+  /** Indices of the animations that move or zoom it, played together. */
+  animations: number[];
   /** For a chooser: camera node name, animation name, duration. */
   label: string;
   /** First and last key time of the channels involved, seconds. */
@@ -76,10 +79,20 @@ function targetOf(target: GltfAnimation['channels'][number]['target']): { node: 
   return null;
 }
 
-function channelsFor(asset: GltfAsset, animation: number, chain: readonly number[], camera: number): CameraChannels {
+function animationName(asset: GltfAsset, animation: number): string {
   const anim = asset.json.animations![animation]!;
-  const name = anim.name ? `animation "${anim.name}"` : `animation ${animation}`;
+  return anim.name ? `"${anim.name}"` : `${animation}`;
+}
+
+function channelsFor(asset: GltfAsset, animations: readonly number[], chain: readonly number[], camera: number): CameraChannels {
   const out: CameraChannels = { trs: new Map(), yfov: null };
+  for (const animation of animations) addChannels(asset, animation, chain, camera, out);
+  return out;
+}
+
+function addChannels(asset: GltfAsset, animation: number, chain: readonly number[], camera: number, out: CameraChannels): void {
+  const anim = asset.json.animations![animation]!;
+  const name = `animation ${animationName(asset, animation)}`;
   anim.channels.forEach((channel, c) => {
     const target = targetOf(channel.target);
     if (!target) return;
@@ -91,10 +104,9 @@ function channelsFor(asset: GltfAsset, animation: number, chain: readonly number
     const output = readAccessor(asset, spec.output);
     const rotation = !('camera' in target) && target.path === 'rotation';
     const sampler = makeSampler(`${name}, channel ${c}`, input, output.values, output.size, spec.interpolation, rotation);
-    if ('camera' in target) out.yfov = sampler;
-    else out.trs.set(`${target.node}/${target.path}`, sampler);
+    if ('camera' in target) out.yfov ??= sampler;
+    else if (!out.trs.has(`${target.node}/${target.path}`)) out.trs.set(`${target.node}/${target.path}`, sampler);
   });
-  return out;
 }
 
 function samplersOf(ch: CameraChannels): Sampler[] {
@@ -114,14 +126,18 @@ export function listCameraChoices(asset: GltfAsset): CameraChoice[] {
   nodes.forEach((n, node) => {
     if (n.camera === undefined || asset.json.cameras?.[n.camera]?.type !== 'perspective') return;
     const chain = chainOf(node, parent);
-    (asset.json.animations ?? []).forEach((anim, animation) => {
-      const samplers = samplersOf(channelsFor(asset, animation, chain, n.camera!));
-      if (samplers.length === 0) return;
+    const choice = (animations: number[]): CameraChoice | null => {
+      const samplers = samplersOf(channelsFor(asset, animations, chain, n.camera!));
+      if (samplers.length === 0) return null;
       const start = Math.min(...samplers.map((s) => s.input[0]!));
       const end = Math.max(...samplers.map((s) => s.input[s.input.length - 1]!));
-      const what = anim.name ? `animation "${anim.name}"` : `animation ${animation}`;
-      choices.push({ node, animation, start, end, label: `Camera ${nodeName(asset, node)}, ${what} (${(end - start).toFixed(2)} s)` });
-    });
+      const names = animations.map((a) => animationName(asset, a)).join(' + ');
+      const what = animations.length === 1 ? `animation ${names}` : `animations ${names} together`;
+      return { node, animations, start, end, label: `Camera ${nodeName(asset, node)}, ${what} (${(end - start).toFixed(2)} s)` };
+    };
+    const single = (asset.json.animations ?? []).flatMap((_a, i) => choice([i]) ?? []);
+    if (single.length > 1) choices.push(choice(single.flatMap((c) => c.animations))!);
+    choices.push(...single);
   });
   return choices;
 }
@@ -193,7 +209,7 @@ export function recordCamera(asset: GltfAsset, choice: CameraChoice): Recording 
   const perspective = asset.json.cameras![cameraIndex]!.perspective;
   if (!perspective) throw new ImportError(`camera ${cameraIndex} has no perspective parameters`);
   const chain = chainOf(choice.node, parents(nodes));
-  const ch = channelsFor(asset, choice.animation, chain, cameraIndex);
+  const ch = channelsFor(asset, choice.animations, chain, cameraIndex);
   const notes: string[] = [];
   const fps = recordingRate(samplersOf(ch), notes);
   const count = Math.floor((choice.end - choice.start) * fps + 1e-6) + 1;
