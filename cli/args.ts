@@ -2,6 +2,8 @@
  * What the command-line tools share: exit codes and argument checks. A UsageError is a bad
  * argument; the tools print it with their usage line and exit with EXIT_INVALID.
  */
+import { errorMessage } from '../web/model/errors';
+
 export const EXIT_OK = 0;
 export const EXIT_IO = 1;
 export const EXIT_INVALID = 2;
@@ -19,4 +21,36 @@ export function wholeNumber(flag: string, raw: string | undefined, min: number):
   const n = Number(raw);
   if (raw === undefined || !Number.isInteger(n) || n < min) throw new UsageError(`${flag} needs a whole number of at least ${min}, got "${raw ?? ''}"`);
   return n;
+}
+
+/** Runs `parse` (argument parsing); a UsageError is printed with `usage` and gives null. */
+export function parsedOrExplained<T>(parse: () => T, usage: string, err: (line: string) => void): T | null {
+  try {
+    return parse();
+  } catch (e) {
+    if (!(e instanceof UsageError)) throw e;
+    err(`error: ${e.message}`);
+    err(usage);
+    return null;
+  }
+}
+
+/** Runs `read` on `path`; a failure is printed ("cannot read …") and gives null. */
+export function readOrExplained<T>(path: string, read: (path: string) => T, err: (line: string) => void): T | null {
+  try {
+    return read(path);
+  } catch (e) {
+    err(`error: cannot read ${path}: ${errorMessage(e)}`);
+    return null;
+  }
+}
+
+/** Loads the wasm core; a failure is printed with how to build it and gives null. */
+export function coreOrExplained<T>(load: () => T, err: (line: string) => void): T | null {
+  try {
+    return load();
+  } catch (e) {
+    err(`error: cannot load the wasm core (build it with "node scripts/build-core.mjs"): ${errorMessage(e)}`);
+    return null;
+  }
 }

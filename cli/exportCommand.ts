@@ -8,7 +8,7 @@
  */
 import { errorMessage } from '../web/model/errors';
 import { parseDocumentText } from '../web/model/parseText';
-import { EXIT_INVALID, EXIT_IO, EXIT_OK, positiveNumber, UsageError } from './args';
+import { EXIT_INVALID, EXIT_IO, EXIT_OK, coreOrExplained, parsedOrExplained, positiveNumber, readOrExplained, UsageError } from './args';
 import { EXPORT_FORMATS, exportDocument, type ExportFormat, type PathSampler } from '../web/export/exportDocument';
 
 export { EXIT_INVALID, EXIT_IO, EXIT_OK } from './args';
@@ -70,22 +70,10 @@ function defaultOutput(input: string, format: ExportFormat): string {
 }
 
 export function runExport(argv: readonly string[], io: CliIo): number {
-  let args: Args;
-  try {
-    args = parseArgs(argv);
-  } catch (e) {
-    if (!(e instanceof UsageError)) throw e;
-    io.err(`error: ${e.message}`);
-    io.err(USAGE);
-    return EXIT_INVALID;
-  }
-  let text: string;
-  try {
-    text = io.readText(args.input);
-  } catch (e) {
-    io.err(`error: cannot read ${args.input}: ${errorMessage(e)}`);
-    return EXIT_IO;
-  }
+  const args = parsedOrExplained(() => parseArgs(argv), USAGE, io.err);
+  if (!args) return EXIT_INVALID;
+  const text = readOrExplained(args.input, io.readText, io.err);
+  if (text === null) return EXIT_IO;
   const parsed = parseDocumentText(text);
   if (!parsed.ok) {
     if (parsed.notJson) {
@@ -96,13 +84,8 @@ export function runExport(argv: readonly string[], io: CliIo): number {
     }
     return EXIT_INVALID;
   }
-  let core: PathSampler;
-  try {
-    core = io.loadCore();
-  } catch (e) {
-    io.err(`error: cannot load the wasm core (build it with "node scripts/build-core.mjs"): ${errorMessage(e)}`);
-    return EXIT_IO;
-  }
+  const core = coreOrExplained(io.loadCore, io.err);
+  if (!core) return EXIT_IO;
   let result;
   try {
     result = exportDocument(parsed.document, core, args.format, {

@@ -16,7 +16,7 @@ import { documentFileText } from '../web/model/parseText';
 import { fitRecording, type KeyframeFitter } from '../web/import/fitRecording';
 import { openRecording } from '../web/import/openRecording';
 import { choosePoi } from '../web/import/poi';
-import { EXIT_INVALID, EXIT_IO, EXIT_OK, positiveNumber, UsageError, wholeNumber } from './args';
+import { EXIT_INVALID, EXIT_IO, EXIT_OK, coreOrExplained, parsedOrExplained, positiveNumber, readOrExplained, UsageError, wholeNumber } from './args';
 
 export interface ImportIo {
   readBytes(path: string): Uint8Array;
@@ -75,29 +75,12 @@ function defaultOutput(input: string): string {
 }
 
 export function runImport(argv: readonly string[], io: ImportIo): number {
-  let args: ImportArgs;
-  try {
-    args = parseImportArgs(argv);
-  } catch (e) {
-    if (!(e instanceof UsageError)) throw e;
-    io.err(`error: ${e.message}`);
-    io.err(IMPORT_USAGE);
-    return EXIT_INVALID;
-  }
-  let bytes: Uint8Array;
-  try {
-    bytes = io.readBytes(args.input);
-  } catch (e) {
-    io.err(`error: cannot read ${args.input}: ${errorMessage(e)}`);
-    return EXIT_IO;
-  }
-  let core: KeyframeFitter;
-  try {
-    core = io.loadCore();
-  } catch (e) {
-    io.err(`error: cannot load the wasm core (build it with "node scripts/build-core.mjs"): ${errorMessage(e)}`);
-    return EXIT_IO;
-  }
+  const args = parsedOrExplained(() => parseImportArgs(argv), IMPORT_USAGE, io.err);
+  if (!args) return EXIT_INVALID;
+  const bytes = readOrExplained(args.input, io.readBytes, io.err);
+  if (!bytes) return EXIT_IO;
+  const core = coreOrExplained(io.loadCore, io.err);
+  if (!core) return EXIT_IO;
   let result;
   try {
     const source = openRecording(args.input, bytes);

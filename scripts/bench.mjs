@@ -59,22 +59,7 @@ async function runBundled(name) {
 Object.assign(results, await runBundled('facade'));
 
 console.error('bench: keyframe fitting (Import camera path) through the facade…');
-await build({
-  configFile: false,
-  root,
-  logLevel: 'warn',
-  publicDir: false,
-  build: {
-    ssr: join(root, 'scripts', 'bench', 'fit.ts'),
-    outDir: join(cacheDir, 'fit'),
-    emptyOutDir: true,
-    target: 'node20',
-    minify: false,
-    rollupOptions: { output: { format: 'es', entryFileNames: 'fit.mjs' } },
-  },
-});
-const fitOut = run('node', [join(cacheDir, 'fit', 'fit.mjs')], { env: { ...process.env, OPTFLOWCAM_ROOT: root } });
-Object.assign(results, JSON.parse(fitOut.trim().split('\n').pop()));
+Object.assign(results, await runBundled('fit'));
 
 if (existsSync(join(root, 'scripts', 'bench', 'editor.mjs'))) {
   console.error('bench: editor drag update in headless Chromium…');

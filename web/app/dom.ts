@@ -34,6 +34,23 @@ export function append(parent: Node, children: readonly Child[]): void {
   }
 }
 
+/**
+ * Opens the browser's file chooser for one file; `onFile` gets the chosen file. The input
+ * lives in `host` only while the chooser is open, so the page keeps a single permanent
+ * file input (the scene's).
+ */
+export function chooseFile(host: HTMLElement, accept: string, label: string, onFile: (file: File) => void): void {
+  const input = el('input', { type: 'file', accept, hidden: true, 'aria-label': label });
+  input.addEventListener('change', () => {
+    const file = input.files?.[0];
+    input.remove();
+    if (file) onFile(file);
+  });
+  input.addEventListener('cancel', () => input.remove());
+  host.appendChild(input);
+  input.click();
+}
+
 /** Replaces all children of `parent`. */
 export function replaceChildren(parent: Element, ...children: Child[]): void {
   parent.textContent = '';

@@ -6,7 +6,7 @@
  */
 import { importFailure, openRecording, RECORDING_FILE_TYPES, type RecordingSource } from '../../import/openRecording';
 import type { Commands } from '../commands';
-import { el } from '../dom';
+import { chooseFile } from '../dom';
 import { openImportDialog } from './importPathDialog';
 import { ImportSession } from './importSession';
 import { RecordedGhost } from './recordedGhost';
@@ -24,17 +24,9 @@ export class CameraPathImport {
     commands.viewport.addLayer(this.ghost.layer);
   }
 
-  /** Opens the file chooser. The input lives in the page only while the chooser is open. */
+  /** Opens the file chooser. */
   choose(): void {
-    const input = el('input', { type: 'file', accept: RECORDING_FILE_TYPES, hidden: true, 'aria-label': 'Import camera path file' });
-    input.addEventListener('change', () => {
-      const file = input.files?.[0];
-      input.remove();
-      if (file) void this.importFile(file);
-    });
-    input.addEventListener('cancel', () => input.remove());
-    this.dialogHost.appendChild(input);
-    input.click();
+    chooseFile(this.dialogHost, RECORDING_FILE_TYPES, 'Import camera path file', (file) => void this.importFile(file));
   }
 
   async importFile(file: File): Promise<void> {

@@ -6,7 +6,7 @@
  */
 
 import type { CameraDocument } from '../../model/document';
-import { el } from '../dom';
+import { chooseFile, el } from '../dom';
 import { errorMessage } from '../../model/errors';
 import { confirmDialog } from '../dialogs/confirmDialog';
 import { documentFileText, readDocumentText } from './documentFile';
@@ -40,15 +40,7 @@ export class ProjectFiles {
    * the chooser is open, so the page keeps a single permanent file input (the scene's).
    */
   chooseImport(): void {
-    const input = el('input', { type: 'file', accept: '.json,application/json', hidden: true, 'aria-label': 'Import camera document (JSON)' });
-    input.addEventListener('change', () => {
-      const file = input.files?.[0];
-      input.remove();
-      if (file) void this.importFile(file);
-    });
-    input.addEventListener('cancel', () => input.remove());
-    this.dialogHost.appendChild(input);
-    input.click();
+    chooseFile(this.dialogHost, '.json,application/json', 'Import camera document (JSON)', (file) => void this.importFile(file));
   }
 
   /** Reads, validates and loads a project JSON file; the current document stays on any problem. */
