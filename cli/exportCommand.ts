@@ -7,8 +7,8 @@
  * 2 invalid input (bad arguments, invalid document, keyframes the core rejects).
  */
 import { errorMessage } from '../web/model/errors';
-import { parseDocumentText } from '../web/model/parseText';
-import { EXIT_INVALID, EXIT_IO, EXIT_OK, coreOrExplained, parsedOrExplained, positiveNumber, readOrExplained, UsageError } from './args';
+import { readProject } from './projectFile';
+import { EXIT_INVALID, EXIT_IO, EXIT_OK, coreOrExplained, parsedOrExplained, positiveNumber, UsageError } from './args';
 import { EXPORT_FORMATS, exportDocument, type ExportFormat, type PathSampler } from '../web/export/exportDocument';
 
 export { EXIT_INVALID, EXIT_IO, EXIT_OK } from './args';
@@ -72,23 +72,16 @@ function defaultOutput(input: string, format: ExportFormat): string {
 export function runExport(argv: readonly string[], io: CliIo): number {
   const args = parsedOrExplained(() => parseArgs(argv), USAGE, io.err);
   if (!args) return EXIT_INVALID;
-  const text = readOrExplained(args.input, io.readText, io.err);
-  if (text === null) return EXIT_IO;
-  const parsed = parseDocumentText(text);
-  if (!parsed.ok) {
-    if (parsed.notJson) {
-      io.err(`error: ${args.input} is not JSON: ${parsed.reason}`);
-    } else {
-      io.err(`error: ${args.input} is not a valid camera document:`);
-      for (const issue of parsed.issues) io.err(`  ${issue.path || '(document)'}: ${issue.message}`);
-    }
-    return EXIT_INVALID;
+  const project = readProject(args.input, io.readText);
+  if (!project.ok) {
+    for (const line of project.lines) io.err(line);
+    return project.unreadable ? EXIT_IO : EXIT_INVALID;
   }
   const core = coreOrExplained(io.loadCore, io.err);
   if (!core) return EXIT_IO;
   let result;
   try {
-    result = exportDocument(parsed.document, core, args.format, {
+    result = exportDocument(project.document, core, args.format, {
       fps: args.fps, originShift: args.originShift, gsc: args.unitScale === undefined ? undefined : { unitScale: args.unitScale },
     });
   } catch (e) {

@@ -122,3 +122,7 @@ export async function screenshotImage(target: Page | Locator, path: string, clip
   const png = 'mouse' in target ? await target.screenshot({ path, clip }) : await target.screenshot({ path });
   return { png, image: decodePng(png) };
 }
+
+/** The viewport's clear colour (empty space), as screenshots show it. */
+export const SPACE: Rgb = [36, 39, 45];
+export const l1 = (a: Rgb, b: Rgb) => Math.abs(a[0] - b[0]) + Math.abs(a[1] - b[1]) + Math.abs(a[2] - b[2]);

@@ -14,7 +14,7 @@ import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { test as base, type Locator, type Page, type TestInfo } from '@playwright/test';
 import { cspViolations, EditorPage, expect } from './fixtures';
-import { differingPixels, screenshotImage, stats, type Image, type PixelStats, type Rgb } from './pixels';
+import { differingPixels, l1, screenshotImage, SPACE, stats, type Image, type PixelStats, type Rgb } from './pixels';
 import type { CameraDocument } from '../web/model/document';
 
 const HERE = dirname(fileURLToPath(import.meta.url));
@@ -108,9 +108,6 @@ for (const scene of SCENES) {
 
 // ---------------------------------------------------------------- 2. extreme-scale camera view
 
-/** The viewport's clear colour (empty space), as screenshots show it. */
-const SPACE: Rgb = [36, 39, 45];
-const l1 = (a: Rgb, b: Rgb) => Math.abs(a[0] - b[0]) + Math.abs(a[1] - b[1]) + Math.abs(a[2] - b[2]);
 const pixel = (im: Image, x: number, y: number): Rgb => {
   const i = 4 * (y * im.width + x);
   return [im.rgba[i]!, im.rgba[i + 1]!, im.rgba[i + 2]!];

@@ -30,6 +30,7 @@ const PATHS = {
   close: 'M6 6l12 12M18 6L6 18',
   download: 'M12 4v11M7 10l5 5 5-5M5 20h14',
   upload: 'M12 16V5M7 10l5-5 5 5M5 20h14',
+  render: 'M3 6h18v12H3zM3 10h18M7 6l2 4M12 6l2 4M17 6l2 4',
   publish: 'M7 18a5 5 0 0 1-.5-10A6 6 0 0 1 18 9a4.5 4.5 0 0 1-1 9M12 20v-8M9 15l3-3 3 3',
   importPath: 'M4 19c3-1 4-6 8-7s5-5 8-8M16 4h4v4M4 15v4h4',
   player: 'M4 5h16v14H4zM10 9v6l5-3z',

@@ -37,6 +37,8 @@ import { installTestApi, type TestTargets } from './testApi';
 import { installAnalysis } from './speed/installAnalysis';
 import { EditorIo } from './io/editorIo';
 import { CameraPathImport } from './importPath/cameraPathImport';
+import { EditorShots } from './renderVideo/editorShots';
+import { openRenderDialog } from './renderVideo/renderDialog';
 
 async function loadCoreOrExplain(): Promise<{ core: Core | null; error: string | null }> {
   try {
@@ -141,7 +143,8 @@ async function build(host: HTMLElement): Promise<TestTargets> {
   scenes.openDocumentFile = (file) => void io.files.importFile(file);
   const importPath = new CameraPathImport(commands, app);
   scenes.openCameraPathFile = (file) => void importPath.importFile(file);
-  const actions = createActions({ commands, paths, playback, openScene: () => scenes.chooseFile(), io, importPath });
+  const shots = new EditorShots(editor, viewport);
+  const actions = createActions({ commands, paths, playback, openScene: () => scenes.chooseFile(), io, importPath, openRenderDialog: () => openRenderDialog(app, editor, shots) });
   const button = (id: ActionId, text = false, className?: string) => actionButton(actions.find((a) => a.id === id)!, { text, className });
 
   toolbar.append(
@@ -157,10 +160,11 @@ async function build(host: HTMLElement): Promise<TestTargets> {
     button('fix-gaps', true, 'btn-warning'),
     el('span', { className: 'toolbar-spacer' }),
     button('import-json'),
-    button('import-camera-path', true),
+    button('import-camera-path'),
     button('export-json'),
     button('export-gltf', true),
     button('export', true),
+    button('render-video'),
     button('copy-share-link'),
     button('copy-player-link'),
     button('publish', true),

@@ -20,7 +20,8 @@ import * as THREE from 'three';
 import { el } from '../dom';
 import { UserFacingError } from '../errorCard';
 import { icon } from '../icons';
-import { CameraViewInset, poseFromSample, type InsetRect } from '../viewport/cameraViewInset';
+import { CameraViewInset, type InsetRect } from '../viewport/cameraViewInset';
+import { poseFromSample } from '../../render/shot-camera';
 import { playerScene } from './playerScene';
 
 export interface PlayerOptions {
