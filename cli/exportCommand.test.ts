@@ -1,6 +1,6 @@
 import { describe, expect, test } from 'vitest';
 import * as THREE from 'three';
-import type { Keyframe, Settings } from '../web/model/document';
+import { eyeOf, type Keyframe, type Settings } from '../web/model/document';
 import type { PathSampler } from '../web/export/exportDocument';
 import { parseBakedCsv } from '../web/export/baked';
 import { parseGsc } from '../web/export/gsc';
@@ -20,7 +20,7 @@ const lerpSampler: PathSampler = {
       const b = at(keys, (j < 0 ? keys.length - 2 : j) + 1, 'keyframe');
       const u = (t - a.time) / (b.time - a.time);
       const mix = (x: number[], y: number[]) => x.map((c, k) => c + u * (at(y, k) - c));
-      const eye = mix(a.eye, b.eye);
+      const eye = mix(eyeOf(a), eyeOf(b));
       const poi = mix(a.poi, b.poi);
       m.lookAt(new THREE.Vector3(...eye), new THREE.Vector3(...poi), new THREE.Vector3(...mix(a.up, b.up)));
       q.setFromRotationMatrix(m);
@@ -73,7 +73,7 @@ describe('export CLI', () => {
     if (!parsed.ok) throw new Error(parsed.message);
     const doc = editorLikeDocument(4);
     expect(parsed.frames).toHaveLength(Math.floor((at(doc.keyframes, 3).time - at(doc.keyframes, 0).time) * 10) + 1);
-    expect(at(parsed.frames, 0).eye).toEqual(at(doc.keyframes, 0).eye);
+    expect(at(parsed.frames, 0).eye).toEqual(eyeOf(at(doc.keyframes, 0)));
     expect(at(parsed.frames, 1).time).toBeCloseTo(0.1, 12);
     const g = fakeIo({ 'p.json': project });
     expect(runExport(['p.json', '--format', 'gltf', '--origin-shift'], g.io)).toBe(EXIT_OK);
@@ -85,7 +85,7 @@ describe('export CLI', () => {
     const h = fakeIo({ 'p.json': project });
     expect(runExport(['p.json', '--format', 'gsc', '--unit-scale', '0.001'], h.io)).toBe(EXIT_OK);
     const gsc = parseGsc(h.written.get('p.gsc') as string);
-    expect(gsc.ok && at(gsc.rows, 0).position[0]).toBeCloseTo(at(doc.keyframes, 0).eye[0] * 1e-3, 12);
+    expect(gsc.ok && at(gsc.rows, 0).position[0]).toBeCloseTo(eyeOf(at(doc.keyframes, 0))[0] * 1e-3, 12);
   });
 
   test('bad arguments and invalid documents exit 2 with a message naming the problem', () => {

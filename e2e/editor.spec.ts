@@ -4,6 +4,7 @@
  * with the gizmo, reload with the document intact, and fix the Fig. 4 gap.
  */
 import { test, expect, type EditorPage } from './fixtures';
+import { eyeOf } from '../web/model/keyframeCamera';
 
 const BLUE: [number, number, number] = [0x2f, 0x7d, 0xff];
 const RED: [number, number, number] = [0xff, 0x3b, 0x30];
@@ -38,7 +39,7 @@ test('adds three keyframes from three views and draws blue and red paths', async
   await addThreeKeyframes(editor);
   const doc = await editor.document();
   expect(doc.keyframes.map((k) => k.time)).toEqual([0, 2, 4]);
-  expect(doc.keyframes[0]!.eye).not.toEqual(doc.keyframes[1]!.eye);
+  expect(eyeOf(doc.keyframes[0]!)).not.toEqual(eyeOf(doc.keyframes[1]!));
   await expect(editor.options().nth(2)).toHaveAccessibleName(/Keyframe C at 4.00 s/);
   await expect.poll(async () => (await editor.samples()).length).toBeGreaterThan(13 * 100);
   await editor.button('Frame scene').click();
@@ -89,17 +90,17 @@ test('drags a keyframe eye with the gizmo: live path, one undo entry, Escape can
   const before = await editor.document();
   const key = before.keyframes[1]!;
   const samplesBefore = await editor.samples();
-  const p = await editor.screenPosition(key.eye);
+  const p = await editor.screenPosition(eyeOf(key));
   const mouse = editor.page.mouse;
 
   // Escape during a drag restores the keyframe.
   await mouse.move(p.x, p.y);
   await mouse.down();
   await mouse.move(p.x + 40, p.y + 10, { steps: 4 });
-  await expect.poll(async () => (await editor.document()).keyframes[1]!.eye).not.toEqual(key.eye);
+  await expect.poll(async () => (await editor.document()).keyframes[1]!.eyeOffset).not.toEqual(key.eyeOffset);
   await editor.page.keyboard.press('Escape');
   await mouse.up();
-  await expect.poll(async () => (await editor.document()).keyframes[1]!.eye).toEqual(key.eye);
+  await expect.poll(async () => (await editor.document()).keyframes[1]!.eyeOffset).toEqual(key.eyeOffset);
 
   // A real drag moves the eye and the path follows.
   await mouse.move(p.x, p.y);
@@ -110,12 +111,13 @@ test('drags a keyframe eye with the gizmo: live path, one undo entry, Escape can
   await mouse.move(p.x + 70, p.y + 20, { steps: 5 });
   await mouse.up();
   const after = await editor.document();
-  expect(after.keyframes[1]!.eye).not.toEqual(key.eye);
+  expect(after.keyframes[1]!.eyeOffset).not.toEqual(key.eyeOffset);
+  expect(after.keyframes[1]!.poi).toEqual(key.poi);
   expect(await editor.samples()).not.toEqual(samplesBefore);
   await expect(editor.status).toContainText(/Keyframe|Move|Ready|Orbit/);
 
   await editor.button('Undo').click();
-  await expect.poll(async () => (await editor.document()).keyframes[1]!.eye).toEqual(key.eye);
+  await expect.poll(async () => (await editor.document()).keyframes[1]!.eyeOffset).toEqual(key.eyeOffset);
 });
 
 test('validates numeric edits inline', async ({ editor }) => {
@@ -294,13 +296,13 @@ test('Go to keyframe and Set to current view', async ({ editor }) => {
   const a = (await editor.document()).keyframes[0]!;
   await editor.orbit(100, 20);
   await editor.button('Go to keyframe').click();
-  await expect.poll(async () => (await editor.view()).eye.map((v, i) => Math.abs(v - a.eye[i]!)).every((d) => d < 1e-9)).toBe(true);
+  await expect.poll(async () => (await editor.view()).eye.map((v, i) => Math.abs(v - eyeOf(a)[i]!)).every((d) => d < 1e-9)).toBe(true);
   await editor.orbit(-150, 0);
   const moved = (await editor.view()).eye;
   await editor.button('Set to current view').click();
-  await expect.poll(async () => (await editor.document()).keyframes[0]!.eye).toEqual(moved);
+  await expect.poll(async () => eyeOf((await editor.document()).keyframes[0]!).map((v, i) => Math.abs(v - moved[i]!)).every((d) => d < 1e-12)).toBe(true);
   await editor.button('Undo').click();
-  await expect.poll(async () => (await editor.document()).keyframes[0]!.eye).toEqual(a.eye);
+  await expect.poll(async () => (await editor.document()).keyframes[0]!).toEqual(a);
 });
 
 test('opens a glTF file dropped on the viewport', async ({ editor }) => {

@@ -12,7 +12,7 @@ import { parseBakedCsv, parseBakedJson } from '../web/export/baked';
 import { parseGsc } from '../web/export/gsc';
 import { encodeShareFragment } from '../web/export/share';
 import { E2E_ORIGIN } from './origin';
-import type { CameraDocument } from '../web/model/document';
+import { eyeOf, type CameraDocument } from '../web/model/document';
 
 /** Frames the exporters write: floor(duration·fps) + 1 (web/export frameTimes, same tolerance). */
 function expectedFrames(doc: CameraDocument): number {
@@ -164,7 +164,7 @@ test('the export dialog writes baked CSV, baked JSON and Gaia Sky paths with one
   const t0 = doc.keyframes[0]!.time;
   rows.frames.forEach((f, i) => expect(f.time).toBeCloseTo(t0 + i / fps, 12));
   // Frame 0 is the first keyframe, as the camera view shows it.
-  rows.frames[0]!.eye.forEach((v, i) => expect(v).toBeCloseTo(doc.keyframes[0]!.eye[i]!, 9));
+  rows.frames[0]!.eye.forEach((v, i) => expect(v).toBeCloseTo(eyeOf(doc.keyframes[0]!)[i]!, 9));
 
   await editor.button('Export…').click();
   await dialog.getByRole('radio', { name: /Baked cameras, JSON/ }).check();

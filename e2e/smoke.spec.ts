@@ -12,7 +12,7 @@ test('the editor page loads and the wasm core samples a path in the browser', as
     const facade = (await import('/web/core/index.ts' as string)) as typeof import('../web/core/index');
     const core = await facade.loadCore();
     const key = (id: string, time: number, z: number) => ({
-      id, time, eye: [0, 1, z] as [number, number, number], poi: [0, 0, 0] as [number, number, number],
+      id, time, poi: [0, 0, 0] as [number, number, number], eyeOffset: [0, 1, z] as [number, number, number],
       up: [0, 1, 0] as [number, number, number], fov: 45, origin: 'user' as const,
     });
     const settings = { method: 'optflowcam' as const, parametrization: 'centripetal' as const, rho: Math.SQRT2, fps: 30, aspect: 16 / 9 };

@@ -8,7 +8,7 @@ import { join } from 'node:path';
 import { CatmullRomCurve3, Vector3 } from 'three';
 import { loadCoreSync } from '../../web/core/index';
 import { keyframesFromVectors, type VectorCamera } from '../../web/core/vectorKeys';
-import type { Keyframe, Settings } from '../../web/model/document';
+import { eyeOf, type Keyframe, type Settings } from '../../web/model/document';
 // @ts-expect-error -- plain ESM helpers
 import { tour } from "./keys.mjs";
 // @ts-expect-error -- plain ESM helpers
@@ -32,7 +32,7 @@ const wasm6 = medianMs(() => core.samplePath(six, settings, t200));
 const wasm20 = medianMs(() => core.samplePath(twenty, settings, t2000));
 
 // three.js: centripetal CatmullRomCurve3 on the eye points and on the POI points, 200 samples each.
-const eyes = six.map((k) => new Vector3(...k.eye));
+const eyes = six.map((k) => new Vector3(...eyeOf(k)));
 const pois = six.map((k) => new Vector3(...k.poi));
 const target = new Vector3();
 const threeOut = new Float64Array(200 * 6);

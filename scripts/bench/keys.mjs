@@ -14,6 +14,6 @@ export function tour(n) {
     const dir = [Math.cos(az) * Math.cos(el), Math.sin(el), Math.sin(az) * Math.cos(el)];
     rnd(); // (the FOV draw; the benchmark paths keep one FOV, the common case)
     const fov = 45;
-    return { id: `k${i}`, time: i * 2, eye: poi.map((p, j) => p + dir[j] * dist), poi, up: [0, 1, 0], fov, origin: 'user' };
+    return { id: `k${i}`, time: i * 2, poi, eyeOffset: dir.map((d) => d * dist), up: [0, 1, 0], fov, origin: 'user' };
   });
 }

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { METHODS, type Keyframe, type Method } from '../model/document';
+import { eyeOf, METHODS, type Keyframe, type Method } from '../model/document';
 import { compareMethods, formatSummary, RATIO_END_TRIM, summarizeSpeeds, type MethodCurve } from './compare';
 import { FIG10, fig10Keys, loadTestCore, sceneDocument, testSettings } from './testing';
 
@@ -20,8 +20,8 @@ describe('compareMethods: the paper\'s claim', () => {
   it('the Fig. 10 keyframes have the paper\'s distances', () => {
     const [k0, k1] = fig10Keys() as [Keyframe, Keyframe];
     const d = (a: readonly number[], b: readonly number[]) => Math.hypot(a[0]! - b[0]!, a[1]! - b[1]!, a[2]! - b[2]!);
-    expect(d(k0.poi, k0.eye)).toBeCloseTo(FIG10.startDistance, 12);
-    expect(d(k1.poi, k1.eye)).toBeCloseTo(FIG10.endDistance, 12);
+    expect(d(k0.poi, eyeOf(k0))).toBeCloseTo(FIG10.startDistance, 12);
+    expect(d(k1.poi, eyeOf(k1))).toBeCloseTo(FIG10.endDistance, 12);
     expect(d(k0.poi, k1.poi)).toBeCloseTo(FIG10.poiDistance, 12);
   });
 

@@ -25,14 +25,14 @@ export const FIG10 = Object.freeze({ startDistance: 0.651126, endDistance: 0.065
 /**
  * The Fig. 10 case as two keyframes, 0 s and 10 s. Construction (the paper gives
  * only the three distances): POIs m0 = (0, 0, 0) and m1 = (47.3825, 0, 0); both
- * cameras look along −Z with up +Y, so e0 = m0 + (0, 0, 0.651126) and
- * e1 = m1 + (0, 0, 0.0651126); vertical FOV 50°, aspect 16:9 (the paper's a_xz).
+ * cameras look along −Z with up +Y, so the eye offsets are (0, 0, 0.651126) and
+ * (0, 0, 0.0651126); vertical FOV 50°, aspect 16:9 (the paper's a_xz).
  */
 export function fig10Keys(): Keyframe[] {
   const { startDistance, endDistance, poiDistance } = FIG10;
   return [
-    { id: 'k1', time: 0, eye: [0, 0, startDistance], poi: [0, 0, 0], up: [0, 1, 0], fov: 50, origin: 'user' },
-    { id: 'k2', time: 10, eye: [poiDistance, 0, endDistance], poi: [poiDistance, 0, 0], up: [0, 1, 0], fov: 50, origin: 'user' },
+    { id: 'k1', time: 0, poi: [0, 0, 0], eyeOffset: [0, 0, startDistance], up: [0, 1, 0], fov: 50, origin: 'user' },
+    { id: 'k2', time: 10, poi: [poiDistance, 0, 0], eyeOffset: [0, 0, endDistance], up: [0, 1, 0], fov: 50, origin: 'user' },
   ];
 }
 

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { SAMPLE, SAMPLE_STRIDE } from '../core/index';
-import type { DocumentSettings, Keyframe, Method, Timing } from '../model/document';
-import { testKey } from '../model/testing';
+import { eyeOf, type DocumentSettings, type Keyframe, type Method, type Timing } from '../model/document';
+import { looking, testKey } from '../model/testing';
 import { inverseSmootherstep, smootherstep, smootherstepSlope } from './ease';
 import { buildTimeWarp, evenTimes, samplePlayback, type TimeWarp } from './timing';
 import { fig10Keys, loadTestCore, sceneDocument, testSettings } from './testing';
@@ -10,9 +10,9 @@ const core = loadTestCore();
 
 /** A three-key path with a zoom and a turn, 0–6 s. */
 const turnKeys: Keyframe[] = [
-  testKey('a', 0, { eye: [0, 1, 5], poi: [0, 0, 0] }),
-  testKey('b', 2, { eye: [3, 0.5, 0.2], poi: [2.8, 0.4, 0], fov: 35 }),
-  testKey('c', 6, { eye: [40, 30, 60], poi: [0, 0, 0] }),
+  testKey('a', 0, looking([0, 1, 5], [0, 0, 0])),
+  testKey('b', 2, { ...looking([3, 0.5, 0.2], [2.8, 0.4, 0]), fov: 35 }),
+  testKey('c', 6, looking([40, 30, 60], [0, 0, 0])),
 ];
 
 interface Case { name: string; keys: Keyframe[]; method: Method }
@@ -141,9 +141,9 @@ describe('buildTimeWarp: constant perceived speed', () => {
     expect(warp.pathTime(warp.end)).toBe(warp.end);
     const samples = samplePlayback(core, keys, settings, warp, Float64Array.from(landed));
     keys.forEach((k, i) => {
-      const scale = distance(k.eye, k.poi); // the view's own scale, so the check means the same at every zoom
+      const scale = distance(eyeOf(k), k.poi); // the view's own scale, so the check means the same at every zoom
       const { eye, poi } = camera(samples, i);
-      expect(distance(eye, k.eye) / scale, `key ${i} eye at playback ${landed[i]} s`).toBeLessThan(1e-9);
+      expect(distance(eye, eyeOf(k)) / scale, `key ${i} eye at playback ${landed[i]} s`).toBeLessThan(1e-9);
       expect(distance(poi, k.poi) / scale, `key ${i} poi`).toBeLessThan(1e-9);
     });
     const ts = warp.pathTimes(evenTimes(warp.start, warp.end, 20001));
@@ -152,8 +152,8 @@ describe('buildTimeWarp: constant perceived speed', () => {
   });
 
   it('survives a zero-speed stretch (two identical consecutive keyframes) without NaN', () => {
-    const still = { eye: [0, 1, 5] as [number, number, number], poi: [0, 0, 0] as [number, number, number] };
-    const keys = [testKey('a', 0, still), testKey('b', 2, still), testKey('c', 5, { eye: [6, 2, 1], poi: [5, 0, 0] })];
+    const still = looking([0, 1, 5], [0, 0, 0]);
+    const keys = [testKey('a', 0, still), testKey('b', 2, still), testKey('c', 5, looking([6, 2, 1], [5, 0, 0]))];
     const settings = testSettings({ method: 'linear' }, { mode: 'constant-speed' });
     const warp = buildTimeWarp(core, keys, settings);
     const ts = warp.pathTimes(evenTimes(0, 5, 5001));
@@ -164,14 +164,14 @@ describe('buildTimeWarp: constant perceived speed', () => {
     expect(warp.pathTime(0)).toBe(0);
     expect(warp.pathTime(1e-9)).toBeGreaterThanOrEqual(2);
     const samples = samplePlayback(core, keys, settings, warp, new Float64Array([warp.playbackTimeOfKey(1)]));
-    camera(samples, 0).eye.forEach((c, i) => expect(c).toBeCloseTo(still.eye[i]!, 12));
+    camera(samples, 0).eye.forEach((c, i) => expect(c).toBeCloseTo(eyeOf(still)[i]!, 12));
     const { speeds } = playbackSpeeds(keys, settings, warp);
     const { min, max } = relativeSpread(speeds, 1, speeds.length - 1);
     expect(max / min).toBeLessThan(1.01);
   });
 
   it('falls back to keyframe timing for a path that does not move, and for a single keyframe', () => {
-    const keys = [testKey('a', 0), testKey('b', 3, { eye: [0, 1, 5] })];
+    const keys = [testKey('a', 0), testKey('b', 3, { eyeOffset: [0, 1, 5] })];
     const still = buildTimeWarp(core, keys, testSettings({}, { mode: 'constant-speed' }));
     expect(still.timing).toEqual({ mode: 'keyframes', ease: 'none' });
     expect(still.pathTime(1.5)).toBe(1.5);

@@ -5,7 +5,7 @@
  * viewport call these; none of them touches the DOM.
  */
 
-import { keyframeLabels, validateKeyframe, type Keyframe, type Vec3, type Issue } from '../model/document';
+import { keyframeLabels, validateKeyframe, withEye, withPoi, type Keyframe, type Vec3, type Issue } from '../model/document';
 import { addKeyframe, deleteKeyframe, duplicateKeyframe, insertionTime, retimeKeyframe, updateKeyframe } from '../model/edit';
 import { DEFAULT_KEY_SPACING } from '../model/schema';
 import { savePreferences, type Preferences } from '../model/preferences';
@@ -89,11 +89,11 @@ export class Commands {
   goToSelected(): void {
     const k = this.editor.selected;
     if (!k) return;
-    this.viewport.goTo(k);
+    this.viewport.goToKeyframe(k);
     this.editor.setState({ playhead: this.playheadAt(k.id, k.time) });
   }
 
-  /** Replaces the selected keyframe's eye, POI, up and FOV with the current view. */
+  /** Replaces the selected keyframe's POI, eye offset, up and FOV with the current view. */
   setSelectedToView(): void {
     const k = this.editor.selected;
     if (!k) return;
@@ -133,7 +133,8 @@ export class Commands {
     const k = this.editor.selected;
     this.editor.setState({ pickingPoi: false });
     if (!k) return;
-    const issues = this.editKeyframe(k.id, { poi: point }, `Pick POI of ${this.label(k.id)}`);
+    // The eye stays where it is; only what it looks at changes.
+    const issues = this.editKeyframe(k.id, withPoi(k, point), `Pick POI of ${this.label(k.id)}`);
     if (issues.length > 0) this.reportIssues(issues);
     else this.editor.setStatus(`POI of keyframe ${this.label(k.id)} set to the picked surface point.`, 'success');
   }
@@ -158,11 +159,14 @@ export class Commands {
     this.activeDrag = { cancel: () => this.viewport.gizmo.cancel() };
   }
 
-  /** One live edit of the dragged point (history.update → re-sample → path buffers). */
+  /**
+   * One live edit of the dragged point (history.update → re-sample → path buffers).
+   * Dragging the eye changes the eye offset; dragging the POI keeps the eye where it is.
+   */
   gizmoMove(handle: GizmoHandle, position: Vec3): void {
     const k = this.editor.selected;
     if (!k || !this.editor.history.inTransaction) return;
-    this.editor.history.update((d) => updateKeyframe(d, k.id, handle === 'eye' ? { eye: position } : { poi: position }));
+    this.editor.history.update((d) => updateKeyframe(d, k.id, handle === 'eye' ? withEye(k, position) : withPoi(k, position)));
   }
 
   gizmoCommit(): void {

@@ -3,7 +3,7 @@
  * duration, and gap repair ("Fix gaps"). Each is one undo entry.
  */
 
-import { keyframeLabels, validateSettings, type Parametrization, type Timing } from '../model/document';
+import { keyframeFromView, keyframeLabels, validateSettings, type Parametrization, type Timing } from '../model/document';
 import { addKeyframe, scaleDuration, setKeyframeTimes, updateSettings, deleteKeyframe, type SettingsPatch } from '../model/edit';
 import type { CameraDocument, Issue } from '../model/document';
 import type { Editor } from './editor';
@@ -80,7 +80,7 @@ export class PathCommands {
       let next: CameraDocument = doc;
       const ids: string[] = [];
       for (const k of fix.inserted) {
-        const result = addKeyframe(next, { time: k.time, eye: k.eye, poi: k.poi, up: k.up, fov: k.fov, origin: 'inserted' });
+        const result = addKeyframe(next, { time: k.time, ...keyframeFromView(k), origin: 'inserted' });
         if (result.issues.length > 0) throw new Error(result.issues.map((i) => i.message).join(' '));
         next = result.document;
         ids.push(result.id);

@@ -5,7 +5,7 @@
  */
 
 import * as THREE from 'three';
-import type { CameraDocument, Keyframe } from '../model/document';
+import { eyeOf, keyframeFromView, type CameraDocument, type Keyframe } from '../model/document';
 import { projectToPixels } from './viewport/screenScale';
 import type { Gap } from '../core/index';
 import type { Editor } from './editor';
@@ -79,15 +79,13 @@ export function benchmarkKeyframes(): Keyframe[] {
   return Array.from({ length: BENCH_KEYFRAMES }, (_, i) => {
     const a = (i / BENCH_KEYFRAMES) * Math.PI * 3;
     const r = 6 + 2 * Math.sin(i * 0.7);
-    return {
-      id: `bench${i}`,
-      time: i * 1.5,
+    const view = keyframeFromView({
       eye: [r * Math.cos(a), 1.5 + 0.25 * i, r * Math.sin(a)],
       poi: [Math.cos(a * 1.3), 0.5, Math.sin(a * 0.7)],
       up: [0, 1, 0],
       fov: 45 + (i % 4) * 3,
-      origin: 'user',
-    };
+    });
+    return { id: `bench${i}`, time: i * 1.5, ...view, origin: 'user' };
   });
 }
 
@@ -134,11 +132,12 @@ export function installTestApi(ready: Promise<void>, getEditor: () => TestTarget
       try {
         editor.history.replace('Benchmark path', { ...previous, keyframes: keys });
         const key = keys[10]!;
+        const eye = eyeOf(key);
         editor.setState({ selectedId: key.id, gizmoHandle: 'eye' });
         commands.gizmoBegin('eye');
         for (let i = 0; i < count; i++) {
           const start = performance.now();
-          commands.gizmoMove('eye', [key.eye[0] + 0.01 * (i + 1), key.eye[1], key.eye[2] - 0.005 * (i + 1)]);
+          commands.gizmoMove('eye', [eye[0] + 0.01 * (i + 1), eye[1], eye[2] - 0.005 * (i + 1)]);
           times.push(performance.now() - start);
         }
         commands.gizmoCancel();

@@ -2,8 +2,8 @@ import { execFileSync } from 'node:child_process';
 import { readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { beforeAll, describe, expect, it } from 'vitest';
-import type { Keyframe, Settings } from '../model/document';
-import { DEFAULT_SETTINGS } from '../model/document';
+import type { Keyframe, Settings, Vec3 } from '../model/document';
+import { DEFAULT_SETTINGS, keyframeFromView } from '../model/document';
 import { keyframesFromVectors } from './vectorKeys';
 import { CoreError, loadCoreSync, MSR_STRIDE, SAMPLE, SAMPLE_STRIDE, type Core } from './index';
 
@@ -98,7 +98,7 @@ describe('wasm equals native', () => {
 });
 
 function key(id: string, time: number, eye: [number, number, number], poi: [number, number, number], fov = 40): Keyframe {
-  return { id, time, eye, poi, up: [0, 1, 0], fov, origin: 'user' };
+  return { id, time, ...keyframeFromView({ eye, poi, up: [0, 1, 0], fov }), origin: 'user' };
 }
 
 const settings: Settings = { ...DEFAULT_SETTINGS };
@@ -120,7 +120,7 @@ describe('facade', () => {
   });
 
   it('reports bad input as CoreError and stays usable', () => {
-    const bad = [keys[0]!, { ...keys[1]!, poi: keys[1]!.eye }];
+    const bad = [keys[0]!, { ...keys[1]!, eyeOffset: [0, 0, 0] as Vec3 }];
     expect(() => core.sampleUniform(bad, settings, 10)).toThrow(CoreError);
     expect(() => core.sampleUniform(bad, settings, 10)).toThrow(/keyframe 2: the POI is at the eye/);
     expect(() => core.sampleUniform([keys[1]!, keys[0]!], settings, 10)).toThrow(/strictly increase/);
@@ -163,7 +163,7 @@ describe('gaps through the facade', () => {
     const fix = core.fixGaps(gapKeys, s1);
     expect(fix.remaining).toEqual([]);
     expect(fix.inserted.length).toBe(2);
-    const repaired = [...gapKeys, ...fix.inserted.map((k, i) => ({ ...k, id: `n${i}`, origin: 'inserted' as const }))].sort((a, b) => a.time - b.time);
+    const repaired = [...gapKeys, ...fix.inserted.map((k, i) => ({ id: `n${i}`, time: k.time, ...keyframeFromView(k), origin: 'inserted' as const }))].sort((a, b) => a.time - b.time);
     expect(core.findGaps(repaired, s1)).toEqual([]);
     // The new path passes through the inserted keyframes.
     for (const k of fix.inserted) {

@@ -7,7 +7,7 @@
  * from eye to POI. See ARCHITECTURE.md.
  */
 import init, * as wasm from './pkg/optflowcam_core.js';
-import type { CameraView, Keyframe, Method, Parametrization, Settings, Vec3 } from '../model/document';
+import { eyeOf, type CameraView, type Keyframe, type Method, type Parametrization, type Settings, type Vec3 } from '../model/document';
 import { errorMessage } from '../model/errors';
 import { GAP_STRIDE, KEY_STRIDE, MSR_STRIDE, SAMPLE_STRIDE } from './layout';
 
@@ -75,7 +75,7 @@ const DEG = Math.PI / 180;
 export function packKeys(keys: readonly Keyframe[]): Float64Array {
   const out = new Float64Array(keys.length * KEY_STRIDE);
   keys.forEach((k, i) => {
-    out.set([k.time, ...k.eye, ...k.poi, ...k.up, k.fov * DEG], i * KEY_STRIDE);
+    out.set([k.time, ...eyeOf(k), ...k.poi, ...k.up, k.fov * DEG], i * KEY_STRIDE);
   });
   return out;
 }

@@ -3,8 +3,9 @@
  * benchmarks that run a vector case through the user-facing API.
  *
  * The vectors use `f = 1`; with output aspect 1 that is a vertical FOV of
- * `2·atan(1/2)` (ARCHITECTURE.md: `f = 1/(2·aspect·tan(vfov/2))`), and the eye
- * is `m − s·a` (Eq. 9). Use settings with `aspect: 1`.
+ * `2·atan(1/2)` (ARCHITECTURE.md: `f = 1/(2·aspect·tan(vfov/2))`). The keyframe
+ * stores them as the document does: POI `m` and the eye offset `−f·s·a` (Eq. 9), which
+ * keeps full precision however small `s` is. Use settings with `aspect: 1`.
  */
 import type { Keyframe, Vec3 } from '../model/document';
 
@@ -27,8 +28,8 @@ export function keyframesFromVectors(cameras: readonly VectorCamera[], knots: re
     return {
       id: `k${i}`,
       time: knots[i]! / framesPerSecond,
-      eye: [m[0] - c.s * a[0], m[1] - c.s * a[1], m[2] - c.s * a[2]],
       poi: m,
+      eyeOffset: [-c.s * a[0], -c.s * a[1], -c.s * a[2]],
       up: column(1),
       fov: UNIT_FOCAL_FOV,
       origin: 'user',

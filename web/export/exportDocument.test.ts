@@ -5,7 +5,7 @@
  */
 import { describe, expect, test } from 'vitest';
 import { SAMPLE_STRIDE } from '../core/index';
-import { createDocument, type CameraDocument, type Keyframe, type Timing, type Vec3 } from '../model/document';
+import { createDocument, eyeOf, keyframeFromView, type CameraDocument, type Keyframe, type Timing, type Vec3 } from '../model/document';
 import { buildTimeWarp } from '../analysis/timing';
 import { loadTestCore, sceneDocument } from '../analysis/testing';
 import { parseBakedJson, type BakedFrame } from './baked';
@@ -17,7 +17,7 @@ const KEY_MARGIN_FRAMES = 4;
 
 /** A three-key path with a zoom and a turn, 0–6 s (as in web/analysis/timing.test.ts). */
 function turnDocument(): CameraDocument {
-  const key = (id: string, time: number, eye: Vec3, poi: Vec3, fov = 50): Keyframe => ({ id, time, eye, poi, up: [0, 1, 0], fov, origin: 'user' });
+  const key = (id: string, time: number, eye: Vec3, poi: Vec3, fov = 50): Keyframe => ({ id, time, ...keyframeFromView({ eye, poi, up: [0, 1, 0], fov }), origin: 'user' });
   return {
     ...createDocument({ kind: 'none' }),
     keyframes: [key('k1', 0, [0, 1, 5], [0, 0, 0]), key('k2', 2, [3, 0.5, 0.2], [2.8, 0.4, 0], 35), key('k3', 6, [40, 30, 60], [0, 0, 0])],
@@ -112,7 +112,7 @@ describe.each(speedCases)('export with constant-speed timing: keyframes (%s)', (
     constant.keyframes.forEach((k, i) => {
       const frame = Math.round((warp.playbackTimeOfKey(i) - t0) * fps);
       if (frame >= frames.length) return; // a last key between frames is not exported
-      expect(nearestFrame(frames, k.eye), `keyframe ${i}`).toBe(frame);
+      expect(nearestFrame(frames, eyeOf(k)), `keyframe ${i}`).toBe(frame);
       if (frame !== Math.round((k.time - t0) * fps)) moved++;
     });
     // Retiming moved at least one inner keyframe (or the two-key path's speed profile) off its keyframe frame.

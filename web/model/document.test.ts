@@ -2,6 +2,7 @@ import { describe, it, expect } from 'vitest';
 import {
   DEFAULT_SETTINGS,
   DOCUMENT_FORMAT,
+  DOCUMENT_VERSION,
   LIMITS,
   alphabeticLabel,
   createDocument,
@@ -34,7 +35,7 @@ function withChange(mutate: (doc: Record<string, any>) => void): Record<string, 
 describe('createDocument', () => {
   it('has defaults, no keyframes, and parses', () => {
     const doc = createDocument();
-    expect(doc).toEqual({ format: DOCUMENT_FORMAT, version: 1, scene: { kind: 'none' }, settings: DEFAULT_SETTINGS, keyframes: [] });
+    expect(doc).toEqual({ format: DOCUMENT_FORMAT, version: DOCUMENT_VERSION, scene: { kind: 'none' }, settings: DEFAULT_SETTINGS, keyframes: [] });
     expect(DEFAULT_SETTINGS.rho).toBe(Math.SQRT2);
     expect(parseDocument(doc)).toEqual({ ok: true, document: doc });
   });
@@ -65,18 +66,18 @@ describe('parseDocument: valid input', () => {
   it('does not alias the input arrays', () => {
     const input = asJson(testDocument());
     const result = parseDocument(input);
-    input.keyframes[0].eye[0] = 99;
-    expect(result.ok && result.document.keyframes[0]!.eye[0]).toBe(0);
+    input.keyframes[0].eyeOffset[0] = 99;
+    expect(result.ok && result.document.keyframes[0]!.eyeOffset[0]).toBe(0);
   });
 
   it('accepts file scenes and extreme but valid values', () => {
     const input = withChange((d) => {
       d.scene = { kind: 'file', name: 'solar system.glb', sha256: 'a'.repeat(64) };
-      d.keyframes[0].eye = [1e30, -1e30, 0];
-      d.keyframes[0].poi = [1e30 - 1e19, -1e30, 0]; // relative gap 7e-12, just above the tolerance
+      d.keyframes[0].poi = [1e30, -1e30, 0];
+      d.keyframes[0].eyeOffset = [-2e30, 0, 1]; // offsets reach twice the coordinate limit (eye and POI at opposite limits)
       d.keyframes[0].up = [0, 1e-200, 0];
-      d.keyframes[1].eye = [1e-9, 0, 0];
-      d.keyframes[1].poi = [2e-9, 0, 0];
+      d.keyframes[1].poi = [1.2, 0, 0];
+      d.keyframes[1].eyeOffset = [1.4e-12, 1e-15, 0]; // relative to the POI's magnitude far below an f64's rounding
       d.keyframes[2].fov = LIMITS.fovMax;
     });
     expect(parseDocument(input)).toMatchObject({ ok: true });
@@ -115,23 +116,24 @@ describe('parseDocument: never throws and names the path', () => {
     ['a keyframe that is not an object', withChange((d) => (d.keyframes[1] = 7)), 'keyframes[1]'],
     ['NaN time', withChange((d) => (d.keyframes[1].time = NaN)), 'keyframes[1].time'],
     ['negative time', withChange((d) => (d.keyframes[1].time = -1)), 'keyframes[1].time'],
-    ['Infinity coordinate', withChange((d) => (d.keyframes[2].eye[1] = Infinity)), 'keyframes[2].eye[1]'],
+    ['Infinity coordinate', withChange((d) => (d.keyframes[2].eyeOffset[1] = Infinity)), 'keyframes[2].eyeOffset[1]'],
     ['string coordinate', withChange((d) => (d.keyframes[0].poi[2] = '0')), 'keyframes[0].poi[2]'],
-    ['coordinate beyond the limit', withChange((d) => (d.keyframes[0].eye[0] = 2e30)), 'keyframes[0].eye[0]'],
-    ['eye with two components', withChange((d) => (d.keyframes[0].eye = [1, 2])), 'keyframes[0].eye'],
+    ['coordinate beyond the limit', withChange((d) => (d.keyframes[0].poi[0] = 2e30)), 'keyframes[0].poi[0]'],
+    ['offset beyond the limit', withChange((d) => (d.keyframes[0].eyeOffset[0] = 3e30)), 'keyframes[0].eyeOffset[0]'],
+    ['eye offset with two components', withChange((d) => (d.keyframes[0].eyeOffset = [1, 2])), 'keyframes[0].eyeOffset'],
+    ['an absolute eye instead of the offset', withChange((d) => {
+      d.keyframes[0].eye = d.keyframes[0].eyeOffset;
+      delete d.keyframes[0].eyeOffset;
+    }), 'keyframes[0].eye'],
     ['missing up', withChange((d) => delete d.keyframes[0].up), 'keyframes[0].up'],
     ['fov at 0', withChange((d) => (d.keyframes[2].fov = 0)), 'keyframes[2].fov'],
     ['fov below 0.01', withChange((d) => (d.keyframes[2].fov = 0.005)), 'keyframes[2].fov'],
     ['fov of 180', withChange((d) => (d.keyframes[2].fov = 180)), 'keyframes[2].fov'],
-    ['poi equal to eye', withChange((d) => (d.keyframes[1].poi = [...d.keyframes[1].eye])), 'keyframes[1].poi'],
-    ['poi equal to eye at a huge scale', withChange((d) => {
-      d.keyframes[1].eye = [1e25, 0, 0];
-      d.keyframes[1].poi = [1e25 * (1 + 1e-15), 0, 0];
-    }), 'keyframes[1].poi'],
-    ['poi and eye both zero', withChange((d) => {
-      d.keyframes[1].eye = [0, 0, 0];
-      d.keyframes[1].poi = [0, 0, 0];
-    }), 'keyframes[1].poi'],
+    ['eye at the poi (zero offset)', withChange((d) => (d.keyframes[1].eyeOffset = [0, 0, 0])), 'keyframes[1].eyeOffset'],
+    ['zero offset at a huge scale', withChange((d) => {
+      d.keyframes[1].poi = [1e25, 0, 0];
+      d.keyframes[1].eyeOffset = [-0, 0, 0];
+    }), 'keyframes[1].eyeOffset'],
     ['up parallel to the view', withChange((d) => (d.keyframes[0].up = [0, -2, -10])), 'keyframes[0].up'],
     ['up nearly parallel to the view', withChange((d) => (d.keyframes[0].up = [1e-9, -1, -5])), 'keyframes[0].up'],
     ['up zero', withChange((d) => (d.keyframes[0].up = [0, 0, 0])), 'keyframes[0].up'],
@@ -149,7 +151,7 @@ describe('parseDocument: never throws and names the path', () => {
     expect(issues).toHaveLength(1);
     expect(issues[0]!.path).toBe('version');
     expect(issues[0]!.message).toMatch(/newer version 7/);
-    expect(issues[0]!.message).toMatch(/reads version 1/);
+    expect(issues[0]!.message).toMatch(new RegExp(`reads version ${DOCUMENT_VERSION}`));
   });
 
   it('reports both keyframes of a duplicate time, by their input index', () => {
@@ -182,11 +184,18 @@ describe('parseDocument: never throws and names the path', () => {
     expect(issues[0]!.message).toContain('the text "fast"');
   });
 
-  it('caps very long issue lists', () => {
+  it('returns every problem (the editor and the CLI show the first few and count the rest)', () => {
     const keys = Array.from({ length: 80 }, (_, i) => ({ ...testKey(`k${i}`, i), fov: -1 }));
     const issues = issuesOf(parseDocument(asJson(testDocument(keys))));
-    expect(issues).toHaveLength(51);
-    expect(issues[50]!.message).toContain('30 more');
+    expect(issues.map((i) => i.path)).toEqual(keys.map((_, i) => `keyframes[${i}].fov`));
+  });
+
+  it('keeps each message short when many keyframes share one time', () => {
+    const keys = Array.from({ length: LIMITS.maxKeyframes }, (_, i) => testKey(`k${i}`, 0));
+    const issues = issuesOf(parseDocument(asJson(testDocument(keys))));
+    expect(issues).toHaveLength(LIMITS.maxKeyframes);
+    expect(issues[0]!.message).toBe('Time 0 s is also used by keyframes[1], keyframes[2], keyframes[3] and 996 others; keyframe times must all differ.');
+    expect(Math.max(...issues.map((i) => i.message.length))).toBeLessThan(120);
   });
 
   it('survives hostile objects', () => {
@@ -201,12 +210,12 @@ describe('parseDocument: never throws and names the path', () => {
 });
 
 describe('parseDocument: settings.timing', () => {
-  it('defaults to keyframe timing without easing when absent, and the document stays version 1', () => {
+  it('defaults to keyframe timing without easing when absent, and the document keeps its version', () => {
     const input = withChange((d) => delete d.settings.timing);
     const result = parseDocument(input);
     expect(result).toEqual({ ok: true, document: testDocument() });
     expect(result.ok && result.document.settings.timing).toEqual({ mode: 'keyframes', ease: 'none' });
-    expect(result.ok && result.document.version).toBe(1);
+    expect(result.ok && result.document.version).toBe(DOCUMENT_VERSION);
     expect('migratedFrom' in result).toBe(false);
   });
 
@@ -258,7 +267,7 @@ describe('validateKeyframe', () => {
   });
   it('uses "keyframe" as the path of a keyframe not in the document', () => {
     expect(validateKeyframe(doc, testKey('new', 2)).map((i) => i.path)).toEqual(['keyframe.time']);
-    expect(validateKeyframe(doc, testKey('new', 3, { up: [0, 0, 1], eye: [0, 0, 1] })).map((i) => i.path)).toEqual(['keyframe.up']);
+    expect(validateKeyframe(doc, testKey('new', 3, { up: [0, 0, 1], eyeOffset: [0, 0, 1] })).map((i) => i.path)).toEqual(['keyframe.up']);
   });
 });
 

@@ -7,12 +7,13 @@
  * conventions are stated there once.
  */
 import { migrateToCurrent } from './migrate';
-import { DEFAULT_SETTINGS, DOCUMENT_FORMAT, type CameraDocument, type Issue, type Keyframe, type SceneRef } from './schema';
-import { validateDocumentV1 } from './validate';
+import { DEFAULT_SETTINGS, DOCUMENT_FORMAT, DOCUMENT_VERSION, type CameraDocument, type Issue, type Keyframe, type SceneRef } from './schema';
+import { validateCurrentDocument } from './validate';
 import { errorMessage } from './errors';
 
 export * from './schema';
-export { validateKeyframe, validateSettings, MAX_REPORTED_ISSUES } from './validate';
+export * from './keyframeCamera';
+export { validateKeyframe, validateSettings } from './validate';
 export { migrations, type Migration } from './migrate';
 
 export type ParseResult = { ok: true; document: CameraDocument; migratedFrom?: number } | { ok: false; issues: Issue[] };
@@ -20,7 +21,7 @@ export type ParseResult = { ok: true; document: CameraDocument; migratedFrom?: n
 /** A new document with default settings and no keyframes. */
 export function createDocument(scene: SceneRef = { kind: 'none' }): CameraDocument {
   const settings = { ...DEFAULT_SETTINGS, timing: { ...DEFAULT_SETTINGS.timing } };
-  return { format: DOCUMENT_FORMAT, version: 1, scene: { ...scene }, settings, keyframes: [] };
+  return { format: DOCUMENT_FORMAT, version: DOCUMENT_VERSION, scene: { ...scene }, settings, keyframes: [] };
 }
 
 /**
@@ -33,7 +34,7 @@ export function parseDocument(input: unknown): ParseResult {
   try {
     const migrated = migrateToCurrent(input);
     if (!migrated.ok) return migrated;
-    const validated = validateDocumentV1(migrated.document);
+    const validated = validateCurrentDocument(migrated.document);
     if (!validated.ok) return validated;
     return migrated.from < validated.document.version
       ? { ok: true, document: validated.document, migratedFrom: migrated.from }

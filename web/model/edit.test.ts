@@ -78,7 +78,7 @@ describe('updateKeyframe / retimeKeyframe / deleteKeyframe', () => {
     expect(updateKeyframe(doc, 'nope', { fov: 20 })).toBe(doc);
     expect(retimeKeyframe(doc, 'k1', 5)).toBe(doc);
     expect(retimeKeyframe(doc, 'k1', NaN)).toBe(doc);
-    expect(updateKeyframe(doc, 'k1', { poi: [0, 1, 5] })).toBe(doc);
+    expect(updateKeyframe(doc, 'k1', { eyeOffset: [0, 0, 0] })).toBe(doc);
     expect(deleteKeyframe(doc, 'nope')).toBe(doc);
   });
   it('deletes by id', () => {

@@ -3,7 +3,7 @@
  * Keyframes stay sorted by time; untouched keyframes keep their object identity.
  *
  * Edits keep the document valid. A change that would make it invalid (a time
- * another keyframe has, NaN, fov out of range, POI at the eye, …) or that names
+ * another keyframe has, NaN, fov out of range, a zero eye offset, …) or that names
  * an unknown id returns the input document itself (`result === doc`), so a drag
  * onto another keyframe's time simply does not move. Call `validateKeyframe`
  * first to tell the user why; `addKeyframe` and `duplicateKeyframe` also return
@@ -20,7 +20,7 @@ import {
   type Keyframe,
   type Timing,
 } from './schema';
-import { validateDocumentV1 } from './validate';
+import { validateCurrentDocument } from './validate';
 
 export type NewKeyframe = Omit<Keyframe, 'id'> & { id?: string };
 export interface AddResult {
@@ -42,7 +42,7 @@ export function addKeyframe(doc: CameraDocument, k: NewKeyframe): AddResult {
   }
   const taken = k.id === undefined || !ID_PATTERN.test(k.id) || doc.keyframes.some((other) => other.id === k.id);
   const id = taken ? newKeyframeId(doc) : k.id!;
-  const key: Keyframe = { id, time: k.time, eye: k.eye, poi: k.poi, up: k.up, fov: k.fov, origin: k.origin };
+  const key: Keyframe = { id, time: k.time, poi: k.poi, eyeOffset: k.eyeOffset, up: k.up, fov: k.fov, origin: k.origin };
   const next = withKeyframes(doc, sortedByTime([...doc.keyframes, key]));
   const issues = documentIssues(next);
   return issues.length === 0 ? { document: next, id, issues } : refused(doc, issues);
@@ -126,7 +126,7 @@ function withKeyframes(doc: CameraDocument, keyframes: Keyframe[]): CameraDocume
 }
 
 function documentIssues(doc: CameraDocument): Issue[] {
-  const result = validateDocumentV1(doc);
+  const result = validateCurrentDocument(doc);
   return result.ok ? [] : result.issues;
 }
 

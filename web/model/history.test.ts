@@ -74,7 +74,7 @@ describe('History: apply, undo, redo', () => {
 });
 
 describe('History: transactions (drags)', () => {
-  const drag = (to: number) => (d: CameraDocument) => updateKeyframe(d, 'k2', { eye: [to, 1, 7] });
+  const drag = (to: number) => (d: CameraDocument) => updateKeyframe(d, 'k2', { eyeOffset: [to, 1, 7] });
 
   it('gives one entry per drag, with live updates in between', () => {
     const start = testDocument();
@@ -89,7 +89,7 @@ describe('History: transactions (drags)', () => {
     h.commit();
     expect(h.inTransaction).toBe(false);
     expect(reasons).toEqual(['update', 'update', 'update', 'commit']);
-    expect(h.document.keyframes[1]!.eye[0]).toBe(3);
+    expect(h.document.keyframes[1]!.eyeOffset[0]).toBe(3);
     expect(h.undoLabel()).toBe('Move B');
     h.undo();
     expect(h.document).toBe(start);
@@ -135,7 +135,7 @@ describe('History: transactions (drags)', () => {
     h.begin('Move B');
     h.update(drag(5));
     h.apply('fps', fps(24));
-    expect(h.document.keyframes[1]!.eye[0]).toBe(0);
+    expect(h.document.keyframes[1]!.eyeOffset[0]).toBe(0);
     expect(h.document.settings.fps).toBe(24);
     h.undo();
     expect(h.canUndo).toBe(false);

@@ -1,12 +1,12 @@
 import { describe, it, expect } from 'vitest';
-import { DEFAULT_FOV, DEFAULT_SETTINGS, DOCUMENT_FORMAT, migrations, parseDocument } from './document';
+import { DEFAULT_FOV, DEFAULT_SETTINGS, DOCUMENT_FORMAT, DOCUMENT_VERSION, LIMITS, migrations, parseDocument } from './document';
 import { asJson, testDocument } from './testing';
 
 const handKey = (x: number) => ({ eye: [x, 1, 5], poi: [0, 0, 0] });
 
 describe('migration table', () => {
   it('has a step from every older version to the current one', () => {
-    expect(Object.keys(migrations)).toEqual(['0']);
+    expect(Object.keys(migrations)).toEqual(['0', '1']);
   });
 
   it('does not report migratedFrom for a current document', () => {
@@ -23,12 +23,12 @@ describe('version 0: hand-written files', () => {
       migratedFrom: 0,
       document: {
         format: DOCUMENT_FORMAT,
-        version: 1,
+        version: DOCUMENT_VERSION,
         scene: { kind: 'none' },
         settings: DEFAULT_SETTINGS,
         keyframes: [
-          { id: 'k1', time: 0, eye: [0, 1, 5], poi: [0, 0, 0], up: [0, 1, 0], fov: DEFAULT_FOV, origin: 'user' },
-          { id: 'k2', time: 2, eye: [1, 1, 5], poi: [0, 0, 0], up: [0, 1, 0], fov: DEFAULT_FOV, origin: 'user' },
+          { id: 'k1', time: 0, poi: [0, 0, 0], eyeOffset: [0, 1, 5], up: [0, 1, 0], fov: DEFAULT_FOV, origin: 'user' },
+          { id: 'k2', time: 2, poi: [0, 0, 0], eyeOffset: [1, 1, 5], up: [0, 1, 0], fov: DEFAULT_FOV, origin: 'user' },
         ],
       },
     });
@@ -59,7 +59,7 @@ describe('version 0: hand-written files', () => {
 
   it('still validates after filling defaults, with paths into the input', () => {
     const result = parseDocument({ keyframes: [handKey(0), { eye: [0, 0, 0], poi: [0, 0, 0] }] });
-    expect(result).toEqual({ ok: false, issues: [{ path: 'keyframes[1].poi', message: expect.stringContaining('at the eye') }] });
+    expect(result).toEqual({ ok: false, issues: [{ path: 'keyframes[1].eyeOffset', message: expect.stringContaining('eye is at the point of interest') }] });
   });
 
   it('does not invent times for a partly timed list', () => {
@@ -72,5 +72,56 @@ describe('version 0: hand-written files', () => {
     expect(result.ok || result.issues.map((i) => i.path)).toEqual(['settings', 'keyframes']);
     expect(parseDocument([1, null]).ok || (parseDocument([1, null]) as { issues: { path: string }[] }).issues.map((i) => i.path))
       .toEqual(['keyframes[0]', 'keyframes[1]']);
+  });
+});
+
+describe('version 1: absolute eyes', () => {
+  const v1 = () => ({
+    format: DOCUMENT_FORMAT,
+    version: 1,
+    scene: { kind: 'sample', id: 'tabletop' },
+    settings: { method: 'optflowcam', parametrization: 'centripetal', rho: Math.SQRT2, fps: 30, aspect: 16 / 9 },
+    keyframes: [
+      { id: 'k1', time: 0, eye: [0, 1, 5], poi: [0, 0, 0], up: [0, 1, 0], fov: 50, origin: 'user' },
+      { id: 'k2', time: 2, eye: [1.2000000000014, 0.5, 0], poi: [1.2, 0.5, 0], up: [0, 1, 0], fov: 40, origin: 'inserted' },
+    ],
+  });
+
+  it('turns each eye into eyeOffset = eye − poi, exactly, and drops eye', () => {
+    const result = parseDocument(v1());
+    expect(result.ok && result.migratedFrom).toBe(1);
+    if (!result.ok) return;
+    expect(result.document.version).toBe(DOCUMENT_VERSION);
+    expect(result.document.keyframes.map((k) => k.eyeOffset)).toEqual([[0, 1, 5], [1.2000000000014 - 1.2, 0, 0]]);
+    expect(result.document.keyframes.every((k) => !('eye' in k))).toBe(true);
+    expect(result.document.keyframes[1]!.origin).toBe('inserted');
+  });
+
+  it('reports an invalid version-1 eye or POI under its own path', () => {
+    const badEye = v1();
+    (badEye.keyframes[0]!.eye as unknown[])[1] = 'up';
+    expect(parseDocument(badEye)).toEqual({ ok: false, issues: [{ path: 'keyframes[0].eye[1]', message: expect.stringContaining('finite number') }] });
+    const badPoi = v1();
+    badPoi.keyframes[1]!.poi = [1, 2] as unknown as number[];
+    expect(parseDocument(badPoi)).toEqual({ ok: false, issues: [{ path: 'keyframes[1].poi', message: expect.stringContaining('3 numbers') }] });
+  });
+
+  it('reports an eye at the POI as a zero offset', () => {
+    const same = v1();
+    same.keyframes[0]!.eye = [0, 0, 0];
+    expect(parseDocument(same)).toEqual({ ok: false, issues: [{ path: 'keyframes[0].eyeOffset', message: expect.stringContaining('eye is at the point of interest') }] });
+  });
+});
+
+describe('bounded work before migration', () => {
+  it('refuses a list of too many keyframes without migrating (or even reading) one', () => {
+    const keys = new Proxy(new Array(LIMITS.maxKeyframes + 1), {
+      get(target, p, receiver) {
+        if (typeof p === 'string' && /^\d+$/.test(p)) throw new Error('a keyframe was read');
+        return Reflect.get(target, p, receiver);
+      },
+    });
+    expect(parseDocument(keys)).toEqual({ ok: false, issues: [{ path: 'keyframes', message: `Has ${LIMITS.maxKeyframes + 1} keyframes; at most ${LIMITS.maxKeyframes} are allowed.` }] });
+    expect(parseDocument({ keyframes: keys })).toMatchObject({ ok: false, issues: [{ path: 'keyframes' }] });
   });
 });

@@ -11,6 +11,12 @@
  * Version 0 is not a saved format but the lenient import of hand-written files:
  * a bare array of keyframes, or `{ keyframes, settings?, scene? }` without
  * `format`/`version`. Missing fields get defaults.
+ *
+ * Version 1 stored each keyframe's `eye` as an absolute position; version 2 stores
+ * `eyeOffset = eye − poi` instead (full relative precision at any zoom).
+ *
+ * Work is bounded before any step runs: a keyframe list longer than
+ * LIMITS.maxKeyframes is refused without being migrated.
  */
 import { isPlainObject, describeValue } from './describe';
 import {
@@ -19,14 +25,17 @@ import {
   DEFAULT_SETTINGS,
   DOCUMENT_FORMAT,
   DOCUMENT_VERSION,
+  LIMITS,
   type Issue,
 } from './schema';
+import { tooManyKeyframes } from './validate';
 
 export type Migration = (doc: unknown) => unknown;
 
 /** `migrations[v]` turns a version-`v` document into a version-`v + 1` document. */
 export const migrations: Readonly<Record<number, Migration>> = Object.freeze({
   0: fromVersion0,
+  1: fromVersion1,
 });
 
 export type MigrationResult = { ok: true; document: unknown; from: number } | { ok: false; issues: Issue[] };
@@ -35,6 +44,8 @@ export type MigrationResult = { ok: true; document: unknown; from: number } | { 
 export function migrateToCurrent(input: unknown): MigrationResult {
   const detected = detectVersion(input);
   if (!detected.ok) return detected;
+  const keys = Array.isArray(input) ? input : (input as Record<string, unknown>).keyframes;
+  if (Array.isArray(keys) && keys.length > LIMITS.maxKeyframes) return { ok: false, issues: [tooManyKeyframes(keys.length)] };
   let doc = input;
   for (let v = detected.version; v < DOCUMENT_VERSION; v++) {
     doc = migrations[v]!(doc);
@@ -118,4 +129,26 @@ function fillKeyframeDefaults(keys: unknown[]): unknown[] {
       origin: k.origin === undefined ? 'user' : k.origin,
     };
   });
+}
+
+/**
+ * Version 1 → 2: each keyframe's absolute `eye` becomes `eyeOffset = eye − poi`. A keyframe
+ * whose eye or POI is not a valid vector keeps its `eye`, so validation reports that field
+ * by its version-1 path.
+ */
+function fromVersion1(input: unknown): unknown {
+  if (!isPlainObject(input)) return input;
+  const keyframes = Array.isArray(input.keyframes) ? input.keyframes.map(offsetKeyframe) : input.keyframes;
+  return { ...input, version: 2, keyframes };
+}
+
+function offsetKeyframe(k: unknown): unknown {
+  if (!isPlainObject(k) || !isCoordinate(k.eye) || !isCoordinate(k.poi)) return k;
+  const { eye, ...rest } = k;
+  return { ...rest, eyeOffset: [eye[0] - k.poi[0], eye[1] - k.poi[1], eye[2] - k.poi[2]] };
+}
+
+/** Three finite numbers within LIMITS.maxAbsCoordinate: a valid version-1 eye or POI. */
+function isCoordinate(v: unknown): v is [number, number, number] {
+  return Array.isArray(v) && v.length === 3 && v.every((c) => typeof c === 'number' && Number.isFinite(c) && Math.abs(c) <= LIMITS.maxAbsCoordinate);
 }

@@ -1,18 +1,21 @@
 /**
- * The camera document's types, defaults and limits (version 1).
+ * The camera document's types, defaults and limits (version 2).
  *
  * Conventions (stated once for the whole model):
  * - Time in **seconds**. Keyframe times strictly increase once sorted.
  * - Positions in **scene units**; world is right-handed, **Y up**.
- * - The camera looks **from `eye` to `poi`** (point of interest). `up` is any
- *   vector not parallel to that view direction; it only sets the roll.
+ * - The camera looks **from the eye to `poi`** (point of interest). A keyframe
+ *   stores the POI and the eye's offset from it, `eyeOffset = eye − poi`, so the
+ *   view keeps its full relative precision at any zoom (an eye 1e-12 from a POI
+ *   at 1.2 would keep only four digits of the offset as an absolute position).
+ *   `up` is any vector not parallel to the view direction; it only sets the roll.
  * - `fov` is the **vertical** field of view in **degrees** (three.js `PerspectiveCamera.fov`).
  *
  * `document.ts` re-exports everything here; import from there.
  */
 
 export const DOCUMENT_FORMAT = 'optflowcam-document';
-export const DOCUMENT_VERSION = 1;
+export const DOCUMENT_VERSION = 2;
 
 export type Vec3 = [number, number, number];
 export type Method = 'optflowcam' | 'linear' | 'transformation' | 'euclidean-catmull-rom';
@@ -29,7 +32,11 @@ export const KEYFRAME_ORIGINS: readonly KeyframeOrigin[] = ['user', 'inserted'];
 export const TIMING_MODES: readonly TimingMode[] = ['keyframes', 'constant-speed'];
 export const EASES: readonly Ease[] = ['none', 'in-out'];
 
-/** A look-at camera: where it is, what it looks at, its roll and its vertical field of view. */
+/**
+ * A look-at camera with an absolute eye: where it is, what it looks at, its roll and its
+ * vertical field of view. The navigation view and the scene manifests' initial views use
+ * it; keyframes store {@link KeyframeCamera} instead (see keyframeCamera.ts to convert).
+ */
 export interface CameraView {
   /** Camera position, scene units. */
   eye: Vec3;
@@ -41,7 +48,22 @@ export interface CameraView {
   fov: number;
 }
 
-export interface Keyframe extends CameraView {
+/**
+ * A keyframe's camera: the POI and the eye as an offset from it (full relative precision
+ * at any zoom). The eye is `poi + eyeOffset`; read it with `eyeOf` (keyframeCamera.ts).
+ */
+export interface KeyframeCamera {
+  /** Point of interest the camera looks at, scene units. */
+  poi: Vec3;
+  /** The eye relative to the POI, `eye − poi`, scene units. Not zero; the camera looks along `−eyeOffset`. */
+  eyeOffset: Vec3;
+  /** Any vector not parallel to `eyeOffset`; sets the roll. Need not be unit length. */
+  up: Vec3;
+  /** Vertical field of view, degrees. */
+  fov: number;
+}
+
+export interface Keyframe extends KeyframeCamera {
   /** Stable identifier, see {@link ID_PATTERN}. Never shown to the user; labels are derived. */
   id: string;
   /** Seconds. */
@@ -93,7 +115,7 @@ export type SceneRef =
 
 export interface CameraDocument {
   format: typeof DOCUMENT_FORMAT;
-  version: 1;
+  version: typeof DOCUMENT_VERSION;
   scene: SceneRef;
   settings: DocumentSettings;
   /** Sorted by time, strictly increasing. 0 or 1 keyframes are allowed (the editor starts empty). */
@@ -124,14 +146,25 @@ export const LIMITS = Object.freeze({
   aspectMin: 0.1,
   aspectMax: 10,
   maxKeyframes: 1000,
-  /** Largest allowed |component| of eye, poi and up, scene units. */
+  /** Largest allowed |component| of poi and up, scene units. */
   maxAbsCoordinate: 1e30,
+  /**
+   * Largest allowed |component| of eyeOffset, scene units: twice maxAbsCoordinate, so every
+   * version-1 keyframe (eye and poi each within maxAbsCoordinate) has a valid offset.
+   */
+  maxAbsOffset: 2e30,
   /** Keyframe times lie in [0, maxTime] seconds (about 11.6 days). */
   maxTime: 1e6,
   /** Longest keyframe id / sample-scene id, characters. */
   maxIdLength: 64,
   /** Longest scene file name, characters. */
   maxFileNameLength: 255,
+  /**
+   * Largest document text read (a project file, an autosave, the CLI's input), bytes of
+   * UTF-8 (4 MiB). Checked before parsing, so an oversized file is refused at once; 1000
+   * keyframes pretty-printed at full precision take about 0.6 MB.
+   */
+  maxDocumentBytes: 4 * 1024 * 1024,
 } as const);
 
 /** Vertical field of view given to keyframes that lack one in a version-0 (hand-written) file, degrees. */
@@ -145,13 +178,8 @@ export const ID_PATTERN = /^[A-Za-z0-9_-]{1,64}$/;
 export const SHA256_PATTERN = /^[0-9a-f]{64}$/;
 
 /**
- * POI counts as equal to the eye when |poi − eye| ≤ this × max(|eye|, |poi|)
- * (or both are the zero vector). Relative, so it works at every scene scale.
- */
-export const SAME_POINT_RELATIVE_TOLERANCE = 1e-12;
-/**
- * `up` counts as parallel to the view direction when the sine of the angle
- * between them is at most this (≈ 6e-5 degrees).
+ * `up` counts as parallel to the view direction (`eyeOffset`) when the sine of the
+ * angle between them is at most this (≈ 6e-5 degrees).
  */
 export const UP_PARALLEL_SINE_TOLERANCE = 1e-6;
 

@@ -1,14 +1,20 @@
 /** Builders for tests of web/model (not used by the app). */
-import { DEFAULT_SETTINGS, DOCUMENT_FORMAT, type CameraDocument, type Keyframe } from './schema';
+import { DEFAULT_SETTINGS, DOCUMENT_FORMAT, DOCUMENT_VERSION, type CameraDocument, type Keyframe, type Vec3 } from './schema';
+import { subVec3 } from './keyframeCamera';
+
+/** Keyframe camera fields for an absolute `eye` looking at `poi`: `{ poi, eyeOffset: eye − poi }`. */
+export function looking(eye: Vec3, poi: Vec3): Pick<Keyframe, 'poi' | 'eyeOffset'> {
+  return { poi, eyeOffset: subVec3(eye, poi) };
+}
 
 /** A user keyframe at `time` looking from (0, 1, 5 + time) to the origin, fov 50°. */
 export function testKey(id: string, time: number, patch: Partial<Keyframe> = {}): Keyframe {
-  return { id, time, eye: [0, 1, 5 + time], poi: [0, 0, 0], up: [0, 1, 0], fov: 50, origin: 'user', ...patch };
+  return { id, time, poi: [0, 0, 0], eyeOffset: [0, 1, 5 + time], up: [0, 1, 0], fov: 50, origin: 'user', ...patch };
 }
 
-/** A valid version-1 document holding `keys` (sorted by the caller). */
+/** A valid current-version document holding `keys` (sorted by the caller). */
 export function testDocument(keys: Keyframe[] = [testKey('k1', 0), testKey('k2', 2), testKey('k3', 5)]): CameraDocument {
-  return { format: DOCUMENT_FORMAT, version: 1, scene: { kind: 'sample', id: 'tabletop' }, settings: { ...DEFAULT_SETTINGS }, keyframes: keys };
+  return { format: DOCUMENT_FORMAT, version: DOCUMENT_VERSION, scene: { kind: 'sample', id: 'tabletop' }, settings: { ...DEFAULT_SETTINGS }, keyframes: keys };
 }
 
 /** A JSON round trip: what a saved file would give back, as untrusted input. */

@@ -1,9 +1,11 @@
 /**
- * Validation of a version-1 camera document from untrusted input.
+ * Validation of a current-version camera document from untrusted input.
  *
  * Builds a fresh, fully typed document (unknown fields dropped, arrays copied) or
- * reports every problem found as an {@link Issue} naming the field's path.
- * Never throws. Migration from older versions happens before (see migrate.ts).
+ * reports every problem found as an {@link Issue} naming the field's path. Every
+ * message has a bounded length (lists of other keyframes are cut), and the number of
+ * issues is bounded by the keyframe limit; the editor and the CLI show the first few
+ * (parseText.ts). Never throws. Migration from older versions happens before (see migrate.ts).
  */
 import { describeChoices, describeValue, isPlainObject } from './describe';
 import {
@@ -16,7 +18,6 @@ import {
   LIMITS,
   METHODS,
   PARAMETRIZATIONS,
-  SAME_POINT_RELATIVE_TOLERANCE,
   SHA256_PATTERN,
   TIMING_MODES,
   UP_PARALLEL_SINE_TOLERANCE,
@@ -29,13 +30,13 @@ import {
   type Vec3,
 } from './schema';
 
-/** Issue lists longer than this are cut, with a final issue saying how many were left out. */
-export const MAX_REPORTED_ISSUES = 50;
+/** A duplicate id or time names at most this many of the other keyframes that share it. */
+const MAX_NAMED_DUPLICATES = 3;
 
 export type ValidationResult = { ok: true; document: CameraDocument } | { ok: false; issues: Issue[] };
 
-/** Validates a version-1 document object (format and version are checked too). */
-export function validateDocumentV1(raw: unknown): ValidationResult {
+/** Validates a current-version document object (format and version are checked too). */
+export function validateCurrentDocument(raw: unknown): ValidationResult {
   const issues: Issue[] = [];
   if (!isPlainObject(raw)) {
     return fail([{ path: '', message: `A camera document must be a JSON object; got ${describeValue(raw)}.` }]);
@@ -50,12 +51,12 @@ export function validateDocumentV1(raw: unknown): ValidationResult {
   const settings = readSettings(raw.settings, 'settings', issues);
   const keyframes = readKeyframes(raw.keyframes, 'keyframes', issues);
   if (issues.length > 0 || !scene || !settings || !keyframes) return fail(issues);
-  return { ok: true, document: { format: DOCUMENT_FORMAT, version: 1, scene, settings, keyframes } };
+  return { ok: true, document: { format: DOCUMENT_FORMAT, version: DOCUMENT_VERSION, scene, settings, keyframes } };
 }
 
 /**
  * Problems of one keyframe in the context of `doc`: bad numbers, fov range,
- * POI equal to the eye, up parallel to the view, bad id, a time another
+ * a zero eye offset, up parallel to the view, bad id, a time another
  * keyframe already has. Paths are `keyframes[i].field` with `i` the keyframe's
  * index in `doc` (or `keyframe.field` for a keyframe not in `doc` yet).
  */
@@ -83,11 +84,13 @@ export function validateSettings(settings: unknown): Issue[] {
   return issues;
 }
 
+/** The issue for a list of `count` keyframes, more than LIMITS.maxKeyframes (also checked before migration). */
+export function tooManyKeyframes(count: number): Issue {
+  return { path: 'keyframes', message: `Has ${count} keyframes; at most ${LIMITS.maxKeyframes} are allowed.` };
+}
+
 function fail(issues: Issue[]): ValidationResult {
-  if (issues.length <= MAX_REPORTED_ISSUES) return { ok: false, issues };
-  const shown = issues.slice(0, MAX_REPORTED_ISSUES);
-  shown.push({ path: '', message: `…and ${issues.length - MAX_REPORTED_ISSUES} more problems not listed.` });
-  return { ok: false, issues: shown };
+  return { ok: false, issues };
 }
 
 function readScene(raw: unknown, path: string, issues: Issue[]): SceneRef | undefined {
@@ -155,7 +158,7 @@ function readKeyframes(raw: unknown, path: string, issues: Issue[]): Keyframe[] 
     return undefined;
   }
   if (raw.length > LIMITS.maxKeyframes) {
-    issues.push({ path, message: `Has ${raw.length} keyframes; at most ${LIMITS.maxKeyframes} are allowed.` });
+    issues.push(tooManyKeyframes(raw.length));
     return undefined;
   }
   const before = issues.length;
@@ -186,28 +189,30 @@ function reportDuplicates(
   for (const e of entries) {
     const others = byValue.get(value(e.key))!.filter((i) => i !== e.index);
     if (others.length === 0) continue;
-    const names = others.map((i) => `keyframes[${i}]`).join(', ');
+    const named = others.slice(0, MAX_NAMED_DUPLICATES).map((i) => `keyframes[${i}]`).join(', ');
+    const rest = others.length - MAX_NAMED_DUPLICATES;
+    const names = rest > 0 ? `${named} and ${rest} other${rest === 1 ? '' : 's'}` : named;
     issues.push({ path: `keyframes[${e.index}].${field}`, message: `${what(e.key)} is also used by ${names}; ${rule}.` });
   }
 }
 
 function readKeyframe(raw: unknown, path: string, issues: Issue[]): Keyframe | undefined {
   if (!isPlainObject(raw)) {
-    issues.push({ path, message: `Must be a keyframe object (id, time, eye, poi, up, fov, origin); got ${describeValue(raw)}.` });
+    issues.push({ path, message: `Must be a keyframe object (id, time, poi, eyeOffset, up, fov, origin); got ${describeValue(raw)}.` });
     return undefined;
   }
   const before = issues.length;
   const id = readId(raw.id, `${path}.id`, issues);
   const time = readNumber(raw.time, `${path}.time`, 0, LIMITS.maxTime, 'The time', ' seconds', issues);
-  const eye = readVec3(raw.eye, `${path}.eye`, issues);
-  const poi = readVec3(raw.poi, `${path}.poi`, issues);
-  const up = readVec3(raw.up, `${path}.up`, issues);
+  const poi = readVec3(raw.poi, `${path}.poi`, LIMITS.maxAbsCoordinate, issues);
+  const eyeOffset = readEyeOffset(raw, path, issues);
+  const up = readVec3(raw.up, `${path}.up`, LIMITS.maxAbsCoordinate, issues);
   const fov = readNumber(raw.fov, `${path}.fov`, LIMITS.fovMin, LIMITS.fovMax, 'The vertical field of view', ' degrees', issues);
   const origin = readChoice(raw.origin, `${path}.origin`, KEYFRAME_ORIGINS, issues);
-  if (eye && poi) {
-    if (samePoint(eye, poi)) {
-      issues.push({ path: `${path}.poi`, message: 'The point of interest is at the eye; it must be away from the eye so the camera has a view direction.' });
-    } else if (up && upParallelToView(up, eye, poi)) {
+  if (eyeOffset) {
+    if (norm(eyeOffset) === 0) {
+      issues.push({ path: `${path}.eyeOffset`, message: 'The eye is at the point of interest (eyeOffset = eye − poi is zero); it must be away from the POI so the camera has a view direction.' });
+    } else if (up && upParallelToOffset(up, eyeOffset)) {
       issues.push({
         path: `${path}.up`,
         message: 'The up vector is zero or parallel to the view direction (eye to poi); it must point sideways from the view so it can set the roll.',
@@ -215,7 +220,22 @@ function readKeyframe(raw: unknown, path: string, issues: Issue[]): Keyframe | u
     }
   }
   if (issues.length > before) return undefined;
-  return { id: id!, time: time!, eye: eye!, poi: poi!, up: up!, fov: fov!, origin: origin! };
+  return { id: id!, time: time!, poi: poi!, eyeOffset: eyeOffset!, up: up!, fov: fov!, origin: origin! };
+}
+
+/**
+ * The keyframe's `eyeOffset`. A keyframe with `eye` instead is a version-1 keyframe that
+ * migration could not convert because its eye or POI is not a valid vector: the eye's own
+ * problems are reported under its path, as version 1 did.
+ */
+function readEyeOffset(raw: Record<string, unknown>, path: string, issues: Issue[]): Vec3 | undefined {
+  if (raw.eyeOffset !== undefined || raw.eye === undefined) return readVec3(raw.eyeOffset, `${path}.eyeOffset`, LIMITS.maxAbsOffset, issues);
+  const quiet: Issue[] = [];
+  const eye = readVec3(raw.eye, `${path}.eye`, LIMITS.maxAbsCoordinate, issues);
+  if (eye && readVec3(raw.poi, `${path}.poi`, LIMITS.maxAbsCoordinate, quiet)) {
+    issues.push({ path: `${path}.eye`, message: `A version-${DOCUMENT_VERSION} keyframe stores "eyeOffset" (eye − poi) instead of "eye".` });
+  }
+  return undefined;
 }
 
 function readId(raw: unknown, path: string, issues: Issue[]): string | undefined {
@@ -251,8 +271,7 @@ function readNumber(raw: unknown, path: string, min: number, max: number, what: 
   return undefined;
 }
 
-function readVec3(raw: unknown, path: string, issues: Issue[]): Vec3 | undefined {
-  const limit = LIMITS.maxAbsCoordinate;
+function readVec3(raw: unknown, path: string, limit: number, issues: Issue[]): Vec3 | undefined {
   if (!Array.isArray(raw) || raw.length !== 3) {
     issues.push({ path, message: `Must be a list of 3 numbers [x, y, z]; got ${describeValue(raw)}.` });
     return undefined;
@@ -280,16 +299,10 @@ function unit(v: Vec3): Vec3 | undefined {
   return [v[0] / n, v[1] / n, v[2] / n];
 }
 
-/** True when |poi − eye| ≤ SAME_POINT_RELATIVE_TOLERANCE · max(|eye|, |poi|), or both are zero. */
-export function samePoint(eye: Vec3, poi: Vec3): boolean {
-  const gap = norm([poi[0] - eye[0], poi[1] - eye[1], poi[2] - eye[2]]);
-  return gap <= SAME_POINT_RELATIVE_TOLERANCE * Math.max(norm(eye), norm(poi));
-}
-
-/** True when `up` is zero or the sine of its angle to `poi − eye` is at most UP_PARALLEL_SINE_TOLERANCE. */
-export function upParallelToView(up: Vec3, eye: Vec3, poi: Vec3): boolean {
+/** True when `up` is zero or the sine of its angle to the view (`eyeOffset`) is at most UP_PARALLEL_SINE_TOLERANCE. */
+function upParallelToOffset(up: Vec3, eyeOffset: Vec3): boolean {
   const u = unit(up);
-  const a = unit([poi[0] - eye[0], poi[1] - eye[1], poi[2] - eye[2]]);
+  const a = unit(eyeOffset);
   if (!u || !a) return true;
   const cross = norm([u[1] * a[2] - u[2] * a[1], u[2] * a[0] - u[0] * a[2], u[0] * a[1] - u[1] * a[0]]);
   return cross <= UP_PARALLEL_SINE_TOLERANCE;

@@ -5,8 +5,8 @@ import { documentFileText, isDocumentFileName, readDocumentText } from './docume
 const doc = {
   ...createDocument({ kind: 'sample', id: 'tabletop' }),
   keyframes: [
-    { id: 'k1', time: 0, eye: [0, 1, 5], poi: [0, 0, 0], up: [0, 1, 0], fov: 50, origin: 'user' },
-    { id: 'k2', time: 2, eye: [5, 1, 0], poi: [0, 0, 0], up: [0, 1, 0], fov: 40, origin: 'user' },
+    { id: 'k1', time: 0, poi: [0, 0, 0], eyeOffset: [0, 1, 5], up: [0, 1, 0], fov: 50, origin: 'user' },
+    { id: 'k2', time: 2, poi: [0, 0, 0], eyeOffset: [5, 1, 0], up: [0, 1, 0], fov: 40, origin: 'user' },
   ],
 } as ReturnType<typeof createDocument>;
 

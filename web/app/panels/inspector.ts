@@ -1,23 +1,28 @@
 /**
- * The inspector: numeric editing of the selected keyframe's time, eye, POI,
- * up and FOV. Each commit is validated with web/model's validateKeyframe; the
- * issues appear inline under the field group they name, and nothing changes.
+ * The inspector: numeric editing of the selected keyframe's time, POI, eye
+ * (as its offset from the POI, the way the document stores it: full precision
+ * at any zoom, with the absolute eye shown below), up and FOV. Editing the POI
+ * keeps the eye where it is, as dragging it does. Each commit is validated
+ * with web/model's validateKeyframe; the issues appear inline under the field
+ * group they name, and nothing changes.
  */
 
 import type { Commands } from '../commands';
 import type { Keyframe, Vec3 } from '../../model/document';
-import { keyframeLabels } from '../../model/document';
-import { el } from '../dom';
+import { eyeOf, keyframeLabels, withPoi } from '../../model/document';
+import { el, formatNumber } from '../dom';
 import { numberField, type NumberField } from './numberField';
 
-type Group = 'time' | 'eye' | 'poi' | 'up' | 'fov';
+type Group = 'time' | 'poi' | 'eyeOffset' | 'up' | 'fov';
+type VectorGroup = 'poi' | 'eyeOffset' | 'up';
+const VECTOR_GROUPS: readonly VectorGroup[] = ['poi', 'eyeOffset', 'up'];
 const AXES = ['x', 'y', 'z'] as const;
-const GROUP_TITLES: Record<Group, string> = { time: 'Time (s)', eye: 'Eye', poi: 'POI', up: 'Up', fov: 'FOV °' };
-const GROUP_NAMES: Record<Group, string> = { time: 'Keyframe time', eye: 'Eye', poi: 'POI', up: 'Up', fov: 'FOV' };
+const GROUP_TITLES: Record<Group, string> = { time: 'Time (s)', poi: 'POI', eyeOffset: 'Eye − POI', up: 'Up', fov: 'FOV °' };
+const GROUP_NAMES: Record<Group, string> = { time: 'Keyframe time', poi: 'POI', eyeOffset: 'Eye offset', up: 'Up', fov: 'FOV' };
 
-/** Which field group an issue path such as "keyframes[2].eye[1]" belongs to. */
+/** Which field group an issue path such as "keyframes[2].eyeOffset[1]" belongs to. */
 export function groupOfIssuePath(path: string): Group | null {
-  const match = /\.(time|eye|poi|up|fov)\b/.exec(path);
+  const match = /\.(time|poi|eyeOffset|up|fov)\b/.exec(path);
   return match ? (match[1] as Group) : null;
 }
 
@@ -42,12 +47,12 @@ export function createInspector(commands: Commands): HTMLElement {
       const text = field.input.value.trim();
       return text === '' ? Number.NaN : Number(text);
     };
+    const vector = (g: VectorGroup): Vec3 => AXES.map((a, i) => read(`${g}-${a}`, k[g][i]!)) as Vec3;
     const patch: Partial<Omit<Keyframe, 'id'>> =
-      group === 'time'
-        ? { time: read('time', k.time) }
-        : group === 'fov'
-          ? { fov: read('fov', k.fov) }
-          : { [group]: AXES.map((a, i) => read(`${group}-${a}`, k[group][i]!)) as Vec3 };
+      group === 'time' ? { time: read('time', k.time) }
+      : group === 'fov' ? { fov: read('fov', k.fov) }
+      : group === 'poi' ? withPoi(k, vector('poi'))
+      : { [group]: vector(group) };
     const issues = commands.editKeyframe(k.id, patch);
     const groupInputs = [...fields.entries()].filter(([name]) => name.startsWith(group)).map(([, f]) => f.input);
     for (const i of groupInputs) i.setAttribute('aria-invalid', String(issues.length > 0));
@@ -69,14 +74,19 @@ export function createInspector(commands: Commands): HTMLElement {
     return el('div', { className: 'field-group' }, el('span', { className: 'group-label', text: GROUP_TITLES[group] }), el('div', { className: `inputs inputs-${names.length}` }, ...inputs), error);
   };
 
+  const vectorRow = (g: VectorGroup) => groupRow(g, AXES.map((a) => `${g}-${a}`), AXES.map((a) => `${GROUP_NAMES[g]} ${a}`));
+  const absoluteEye = el('p', { className: 'inspector-note', 'data-testid': 'inspector-eye' });
   const form = el(
     'div',
     { className: 'inspector-fields' },
     groupRow('time', ['time'], [GROUP_NAMES.time]),
-    ...(['eye', 'poi', 'up'] as const).map((g) => groupRow(g, AXES.map((a) => `${g}-${a}`), AXES.map((a) => `${GROUP_NAMES[g]} ${a}`))),
+    vectorRow('poi'),
+    vectorRow('eyeOffset'),
+    absoluteEye,
+    vectorRow('up'),
     groupRow('fov', ['fov'], [GROUP_NAMES.fov]),
   );
-  const empty = el('p', { className: 'panel-empty', text: 'Select a keyframe to edit its time, eye, POI, up and FOV.' });
+  const empty = el('p', { className: 'panel-empty', text: 'Select a keyframe to edit its time, POI, eye offset, up and FOV.' });
   const root = el('section', { className: 'panel inspector', 'aria-label': 'Inspector' }, el('header', { className: 'panel-header' }, title, handle), form, empty);
 
   let lastSelected: string | null = null;
@@ -98,7 +108,8 @@ export function createInspector(commands: Commands): HTMLElement {
     title.textContent = `Keyframe ${keyframeLabels(editor.doc.keyframes).get(k.id) ?? ''}`;
     fields.get('time')!.show(k.time);
     fields.get('fov')!.show(k.fov);
-    for (const g of ['eye', 'poi', 'up'] as const) AXES.forEach((a, i) => fields.get(`${g}-${a}`)!.show(k[g][i]!));
+    for (const g of VECTOR_GROUPS) AXES.forEach((a, i) => fields.get(`${g}-${a}`)!.show(k[g][i]!));
+    absoluteEye.textContent = `Eye at ${eyeOf(k).map((c) => formatNumber(c, 5)).join(', ')} (editing the POI keeps the eye in place).`;
   });
   return root;
 }

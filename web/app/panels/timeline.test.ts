@@ -27,7 +27,8 @@ describe('sampleCountFor', () => {
 describe('groupOfIssuePath', () => {
   it('maps model issue paths to inspector field groups', () => {
     expect(groupOfIssuePath('keyframes[2].fov')).toBe('fov');
-    expect(groupOfIssuePath('keyframe.eye[1]')).toBe('eye');
+    expect(groupOfIssuePath('keyframe.eyeOffset[1]')).toBe('eyeOffset');
+    expect(groupOfIssuePath('keyframes[1].poi')).toBe('poi');
     expect(groupOfIssuePath('keyframes[0].time')).toBe('time');
     expect(groupOfIssuePath('settings.rho')).toBeNull();
   });

@@ -9,7 +9,7 @@
 
 import * as THREE from 'three';
 import type { Keyframe } from '../../model/document';
-import { keyframeLabels } from '../../model/document';
+import { eyeOf, keyframeLabels } from '../../model/document';
 import { el } from '../dom';
 import { projectToPixels, worldPerPixelAt } from './screenScale';
 
@@ -49,9 +49,15 @@ export function frustumGeometry(fovDeg: number, aspect: number): THREE.BufferGeo
   return geometry;
 }
 
-/** Orientation of a camera at `eye` looking at `poi` with `up` (three.js convention: looks down −Z). */
-export function lookQuaternion(eye: THREE.Vector3, poi: THREE.Vector3, up: THREE.Vector3): THREE.Quaternion {
-  return new THREE.Quaternion().setFromRotationMatrix(new THREE.Matrix4().lookAt(eye, poi, up));
+const ORIGIN = new THREE.Vector3();
+
+/**
+ * Orientation of a camera whose eye is `eyeOffset` from its POI, with `up` (three.js
+ * convention: looks down −Z, towards the POI). Built from the offset itself, never from
+ * two absolute points, so it is exact at any zoom.
+ */
+export function viewQuaternion(eyeOffset: THREE.Vector3, up: THREE.Vector3): THREE.Quaternion {
+  return new THREE.Quaternion().setFromRotationMatrix(new THREE.Matrix4().lookAt(eyeOffset, ORIGIN, up));
 }
 
 interface Glyph {
@@ -59,7 +65,8 @@ interface Glyph {
   object: THREE.LineSegments;
   label: HTMLElement;
   eye: THREE.Vector3;
-  poi: THREE.Vector3;
+  /** Eye to POI distance, scene units. */
+  poiDistance: number;
 }
 
 export class KeyframeGlyphs {
@@ -98,14 +105,15 @@ export class KeyframeGlyphs {
     }
     const labels = keyframeLabels(keys);
     this.glyphs = keys.map((k) => {
-      const eye = new THREE.Vector3(...k.eye);
-      const poi = new THREE.Vector3(...k.poi);
+      const eye = new THREE.Vector3(...eyeOf(k));
+      const offset = new THREE.Vector3(...k.eyeOffset);
+      const orientation = viewQuaternion(offset, new THREE.Vector3(...k.up));
       const selected = k.id === selectedId;
       const material = selected ? this.materials.selected : this.materials[k.origin];
       const object = new THREE.LineSegments(frustumGeometry(k.fov, aspect), material);
       object.renderOrder = 10;
       object.position.copy(eye);
-      object.quaternion.copy(lookQuaternion(eye, poi, new THREE.Vector3(...k.up)));
+      object.quaternion.copy(orientation);
       this.group.add(object);
       const text = labels.get(k.id) ?? '?';
       const label = el('button', {
@@ -118,14 +126,14 @@ export class KeyframeGlyphs {
         onclick: () => this.onLabelClick(k.id),
       });
       this.labelLayer.appendChild(label);
-      return { id: k.id, object, label, eye, poi };
+      return { id: k.id, object, label, eye, poiDistance: offset.length() };
     });
     const sel = this.glyphs.find((g) => g.id === selectedId);
     this.poiLine.visible = sel !== undefined;
     if (sel) {
+      // The line runs along the glyph's −Z, from the eye to the POI.
       this.poiLine.position.copy(sel.eye);
-      this.poiLine.lookAt(sel.poi);
-      this.poiLine.rotateY(Math.PI); // lookAt points +Z at the POI for non-cameras; the line runs along −Z.
+      this.poiLine.quaternion.copy(sel.object.quaternion);
     }
   }
 
@@ -143,7 +151,7 @@ export class KeyframeGlyphs {
     }
     if (this.poiLine.visible) {
       const sel = this.glyphs.find((g) => g.object.material === this.materials.selected);
-      if (sel) this.poiLine.scale.setScalar(sel.eye.distanceTo(sel.poi));
+      if (sel) this.poiLine.scale.setScalar(sel.poiDistance);
     }
   }
 

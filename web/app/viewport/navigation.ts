@@ -13,6 +13,12 @@
  *   ray at the orbit target's depth is used.
  *
  * A press that moves less than CLICK_SLOP_PX is reported as a click instead.
+ *
+ * Precision: the view is the orbit target plus the eye's offset from it, and the offset
+ * is the state — orbit rotates it, zoom scales it, pan keeps it — so it keeps full
+ * relative precision at any zoom (an eye 1e-12 from a target at 1.2 would keep only four
+ * digits of the offset as an absolute position). The camera's position is derived from
+ * them, and its orientation is built from the offset, never from two absolute points.
  */
 
 import * as THREE from 'three';
@@ -40,10 +46,13 @@ export interface NavigationHooks {
 type DragMode = 'orbit' | 'pan';
 
 const WORLD_UP = new THREE.Vector3(0, 1, 0);
+const ORIGIN = new THREE.Vector3();
 
 export class Navigation {
   /** The orbit target (world units). */
   readonly target = new THREE.Vector3();
+  /** The eye relative to the target, `eye − target` (world units); the camera looks along `−offset`. */
+  readonly offset = new THREE.Vector3(0, 0, 1);
   enabled = true;
 
   private drag: { mode: DragMode; pointerId: number; startX: number; startY: number; lastX: number; lastY: number; moved: boolean; panDepth: number } | null = null;
@@ -63,11 +72,15 @@ export class Navigation {
 
   /** Places the camera at `eye` looking at `poi` with the given up vector; the POI becomes the orbit target. */
   setView(eye: THREE.Vector3, poi: THREE.Vector3, up: THREE.Vector3, fovDeg?: number): void {
-    this.camera.position.copy(eye);
-    this.camera.up.copy(up);
-    this.camera.lookAt(poi);
-    this.camera.up.copy(WORLD_UP);
+    this.setViewOffset(poi, eye.clone().sub(poi), up, fovDeg);
+  }
+
+  /** Places the camera at `poi + offset` looking at `poi` with the given up vector; the POI becomes the orbit target. */
+  setViewOffset(poi: THREE.Vector3, offset: THREE.Vector3, up: THREE.Vector3, fovDeg?: number): void {
     this.target.copy(poi);
+    this.offset.copy(offset);
+    this.camera.quaternion.setFromRotationMatrix(new THREE.Matrix4().lookAt(offset, ORIGIN, up));
+    this.placeCamera();
     if (fovDeg !== undefined) {
       this.camera.fov = fovDeg;
       this.camera.updateProjectionMatrix();
@@ -86,7 +99,13 @@ export class Navigation {
 
   /** Distance from the camera to the orbit target. */
   targetDistance(): number {
-    return this.camera.position.distanceTo(this.target);
+    return this.offset.length();
+  }
+
+  /** The camera's position from the target and the offset. */
+  private placeCamera(): void {
+    this.camera.position.copy(this.target).add(this.offset);
+    this.camera.updateMatrixWorld();
   }
 
   private ndc(event: { clientX: number; clientY: number }): THREE.Vector2 {
@@ -167,16 +186,16 @@ export class Navigation {
     } else {
       const ray = new THREE.Vector3(ndc.x, ndc.y, 0.5).unproject(this.camera).sub(this.camera.position).normalize();
       const forward = this.forward();
-      const depth = Math.max(this.target.clone().sub(this.camera.position).dot(forward), this.targetDistance() * 1e-3);
+      const depth = Math.max(-this.offset.dot(forward), this.targetDistance() * 1e-3);
       anchor = this.camera.position.clone().addScaledVector(ray, depth / Math.max(ray.dot(forward), 1e-6));
     }
-    this.camera.position.sub(anchor).multiplyScalar(factor).add(anchor);
+    // Camera and target both scale about the anchor, so their difference scales by `factor`.
     this.target.sub(anchor).multiplyScalar(factor).add(anchor);
-    this.camera.updateMatrixWorld();
+    this.offset.multiplyScalar(factor);
+    this.placeCamera();
   }
 
   private orbit(dx: number, dy: number): void {
-    const pivot = this.target;
     const yaw = new THREE.Quaternion().setFromAxisAngle(WORLD_UP, -dx * ORBIT_RAD_PER_PX);
     const right = new THREE.Vector3(1, 0, 0).applyQuaternion(this.camera.quaternion);
     let pitchAngle = -dy * ORBIT_RAD_PER_PX;
@@ -186,10 +205,9 @@ export class Navigation {
     if ((upCos > MAX_UP_COSINE && pitchAngle > 0) || (upCos < -MAX_UP_COSINE && pitchAngle < 0)) pitchAngle = 0;
     const pitch = new THREE.Quaternion().setFromAxisAngle(right, pitchAngle);
     const rotation = yaw.multiply(pitch);
-    const offset = this.camera.position.clone().sub(pivot).applyQuaternion(rotation);
-    this.camera.position.copy(pivot).add(offset);
+    this.offset.applyQuaternion(rotation);
     this.camera.quaternion.premultiply(rotation).normalize();
-    this.camera.updateMatrixWorld();
+    this.placeCamera();
   }
 
   private pan(dx: number, dy: number, depth: number): void {
@@ -198,8 +216,7 @@ export class Navigation {
     const right = new THREE.Vector3(1, 0, 0).applyQuaternion(this.camera.quaternion);
     const up = new THREE.Vector3(0, 1, 0).applyQuaternion(this.camera.quaternion);
     const move = right.multiplyScalar(-dx * worldPerPixel).addScaledVector(up, dy * worldPerPixel);
-    this.camera.position.add(move);
     this.target.add(move);
-    this.camera.updateMatrixWorld();
+    this.placeCamera();
   }
 }

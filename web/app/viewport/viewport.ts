@@ -10,7 +10,7 @@ import type { SceneContent } from '../../render/scenes/scene-content';
 import { updateClipPlanes } from '../../render/index';
 import type { Editor, GizmoHandle } from '../editor';
 import { el } from '../dom';
-import type { CameraView, Vec3 } from '../../model/document';
+import { eyeOf, type CameraView, type KeyframeCamera, type Vec3 } from '../../model/document';
 import { Navigation } from './navigation';
 import { pickSurface } from './picking';
 import { KeyframeGlyphs, GLYPH_COLORS, frustumGeometry } from './keyframeGlyphs';
@@ -179,22 +179,28 @@ export class Viewport {
     this.navigation.frameSphere(sphere.center, sphere.radius);
   }
 
-  /** The current view as keyframe fields; the POI is depth-picked at the screen centre, else the orbit target. */
-  captureView(): CameraView {
+  /**
+   * The current view as keyframe fields; the POI is depth-picked at the screen centre, else
+   * the orbit target. The eye offset comes from the navigation's own offset, `(target − poi)
+   * + (eye − target)`, so it keeps full precision when the view is 1e-12 from a surface.
+   */
+  captureView(): KeyframeCamera {
+    const { target, offset } = this.navigation;
     const hit = pickSurface(this.content?.root ?? null, this.camera, new THREE.Vector2(0, 0));
-    const forward = new THREE.Vector3(0, 0, -1).applyQuaternion(this.camera.quaternion);
-    let poi = hit;
-    if (!poi) {
-      const depth = this.navigation.target.clone().sub(this.camera.position).dot(forward);
-      poi = this.camera.position.clone().addScaledVector(forward, depth > 0 ? depth : this.navigation.targetDistance() || 1);
-    }
+    const poi = hit ?? target.clone();
+    const eyeOffset = target.clone().sub(poi).add(offset);
     const up = new THREE.Vector3(0, 1, 0).applyQuaternion(this.camera.quaternion);
-    return { eye: toVec3(this.camera.position), poi: toVec3(poi), up: toVec3(up), fov: this.camera.fov };
+    return { poi: toVec3(poi), eyeOffset: toVec3(eyeOffset), up: toVec3(up), fov: this.camera.fov };
   }
 
-  /** Moves the navigation camera to a keyframe's view. */
+  /** Moves the navigation camera to a look-at view (a scene's initial view). */
   goTo(view: CameraView): void {
     this.navigation.setView(new THREE.Vector3(...view.eye), new THREE.Vector3(...view.poi), new THREE.Vector3(...view.up), view.fov);
+  }
+
+  /** Moves the navigation camera to a keyframe's view, its offset unchanged. */
+  goToKeyframe(k: KeyframeCamera): void {
+    this.navigation.setViewOffset(new THREE.Vector3(...k.poi), new THREE.Vector3(...k.eyeOffset), new THREE.Vector3(...k.up), k.fov);
   }
 
   requestRender(): void {
@@ -234,7 +240,7 @@ export class Viewport {
     }
     const selected = this.editor.selected;
     const showGizmo = selected && !state.playing && !state.pickingPoi;
-    this.gizmo.show(showGizmo ? (state.gizmoHandle === 'eye' ? selected.eye : selected.poi) : null, state.gizmoHandle);
+    this.gizmo.show(showGizmo ? (state.gizmoHandle === 'eye' ? eyeOf(selected) : selected.poi) : null, state.gizmoHandle);
     // Gap times are path times; the display samples are at playback times.
     this.paths.setGaps(this.editor.gaps.map((g) => this.editor.playbackTimeOfPathTime(g.time)), this.editor.samples);
   }

@@ -1,6 +1,6 @@
 /**
  * Test-only camera documents resembling what the editor produces: keyframes placed by
- * orbiting the view, so eye, POI and up carry full-precision doubles (the worst case for
+ * orbiting the view, so POI, eye offset and up carry full-precision doubles (the worst case for
  * share-link length), the FOV is sometimes zoomed, ids are the model's `k1, k2, …`.
  */
 import { createDocument, type CameraDocument, type Keyframe, type SceneRef } from '../../model/document';
@@ -17,17 +17,17 @@ export function editorLikeDocument(keyframes: number, scene: SceneRef = { kind: 
     const elevation = (rnd() - 0.3) * 1.2;
     const r = 2 + 8 * rnd();
     const poi: [number, number, number] = [rnd() - 0.5, 0.3 * rnd(), rnd() - 0.5];
-    const eye: [number, number, number] = [
-      poi[0] + r * Math.cos(elevation) * Math.cos(azimuth),
-      poi[1] + r * Math.sin(elevation),
-      poi[2] + r * Math.cos(elevation) * Math.sin(azimuth),
+    const eyeOffset: [number, number, number] = [
+      r * Math.cos(elevation) * Math.cos(azimuth),
+      r * Math.sin(elevation),
+      r * Math.cos(elevation) * Math.sin(azimuth),
     ];
     // Camera up of an orbiting view: orthogonal to the view, in the plane of view and world Y.
     const up: [number, number, number] = [
       -Math.sin(elevation) * Math.cos(azimuth), Math.cos(elevation), -Math.sin(elevation) * Math.sin(azimuth),
     ];
     const fov = i % 3 === 2 ? 20 + 40 * rnd() : 50;
-    keys.push({ id: `k${i + 1}`, time: i === 0 ? 0 : keys[i - 1]!.time + 1 + 2 * rnd(), eye, poi, up, fov, origin: 'user' });
+    keys.push({ id: `k${i + 1}`, time: i === 0 ? 0 : keys[i - 1]!.time + 1 + 2 * rnd(), poi, eyeOffset, up, fov, origin: 'user' });
   }
   return { ...doc, keyframes: keys };
 }

@@ -2,7 +2,7 @@ import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import * as THREE from 'three';
 import { describe, expect, it } from 'vitest';
-import { parseDocument, type CameraDocument, type Keyframe } from '../../model/document';
+import { eyeOf, parseDocument, type CameraDocument, type Keyframe } from '../../model/document';
 import { deepZoomLevelFrame, deepZoomDirection } from './deep-zoom';
 import { SAMPLE_SCENE_IDS } from './index';
 import { SOLAR_BODIES } from './solar';
@@ -59,9 +59,9 @@ describe('scene manifests', () => {
     const keys = manifest('deep-zoom').document.keyframes;
     const first = keys[0]!;
     const last = keys[keys.length - 1]!;
-    expect(v(first.eye).length() - 1).toBeCloseTo(2, 6);
+    expect(v(eyeOf(first)).length() - 1).toBeCloseTo(2, 6);
     const deepest = deepZoomLevelFrame(4);
-    const surfaceDistance = v(last.eye).distanceTo(deepest.center) - deepest.radius;
+    const surfaceDistance = v(eyeOf(last)).distanceTo(deepest.center) - deepest.radius;
     expect(surfaceDistance).toBeGreaterThan(1e-12);
     expect(surfaceDistance).toBeLessThan(1.5e-12);
     const focus = deepest.center.clone().addScaledVector(deepZoomDirection(4), deepest.radius);
@@ -71,8 +71,8 @@ describe('scene manifests', () => {
   it('solar: from 3.9 pc to 3.2e9 m from the star, then to the planet', () => {
     const [a, b, c] = manifest('solar').document.keyframes as [Keyframe, Keyframe, Keyframe];
     const parsec = 3.0857e16;
-    expect(v(a.eye).distanceTo(v(a.poi)) / parsec).toBeCloseTo(3.9, 1);
-    expect(v(b.eye).distanceTo(SOLAR_BODIES.sun.position) / 3.22e9).toBeCloseTo(1, 3);
+    expect(v(a.eyeOffset).length() / parsec).toBeCloseTo(3.9, 1);
+    expect(v(eyeOf(b)).distanceTo(SOLAR_BODIES.sun.position) / 3.22e9).toBeCloseTo(1, 3);
     expect(v(c.poi).distanceTo(SOLAR_BODIES.planet.position) / SOLAR_BODIES.planet.radius).toBeLessThan(1e-3);
   });
 });
