@@ -8,6 +8,7 @@
  * (parseText.ts). Never throws. Migration from older versions happens before (see migrate.ts).
  */
 import { describeChoices, describeValue, isPlainObject } from './describe';
+import { isValidSceneFileName } from './sceneFileName';
 import {
   DEFAULT_TIMING,
   DOCUMENT_FORMAT,
@@ -248,10 +249,7 @@ function readId(raw: unknown, path: string, issues: Issue[]): string | undefined
 }
 
 function readFileName(raw: unknown, path: string, issues: Issue[]): string | undefined {
-  // Control characters are refused so a name can be shown safely; nothing else is interpreted.
-  if (typeof raw === 'string' && raw.length >= 1 && raw.length <= LIMITS.maxFileNameLength && !/[\u0000-\u001f\u007f]/.test(raw)) {
-    return raw;
-  }
+  if (isValidSceneFileName(raw)) return raw;
   issues.push({
     path,
     message: `Must be a file name of 1 to ${LIMITS.maxFileNameLength} characters without control characters; got ${describeValue(raw)}.`,

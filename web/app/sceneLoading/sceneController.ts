@@ -12,6 +12,7 @@ import type { Editor } from '../editor';
 import type { Viewport } from '../viewport/viewport';
 import { el } from '../dom';
 import { errorMessage } from '../../model/errors';
+import { sanitizeSceneFileName } from '../../model/sceneFileName';
 import { confirmDialog } from '../dialogs/confirmDialog';
 import { buildEmptyStage } from './emptyStage';
 import { openGltfFile } from './gltfScene';
@@ -132,17 +133,22 @@ export class SceneController {
     this.editor.history.apply(label, (d) => ({ ...d, scene }));
   }
 
-  /** Opens a glTF/GLB file; on failure the current scene stays and the status says why. */
+  /**
+   * Opens a glTF/GLB file; on failure the current scene stays and the status says why.
+   * The file's name is cleaned before the document stores it (control characters removed,
+   * at most 255 characters), so every document the editor writes reads back.
+   */
   async openFile(file: File): Promise<void> {
     const token = ++this.loadToken;
-    this.editor.setStatus(`Opening "${file.name}"…`);
+    this.editor.setStatus(`Opening "${sanitizeSceneFileName(file.name)}"…`);
     try {
       const opened = await openGltfFile(file);
       if (token !== this.loadToken) return opened.content.dispose();
+      const name = sanitizeSceneFileName(opened.name);
       this.viewport.setContent(opened.content, true);
-      this.setSceneRef({ kind: 'file', name: opened.name, sha256: opened.sha256 }, `Open scene ${opened.name}`);
+      this.setSceneRef({ kind: 'file', name, sha256: opened.sha256 }, `Open scene ${name}`);
       const r = opened.content.bounds.radius;
-      this.editor.setStatus(`Opened "${opened.name}" (radius ${r.toPrecision(3)} units). Your keyframes were kept.`, 'success');
+      this.editor.setStatus(`Opened "${name}" (radius ${r.toPrecision(3)} units). Your keyframes were kept.`, 'success');
     } catch (error) {
       this.editor.setStatus(`Could not open the scene: ${errorMessage(error)} The current scene is unchanged.`, 'error');
     }
