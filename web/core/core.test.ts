@@ -1,32 +1,14 @@
 import { execFileSync } from 'node:child_process';
-import { readdirSync, readFileSync } from 'node:fs';
+import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { beforeAll, describe, expect, it } from 'vitest';
 import type { Keyframe, Settings, Vec3 } from '../model/document';
 import { DEFAULT_SETTINGS, keyframeFromView } from '../model/document';
 import { keyframesFromVectors } from './vectorKeys';
 import { CoreError, loadCoreSync, MSR_STRIDE, SAMPLE, SAMPLE_STRIDE, type Core } from './index';
+import { loadCases, strictMisses, VECTORS, type VCamera, type VCase } from './testing';
 
 const ROOT = join(__dirname, '..', '..');
-const VECTORS = process.env.OPTFLOWCAM_VECTORS ?? join(ROOT, 'core-rs', 'tests', 'vectors');
-
-interface VCamera { m: number[]; s: number; R: number[][]; eye?: number[] }
-interface VSample extends VCamera { t: number }
-interface VCase {
-  id: string; kind?: string; f?: number;
-  c0?: VCamera; c1?: VCamera; keys?: VCamera[]; knots?: number[];
-  expected: { distance?: number; samples?: VSample[]; sensitive_samples?: number[] };
-  tolerance: { strict: { s_rel: number; pos_rel: number; R_abs: number; dist_rel: number; dist_abs: number } };
-}
-
-function loadCases(): VCase[] {
-  return readdirSync(VECTORS)
-    .filter((f) => f.endsWith('.json'))
-    .flatMap((f) => {
-      const doc = JSON.parse(readFileSync(join(VECTORS, f), 'utf8')) as { kind: string; cases: VCase[] };
-      return doc.cases.map((c) => ({ ...c, kind: c.kind ?? doc.kind }));
-    });
-}
 
 function msr(cams: VCamera[]): Float64Array {
   return Float64Array.from(cams.flatMap((c) => [...c.m, c.s, ...c.R.flat()]));
@@ -50,20 +32,12 @@ describe('reference vectors through the wasm build (strict tier)', () => {
     it(c.id, () => {
       const tol = c.tolerance.strict;
       const got = wasmSamples(c);
-      const inputs = c.kind === 'geodesic' ? [c.c0!, c.c1!] : c.keys!;
-      const pInputs = Math.max(...inputs.map((k) => Math.hypot(...k.m)));
-      (c.expected.samples ?? []).forEach((e, i) => {
-        if (c.expected.sensitive_samples?.includes(i)) return;
+      const misses = (c.expected.samples ?? []).flatMap((e, i) => {
+        if (c.expected.sensitive_samples?.includes(i)) return [];
         const o = i * MSR_STRIDE;
-        const m = [got[o]!, got[o + 1]!, got[o + 2]!];
-        const s = got[o + 3]!;
-        const p = Math.max(pInputs, Math.hypot(...e.m), e.eye ? Math.hypot(...e.eye) : 0, e.s);
-        const dm = Math.hypot(m[0]! - e.m[0]!, m[1]! - e.m[1]!, m[2]! - e.m[2]!);
-        expect(Math.abs(s - e.s), `${c.id} t=${e.t} s ${s} vs ${e.s}`).toBeLessThanOrEqual(tol.s_rel * e.s);
-        expect(dm, `${c.id} t=${e.t} m`).toBeLessThanOrEqual(tol.pos_rel * p);
-        const dR = Math.max(...e.R.flat().map((v, j) => Math.abs(v - got[o + 4 + j]!)));
-        expect(dR, `${c.id} t=${e.t} R`).toBeLessThanOrEqual(tol.R_abs);
+        return strictMisses(c, e, { m: Array.from(got.subarray(o, o + 3)), s: got[o + 3]!, R: Array.from(got.subarray(o + 4, o + 13)) });
       });
+      expect(misses).toEqual([]);
       if (c.kind === 'geodesic' && c.expected.distance !== undefined) {
         const ts = new Float64Array(0);
         const d = core.geodesicMsr(msr([c.c0!]), msr([c.c1!]), ts, Math.SQRT2).distance;
