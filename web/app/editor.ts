@@ -44,9 +44,16 @@ export interface EphemeralState {
   insertionReview: Readonly<Record<string, string>>;
 }
 
+/** A button shown with a status message (e.g. "Export JSON" when autosave fails). */
+export interface StatusAction {
+  label: string;
+  run(): void;
+}
+
 export interface StatusMessage {
   text: string;
   tone: StatusTone;
+  actions?: readonly StatusAction[];
 }
 
 /** Samples per second of path, and the bounds of the sample count. */
@@ -152,8 +159,8 @@ export class Editor {
     this.requestRefresh();
   }
 
-  setStatus(text: string, tone: StatusTone = 'info'): void {
-    this.status = { text, tone };
+  setStatus(text: string, tone: StatusTone = 'info', actions: readonly StatusAction[] = []): void {
+    this.status = actions.length > 0 ? { text, tone, actions } : { text, tone };
     this.requestRefresh();
   }
 

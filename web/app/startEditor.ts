@@ -9,12 +9,12 @@
 
 import type * as THREE from 'three';
 import { createDocument, type CameraDocument } from '../model/document';
-import { loadAutosave, saveAutosave } from '../model/autosave';
+import { Autosave, type SaveOutcome } from '../model/autosave';
 import { loadPreferences, type Preferences } from '../model/preferences';
 import type { Core } from '../core/index';
 import { createRenderer } from '../render/index';
 import { DEFAULT_SAMPLE_SCENE_ID, SAMPLE_SCENE_IDS } from '../render/scenes/index';
-import { Editor } from './editor';
+import { Editor, type StatusAction } from './editor';
 import { Commands } from './commands';
 import { PathCommands } from './pathCommands';
 import { Playback } from './playback';
@@ -36,6 +36,8 @@ import { createPathPanel } from './panels/pathPanel';
 import { installTestApi, type TestTargets } from './testApi';
 import { installAnalysis } from './speed/installAnalysis';
 import { EditorIo } from './io/editorIo';
+import { downloadFile } from './io/download';
+import { confirmDialog } from './dialogs/confirmDialog';
 
 async function loadCoreOrExplain(): Promise<{ core: Core | null; error: string | null }> {
   try {
@@ -68,17 +70,18 @@ interface InitialDocument {
   restored?: boolean;
 }
 
-async function initialDocument(storage: Storage): Promise<InitialDocument> {
-  const saved = loadAutosave(storage);
+async function initialDocument(autosave: Autosave): Promise<InitialDocument> {
+  const saved = autosave.load();
   if (saved.kind === 'restored') {
     const scene = saved.document.scene;
     const manifest = scene.kind === 'sample' ? await loadSceneManifest(scene.id).catch(() => null) : null;
     return { document: saved.document, manifest, message: { text: `Restored your autosaved document (${saved.document.keyframes.length} keyframes).`, tone: 'info' }, restored: true };
   }
-  const setAside = saved.kind === 'set-aside' ? `The autosaved document could not be used (${saved.reason}). It was kept aside under "${saved.backupKey}" and not overwritten; starting from the default scene.` : null;
+  const setAside = saved.kind === 'set-aside' || saved.kind === 'held' ? `The autosaved document could not be used: ${saved.reason} Starting from the default scene.` : null;
   try {
     const manifest = await loadSceneManifest(DEFAULT_SAMPLE_SCENE_ID);
-    return { document: { ...manifest.document, scene: { kind: 'sample', id: manifest.id } }, manifest, message: setAside ? { text: setAside, tone: 'warning' } : null };
+    const tone = saved.kind === 'held' ? 'error' : 'warning';
+    return { document: { ...manifest.document, scene: { kind: 'sample', id: manifest.id } }, manifest, message: setAside ? { text: setAside, tone } : null };
   } catch (error) {
     const text = `The default scene could not be loaded: ${errorMessage(error)}`;
     return { document: createDocument({ kind: 'none' }), manifest: null, message: { text: setAside ? `${setAside} ${text}` : text, tone: 'error' } };
@@ -103,11 +106,12 @@ export async function startEditor(host: HTMLElement): Promise<void> {
 
 async function build(host: HTMLElement): Promise<TestTargets> {
   const storage = window.localStorage;
+  const autosave = new Autosave(storage);
   const renderer = makeRenderer();
   const [{ core, error: coreError }, listings, initial] = await Promise.all([
     loadCoreOrExplain(),
     loadSceneIndex().catch((): SceneListing[] => SAMPLE_SCENE_IDS.map((id) => ({ id, name: id, description: '' }))),
-    initialDocument(storage),
+    initialDocument(autosave),
   ]);
   const prefs: Preferences = loadPreferences(storage);
   const editor = new Editor(initial.document, core, coreError, prefs);
@@ -188,13 +192,40 @@ async function build(host: HTMLElement): Promise<TestTargets> {
     editor.setStatus('The WebGL context was lost (GPU reset). Your work is saved; reload the page to continue.', 'error');
   });
 
-  // Autosave every committed change; report failures (quota) without throwing.
-  let lastSaveFailed = false;
+  // Autosave every committed change; report failures (quota, an unreadable autosave in the way) with what the user can do.
+  let lastSave: SaveOutcome = { ok: true };
   const save = () => {
-    const outcome = saveAutosave(storage, editor.doc);
-    if (!outcome.ok) editor.setStatus(`Autosave failed: ${outcome.message}`, 'error');
-    else if (lastSaveFailed) editor.setStatus('Autosave works again.', 'success');
-    lastSaveFailed = !outcome.ok;
+    const outcome = autosave.save(editor.doc);
+    if (!outcome.ok) editor.setStatus(outcome.message, 'error', autosaveActions(outcome));
+    else if (!lastSave.ok) editor.setStatus('Autosave works again.', 'success');
+    lastSave = outcome;
+  };
+  const autosaveActions = (outcome: SaveOutcome): StatusAction[] => {
+    if (outcome.ok) return [];
+    const exportJson: StatusAction = { label: 'Export JSON', run: () => io.files.exportJson() };
+    if (outcome.cause !== 'held') return [exportJson];
+    const download: StatusAction = {
+      label: 'Download old autosave',
+      run: () => {
+        const text = autosave.heldText();
+        if (text !== null) downloadFile('optflowcam-unreadable-autosave.json', text, 'application/json');
+      },
+    };
+    const discard: StatusAction = {
+      label: 'Discard old autosave',
+      run: () =>
+        void confirmDialog(app, {
+          title: 'Discard the unreadable autosave?',
+          message: 'The earlier autosave cannot be opened and there is no room to back it up. Discarding it deletes it from this browser (download it first to keep a copy) and autosave resumes with your current document.',
+          confirmLabel: 'Discard it',
+          cancelLabel: 'Keep it',
+        }).then((yes) => {
+          if (!yes) return;
+          autosave.discardHeld();
+          save();
+        }),
+    };
+    return [exportJson, download, discard];
   };
   let previousGapCount = editor.gaps.length;
   let previousSampleError: string | null = null;
@@ -216,7 +247,8 @@ async function build(host: HTMLElement): Promise<TestTargets> {
   await scenes.showDocumentScene(initial.manifest?.initialView ?? null);
   save();
   installShortcuts(actions);
-  if (initial.message) editor.setStatus(initial.message.text, initial.message.tone);
+  // The startup message keeps the buttons of a failed first save (e.g. an unreadable autosave that could not be backed up).
+  if (initial.message) editor.setStatus(initial.message.text, initial.message.tone, autosaveActions(lastSave));
   else if (editor.gaps.length > 0) editor.setStatus(gapMessage(editor), 'warning');
   else if (!prefs.helpSeen) {
     editor.setStatus('Orbit with drag, pan with right-drag, zoom with the wheel. Press ? for all keyboard shortcuts.');

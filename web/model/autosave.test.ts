@@ -1,5 +1,5 @@
 import { describe, it, expect } from 'vitest';
-import { AUTOSAVE_KEY, loadAutosave, saveAutosave } from './autosave';
+import { AUTOSAVE_BACKUP_PREFIX, AUTOSAVE_KEY, Autosave, backupKeys, loadAutosave, MAX_AUTOSAVE_BACKUPS, saveAutosave } from './autosave';
 import { FakeStorage } from './storage.testing';
 import { testDocument } from './testing';
 
@@ -17,14 +17,15 @@ describe('saveAutosave', () => {
     const storage = new FakeStorage();
     storage.fullFor.add('*');
     const result = saveAutosave(storage, testDocument(), NOW);
-    expect(result.ok).toBe(false);
-    expect(!result.ok && result.message).toMatch(/storage for this page is full/);
+    expect(result).toEqual({ ok: false, cause: 'full', message: expect.stringMatching(/storage for this page is full.*not saved.*Export JSON/) });
+    // Said once (the editor used to print "Autosave failed: Autosave failed: …").
+    expect(!result.ok && result.message.match(/Autosave failed/g)).toHaveLength(1);
   });
 
   it('reports other storage errors too', () => {
     const storage = new FakeStorage();
     storage.brokenWith = new Error('SecurityError: access denied');
-    expect(saveAutosave(storage, testDocument(), NOW)).toEqual({ ok: false, message: expect.stringContaining('access denied') });
+    expect(saveAutosave(storage, testDocument(), NOW)).toEqual({ ok: false, cause: 'unavailable', message: expect.stringContaining('access denied') });
   });
 });
 
@@ -78,13 +79,96 @@ describe('loadAutosave', () => {
     expect(storage.items.get(`${BACKUP}-3`)).toBe('garbage');
   });
 
-  it('keeps the original in place when the backup cannot be written', () => {
+  it('keeps the original in place when the backup cannot be written, and says autosave is paused', () => {
     const storage = new FakeStorage();
     storage.items.set(AUTOSAVE_KEY, 'garbage');
     storage.fullFor.add(BACKUP);
     const outcome = loadAutosave(storage, NOW);
-    expect(outcome).toEqual({ kind: 'set-aside', backupKey: AUTOSAVE_KEY, reason: expect.stringMatching(/full.*left under/) });
+    expect(outcome).toEqual({ kind: 'held', reason: expect.stringMatching(/full.*left in place.*paused/) });
     expect(storage.items.get(AUTOSAVE_KEY)).toBe('garbage');
     expect(storage.items.has(BACKUP)).toBe(false);
+  });
+});
+
+describe('Autosave: nothing is overwritten before it is safe', () => {
+  const later = (ms: number) => () => new Date(NOW.getTime() + ms);
+
+  it('never overwrites an unreadable autosave it could not back up, and backs it up once there is room', () => {
+    const storage = new FakeStorage();
+    storage.items.set(AUTOSAVE_KEY, 'precious but unreadable');
+    storage.capacity = storage.used + 10; // no room for a copy
+    const autosave = new Autosave(storage, later(0));
+    expect(autosave.load().kind).toBe('held');
+    expect(autosave.heldText()).toBe('precious but unreadable');
+    for (let i = 0; i < 3; i++) {
+      expect(autosave.save(testDocument())).toEqual({ ok: false, cause: 'held', message: expect.stringMatching(/paused.*not saved.*Export JSON/) });
+      expect(storage.items.get(AUTOSAVE_KEY)).toBe('precious but unreadable');
+    }
+    storage.capacity = Infinity; // the user freed some space
+    expect(autosave.save(testDocument())).toEqual({ ok: true });
+    expect(storage.items.get(backupKeys(storage)[0]!)).toBe('precious but unreadable');
+    expect(loadAutosave(storage, NOW)).toEqual({ kind: 'restored', document: testDocument() });
+    expect(autosave.heldText()).toBeNull();
+  });
+
+  it('resumes when the user discards the unreadable autosave', () => {
+    const storage = new FakeStorage();
+    storage.items.set(AUTOSAVE_KEY, 'garbage');
+    storage.fullFor.add(BACKUP);
+    const autosave = new Autosave(storage, later(0));
+    autosave.load();
+    autosave.discardHeld();
+    expect(autosave.save(testDocument())).toEqual({ ok: true });
+  });
+
+  it('backs up unreadable data that appears under the key while the editor runs (another tab) before writing', () => {
+    const storage = new FakeStorage();
+    const autosave = new Autosave(storage, later(5));
+    autosave.load();
+    expect(autosave.save(testDocument())).toEqual({ ok: true });
+    storage.items.set(AUTOSAVE_KEY, '{"savedAt": "x", "document": {"version": 99');
+    expect(autosave.save(testDocument())).toEqual({ ok: true });
+    expect(backupKeys(storage).map((k) => storage.items.get(k))).toEqual(['{"savedAt": "x", "document": {"version": 99']);
+  });
+
+  it('overwrites its own saves and readable autosaves without making backups', () => {
+    const storage = new FakeStorage();
+    saveAutosave(storage, testDocument([]), NOW);
+    const autosave = new Autosave(storage, later(0));
+    expect(autosave.load().kind).toBe('restored');
+    for (let i = 0; i < 5; i++) expect(autosave.save(testDocument())).toEqual({ ok: true });
+    expect(backupKeys(storage)).toEqual([]);
+  });
+});
+
+describe('backups are pruned', () => {
+  const backup = (ms: number) => `${AUTOSAVE_BACKUP_PREFIX}${new Date(NOW.getTime() + ms).toISOString()}`;
+
+  it(`keeps at most ${MAX_AUTOSAVE_BACKUPS}, removing the oldest, at load and for each new backup`, () => {
+    const storage = new FakeStorage();
+    for (let i = 0; i < 6; i++) storage.items.set(backup(-1000 * (i + 1)), `old ${i}`);
+    storage.items.set(AUTOSAVE_KEY, 'garbage');
+    const outcome = loadAutosave(storage, NOW);
+    expect(outcome.kind).toBe('set-aside');
+    expect(backupKeys(storage)).toEqual([backup(-2000), backup(-1000), BACKUP]);
+    expect(storage.items.get(BACKUP)).toBe('garbage');
+  });
+
+  it('orders keys made in the same millisecond by their counter', () => {
+    const storage = new FakeStorage();
+    for (const suffix of ['-10', '', '-2', '-3']) storage.items.set(`${BACKUP}${suffix}`, suffix);
+    expect(backupKeys(storage)).toEqual([BACKUP, `${BACKUP}-2`, `${BACKUP}-3`, `${BACKUP}-10`]);
+  });
+
+  it('makes room for a new backup by pruning the oldest first when the quota is reached', () => {
+    const storage = new FakeStorage();
+    for (let i = 0; i < MAX_AUTOSAVE_BACKUPS; i++) storage.items.set(backup(-1000 * (i + 1)), 'x'.repeat(100));
+    storage.items.set(AUTOSAVE_KEY, 'y'.repeat(100));
+    storage.capacity = storage.used + 20; // room for a key, not for another copy
+    const outcome = loadAutosave(storage, NOW);
+    expect(outcome).toMatchObject({ kind: 'set-aside', backupKey: BACKUP });
+    expect(storage.items.get(BACKUP)).toBe('y'.repeat(100));
+    expect(backupKeys(storage)).toHaveLength(MAX_AUTOSAVE_BACKUPS);
+    expect(storage.items.has(backup(-3000))).toBe(false);
   });
 });

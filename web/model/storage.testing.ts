@@ -7,6 +7,25 @@ export class FakeStorage implements StorageLike {
   readonly fullFor = new Set<string>();
   /** When set, every call throws this (storage disabled). */
   brokenWith: Error | undefined;
+  /** Characters (keys plus values) the storage holds at most; a write beyond it throws a QuotaExceededError. */
+  capacity = Infinity;
+
+  /** Characters stored now (keys plus values). */
+  get used(): number {
+    let total = 0;
+    for (const [k, v] of this.items) total += k.length + v.length;
+    return total;
+  }
+
+  get length(): number {
+    if (this.brokenWith) throw this.brokenWith;
+    return this.items.size;
+  }
+
+  key(index: number): string | null {
+    if (this.brokenWith) throw this.brokenWith;
+    return [...this.items.keys()][index] ?? null;
+  }
 
   getItem(key: string): string | null {
     if (this.brokenWith) throw this.brokenWith;
@@ -15,7 +34,8 @@ export class FakeStorage implements StorageLike {
 
   setItem(key: string, value: string): void {
     if (this.brokenWith) throw this.brokenWith;
-    if (this.fullFor.has('*') || this.fullFor.has(key)) {
+    const after = this.used - (this.items.has(key) ? key.length + this.items.get(key)!.length : 0) + key.length + String(value).length;
+    if (this.fullFor.has('*') || this.fullFor.has(key) || after > this.capacity) {
       const error = new Error('The quota has been exceeded.');
       error.name = 'QuotaExceededError';
       throw error;

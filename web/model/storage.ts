@@ -1,5 +1,9 @@
 /** The part of the Web Storage API (`localStorage`) the model uses; tests pass a fake. */
 export interface StorageLike {
+  /** Number of keys (to list the autosave backups). */
+  readonly length: number;
+  /** The `index`-th key, or null. */
+  key(index: number): string | null;
   getItem(key: string): string | null;
   setItem(key: string, value: string): void;
   removeItem(key: string): void;

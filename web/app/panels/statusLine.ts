@@ -1,17 +1,29 @@
-/** The status line: the latest message (role status, polite live region) and the path summary. */
+/**
+ * The status line: the latest message (role status, polite live region), the buttons
+ * that come with it (e.g. Export JSON when autosave fails), and the path summary.
+ */
 
-import type { Editor } from '../editor';
-import { el } from '../dom';
+import type { Editor, StatusMessage } from '../editor';
+import { el, replaceChildren } from '../dom';
 import { duration, frameCount } from '../../model/time';
 
 export function createStatusLine(editor: Editor): HTMLElement {
   const message = el('span', { className: 'status-message', role: 'status', 'aria-live': 'polite' });
   const summary = el('span', { className: 'status-summary' });
-  const root = el('footer', { className: 'status-line' }, message, summary);
+  const actions = el('span', { className: 'status-actions' });
+  const root = el('footer', { className: 'status-line' }, message, actions, summary);
+  let shown: StatusMessage | null = null;
   editor.onRefresh(() => {
     const { text, tone } = editor.status;
-    if (message.textContent !== text) message.textContent = text;
+    if (message.textContent !== text) {
+      message.textContent = text;
+      message.title = text; // the line is cut with an ellipsis; the whole message on hover
+    }
     message.dataset.tone = tone;
+    if (shown !== editor.status) {
+      shown = editor.status;
+      replaceChildren(actions, ...(shown.actions ?? []).map((a) => el('button', { type: 'button', className: 'btn btn-text btn-small', text: a.label, onclick: () => a.run() })));
+    }
     const doc = editor.doc;
     const keys = doc.keyframes.length;
     const parts = [`${keys} keyframe${keys === 1 ? '' : 's'}`];
