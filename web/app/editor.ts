@@ -21,6 +21,8 @@ import { History } from '../model/history';
 import { duration } from '../model/time';
 import type { Preferences } from '../model/preferences';
 import type { Core, Gap } from '../core/index';
+import { checkFiniteSamples } from '../core/finiteSamples';
+import { firstNonFiniteSample } from '../core/layout';
 import { buildTimeWarp, evenTimes, samplePlayback, type TimeWarp } from '../analysis/timing';
 import { errorMessage } from '../model/errors';
 import type { PathCollision } from './viewport/collisions';
@@ -203,9 +205,12 @@ export class Editor {
         ? previous
         : { warp: buildTimeWarp(this.core, doc.keyframes, doc.settings), keyTimes: doc.keyframes.map((k) => k.time) };
       const { warp } = built;
-      this.samples = warp.identity
+      const samples = warp.identity
         ? this.core.sampleUniform(doc.keyframes, doc.settings, count)
         : samplePlayback(this.core, doc.keyframes, doc.settings, warp, evenTimes(warp.start, warp.end, count));
+      // Never draw a non-finite camera: the path panel and the status line say why instead.
+      checkFiniteSamples(samples, doc.keyframes, (u) => (warp.identity ? u : warp.pathTime(u)));
+      this.samples = samples;
       this.warp = warp;
       this.builtWarp = built;
       // Gap search costs as much as sampling; during a live drag it waits for the commit.
@@ -230,6 +235,7 @@ export class Editor {
     if (cache && cache.doc === this.doc && cache.warp === warp && cache.time === time) return cache.sample;
     try {
       const sample = samplePlayback(this.core, this.doc.keyframes, this.doc.settings, warp, Float64Array.of(time));
+      if (firstNonFiniteSample(sample) >= 0) return null;
       this.sampleCache = { doc: this.doc, warp, time, sample };
       return sample;
     } catch {

@@ -67,3 +67,18 @@ export function sampleTimes(samples: ArrayLike<number>): Float64Array {
 function vec3At(a: ArrayLike<number>, o: number): Vec3 {
   return [a[o]!, a[o + 1]!, a[o + 2]!];
 }
+
+/**
+ * Index of the first sample that is not a usable camera — a non-finite number in any
+ * field, or a zero quaternion — or -1 when every sample is usable.
+ */
+export function firstNonFiniteSample(samples: ArrayLike<number>): number {
+  const n = sampleCount(samples);
+  for (let i = 0; i < n; i++) {
+    const o = i * SAMPLE_STRIDE;
+    for (let j = 0; j < SAMPLE_STRIDE; j++) if (!Number.isFinite(samples[o + j]!)) return i;
+    const q = o + SAMPLE.quaternion;
+    if (samples[q]! === 0 && samples[q + 1]! === 0 && samples[q + 2]! === 0 && samples[q + 3]! === 0) return i;
+  }
+  return -1;
+}
