@@ -10,8 +10,13 @@
  *
  * Numbers are written with JavaScript's shortest round-trip formatting (the one JSON uses),
  * '.' as the decimal separator, so every f64 survives a write → parse round trip exactly.
+ *
+ * Size: the writers produce the file in parts of a thousand frames
+ * (`bakedCsvParts`, `bakedJsonParts`; see `sampleParts` in pose.ts), so a long path is never one giant string (a string
+ * over ~512 MB cannot exist) and the command line streams it to disk; `writeBakedCsv` /
+ * `writeBakedJson` join the parts for small paths and tests.
  */
-import { cameraUp, degrees, frameOf, posesOf, type Quat } from './pose';
+import { cameraUp, degrees, frameOf, poseAt, sampleCount, sampleParts, type Quat } from './pose';
 import type { Vec3 } from '../model/document';
 import { errorMessage } from '../model/errors';
 
@@ -47,26 +52,47 @@ const CONVENTIONS =
   'right-handed, Y up, scene units; time in seconds; frame = round(time*fps); ' +
   'quaternion (x,y,z,w) of a camera looking down local -Z with local +Y up; up = local +Y in world; vfovDeg vertical, degrees';
 
+/** Sample `i` as a baked frame. `fps` only numbers the frame. */
+function bakeSample(samples: Float64Array, i: number, fps: number): BakedFrame {
+  const p = poseAt(samples, i);
+  return { frame: frameOf(p.time, fps), time: p.time, eye: p.eye, poi: p.poi, up: cameraUp(p.quaternion), quaternion: p.quaternion, vfovDeg: degrees(p.vfovRad) };
+}
+
+function checkFps(fps: number): void {
+  if (!(fps > 0)) throw new RangeError(`fps must be > 0, got ${fps}`);
+}
+
 /** One baked frame per sample. `fps` only numbers the frames. */
 export function bakeSamples(samples: Float64Array, fps: number): BakedFrame[] {
-  if (!(fps > 0)) throw new RangeError(`fps must be > 0, got ${fps}`);
-  return posesOf(samples).map((p) => ({
-    frame: frameOf(p.time, fps),
-    time: p.time,
-    eye: p.eye,
-    poi: p.poi,
-    up: cameraUp(p.quaternion),
-    quaternion: p.quaternion,
-    vfovDeg: degrees(p.vfovRad),
-  }));
+  checkFps(fps);
+  return Array.from({ length: sampleCount(samples) }, (_, i) => bakeSample(samples, i, fps));
 }
 
 export function bakedPath(samples: Float64Array, fps: number): BakedCameraPath {
   return { format: BAKED_FORMAT, version: BAKED_VERSION, fps, conventions: CONVENTIONS, frames: bakeSamples(samples, fps) };
 }
 
+/**
+ * The baked JSON document in parts; their concatenation is exactly
+ * `JSON.stringify(bakedPath(samples, fps), null, 1) + '\n'`.
+ */
+export function* bakedJsonParts(samples: Float64Array, fps: number): Generator<string> {
+  checkFps(fps);
+  const head = JSON.stringify({ format: BAKED_FORMAT, version: BAKED_VERSION, fps, conventions: CONVENTIONS, frames: [] }, null, 1);
+  const n = sampleCount(samples);
+  if (n === 0) {
+    yield `${head}\n`;
+    return;
+  }
+  // Each frame as JSON.stringify writes it at depth 2 of the document (indent 1 per level).
+  const frame = (i: number) => `${i === 0 ? '' : ','}\n  ${JSON.stringify(bakeSample(samples, i, fps), null, 1).replace(/\n/g, '\n  ')}`;
+  yield `${head.slice(0, -'[]\n}'.length)}[`;
+  yield* sampleParts(samples, frame);
+  yield '\n ]\n}\n';
+}
+
 export function writeBakedJson(samples: Float64Array, fps: number): string {
-  return JSON.stringify(bakedPath(samples, fps), null, 1) + '\n';
+  return [...bakedJsonParts(samples, fps)].join('');
 }
 
 /** CSV columns, in order. */
@@ -79,10 +105,16 @@ function frameRow(f: BakedFrame): number[] {
   return [f.frame, f.time, ...f.eye, ...f.poi, ...f.up, ...f.quaternion, f.vfovDeg];
 }
 
-/** Header row plus one row per frame; `\n` line ends; numbers via `String(n)`. */
+/** Header row plus one row per frame, in parts; `\n` line ends; numbers via `String(n)`. */
+export function* bakedCsvParts(samples: Float64Array, fps: number): Generator<string> {
+  checkFps(fps);
+  yield `${CSV_COLUMNS.join(',')}\n`;
+  yield* sampleParts(samples, (i) => `${frameRow(bakeSample(samples, i, fps)).join(',')}\n`);
+}
+
+/** {@link bakedCsvParts} as one string. */
 export function writeBakedCsv(samples: Float64Array, fps: number): string {
-  const rows = bakeSamples(samples, fps).map((f) => frameRow(f).map(String).join(','));
-  return [CSV_COLUMNS.join(','), ...rows].join('\n') + '\n';
+  return [...bakedCsvParts(samples, fps)].join('');
 }
 
 function frameFromRow(row: number[]): BakedFrame {

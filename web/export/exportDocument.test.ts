@@ -9,7 +9,7 @@ import { createDocument, eyeOf, keyframeFromView, type CameraDocument, type Keyf
 import { buildTimeWarp } from '../analysis/timing';
 import { loadTestCore, sceneDocument } from '../analysis/testing';
 import { parseBakedJson, type BakedFrame } from './baked';
-import { exportDocument, frameTimes, type PathSampler } from './exportDocument';
+import { exportDocument, exportText, frameTimes, type PathSampler } from './exportDocument';
 
 const core = loadTestCore();
 /** Frames this close to a keyframe's playback time are left out of the speed ratio (see speedRatio). */
@@ -35,7 +35,7 @@ function withTiming(doc: CameraDocument, timing: Timing): CameraDocument {
 }
 
 function bakedFrames(doc: CameraDocument): BakedFrame[] {
-  const parsed = parseBakedJson(exportDocument(doc, core, 'json').content as string);
+  const parsed = parseBakedJson(exportText(exportDocument(doc, core, 'json')));
   if (!parsed.ok) throw new Error(parsed.message);
   return parsed.path.frames;
 }

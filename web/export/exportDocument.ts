@@ -9,12 +9,19 @@
  * ease in/out; web/analysis/timing.ts) maps each to the path time that is sampled, and the
  * written time column is the playback time — so every export plays like the editor's preview.
  * Keyframe timing without easing samples the frame times directly (the identity).
+ *
+ * Bounded work: the frame count is checked against {@link MAX_EXPORT_FRAMES} before
+ * anything is allocated (a valid 1e6 s path at 240 fps would otherwise need gigabytes),
+ * text formats come out in parts (`ExportResult.parts`, streamed by the CLI), and the
+ * samples are checked before writing: no export ever holds a non-finite number.
  */
 import type { CameraDocument, Keyframe, Settings } from '../model/document';
 import { buildTimeWarp, samplePlayback } from '../analysis/timing';
-import { writeBakedCsv, writeBakedJson } from './baked';
-import { writeEmbeddedGltf, writeGlb } from './gltf';
-import { writeGsc, type GscOptions } from './gsc';
+import { checkFiniteSamples } from '../core/finiteSamples';
+import { errorMessage } from '../model/errors';
+import { bakedCsvParts, bakedJsonParts } from './baked';
+import { gltfPrecisionWarnings, writeEmbeddedGltf, writeGlb } from './gltf';
+import { gscParts, type GscOptions } from './gsc';
 import { sampleCount } from './pose';
 
 export type ExportFormat = 'glb' | 'gltf' | 'csv' | 'json' | 'gsc';
@@ -40,8 +47,12 @@ export interface ExportOptions {
 }
 
 export interface ExportResult {
-  /** File content: text formats as a string, .glb as bytes. */
-  content: string | Uint8Array;
+  /**
+   * The file's content in order, a fresh iteration each call: text formats as strings of a
+   * thousand frames each (made as they are read), .glb as one byte array. Write or join
+   * them (see {@link exportText}); never one giant string.
+   */
+  parts(): Iterable<string | Uint8Array>;
   mimeType: string;
   extension: ExportFormat;
   frames: number;
@@ -53,37 +64,80 @@ const MIME: Record<ExportFormat, string> = {
   glb: 'model/gltf-binary', gltf: 'model/gltf+json', csv: 'text/csv', json: 'application/json', gsc: 'text/plain',
 };
 
-/** Times of every frame, seconds (see module comment). */
-export function frameTimes(doc: CameraDocument, fps: number): Float64Array {
+/**
+ * Most frames one export writes (9 h 15 min at 30 fps, 69 min at 240 fps): about 36 MB of
+ * glTF, 330 MB of CSV. A longer export is refused before anything is sampled.
+ */
+export const MAX_EXPORT_FRAMES = 1_000_000;
+
+/** An export refused before any work because of its size; the message names the limit. */
+export class ExportLimitError extends RangeError {
+  override name = 'ExportLimitError';
+}
+
+/** Frames an export of `doc` at `fps` writes: floor(duration·fps) + 1, 0 with fewer than 2 keyframes. */
+export function exportFrameCount(doc: CameraDocument, fps: number): number {
   const keys = doc.keyframes;
-  if (keys.length < 2) return new Float64Array(0);
+  if (keys.length < 2) return 0;
+  // The tolerance keeps a last key that lies on a frame despite rounding (e.g. 0.1·30).
+  return Math.floor((keys[keys.length - 1]!.time - keys[0]!.time) * fps + 1e-9) + 1;
+}
+
+/** Why an export of `doc` at `fps` is refused for its size, or null when it fits. */
+export function exportLimitProblem(doc: CameraDocument, fps: number): string | null {
+  const frames = exportFrameCount(doc, fps);
+  if (frames <= MAX_EXPORT_FRAMES) return null;
+  const seconds = doc.keyframes[doc.keyframes.length - 1]!.time - doc.keyframes[0]!.time;
+  const count = (n: number) => n.toLocaleString('en-US');
+  return `this path is ${count(frames)} frames long (${count(seconds)} s at ${fps} fps), and an export holds at most ${count(MAX_EXPORT_FRAMES)} frames; lower the frame rate or shorten the path`;
+}
+
+/** Times of every frame, seconds (see module comment). Throws ExportLimitError beyond MAX_EXPORT_FRAMES. */
+export function frameTimes(doc: CameraDocument, fps: number): Float64Array {
+  const problem = exportLimitProblem(doc, fps);
+  if (problem) throw new ExportLimitError(problem);
+  const keys = doc.keyframes;
+  const count = exportFrameCount(doc, fps);
+  if (count === 0) return new Float64Array(0);
   const first = keys[0]!.time;
   const last = keys[keys.length - 1]!.time;
-  // The tolerance keeps a last key that lies on a frame despite rounding (e.g. 0.1·30).
-  const count = Math.floor((last - first) * fps + 1e-9) + 1;
   return Float64Array.from({ length: count }, (_, i) => Math.min(first + i / fps, last));
 }
 
-/** The path at every frame's playback time (layout SAMPLE_STRIDE, time field = playback time). */
+/** The path at every frame's playback time (layout SAMPLE_STRIDE, time field = playback time); only finite cameras. */
 function sampleFrames(doc: CameraDocument, core: PathSampler, fps: number): Float64Array {
   const settings = { ...doc.settings, fps };
   const times = frameTimes(doc, fps);
   const { mode, ease } = settings.timing;
-  if (mode === 'keyframes' && ease === 'none') return core.samplePath(doc.keyframes, settings, times);
+  if (mode === 'keyframes' && ease === 'none') {
+    const samples = core.samplePath(doc.keyframes, settings, times);
+    checkFiniteSamples(samples, doc.keyframes);
+    return samples;
+  }
   const { imageFlowSpeed } = core;
   if (mode === 'constant-speed' && !imageFlowSpeed) {
     throw new RangeError('settings.timing.mode "constant-speed" needs the core\'s imageFlowSpeed to measure the path; this sampler has none');
   }
   const measurer = { samplePath: core.samplePath.bind(core), imageFlowSpeed: imageFlowSpeed ? imageFlowSpeed.bind(core) : () => new Float64Array(0) };
   const warp = buildTimeWarp(measurer, doc.keyframes, settings);
-  return samplePlayback(measurer, doc.keyframes, settings, warp, times);
+  const samples = samplePlayback(measurer, doc.keyframes, settings, warp, times);
+  checkFiniteSamples(samples, doc.keyframes, (u) => warp.pathTime(u));
+  return samples;
 }
 
-/** Samples and writes. Throws (CoreError / RangeError) with a message on unusable input. */
-export function exportDocument(doc: CameraDocument, core: PathSampler, format: ExportFormat, options: ExportOptions = {}): ExportResult {
-  const fps = options.fps ?? doc.settings.fps;
+function checkInput(doc: CameraDocument, fps: number): void {
   if (!(fps > 0) || !Number.isFinite(fps)) throw new RangeError(`fps must be a positive number, got ${fps}`);
   if (doc.keyframes.length < 2) throw new RangeError(`the document has ${doc.keyframes.length} keyframe(s); a path needs at least 2`);
+}
+
+/**
+ * Samples and writes. Throws with a message on unusable input: ExportLimitError (too many
+ * frames, before any work), NonFiniteCameraError (the path has no valid camera somewhere),
+ * the core's CoreError, RangeError.
+ */
+export function exportDocument(doc: CameraDocument, core: PathSampler, format: ExportFormat, options: ExportOptions = {}): ExportResult {
+  const fps = options.fps ?? doc.settings.fps;
+  checkInput(doc, fps);
   const samples = sampleFrames(doc, core, fps);
   const frames = sampleCount(samples);
   const base = { mimeType: MIME[format], extension: format, frames, fps };
@@ -91,17 +145,55 @@ export function exportDocument(doc: CameraDocument, core: PathSampler, format: E
   switch (format) {
     case 'glb': {
       const r = writeGlb(samples, gltfOptions);
-      return { ...base, content: r.bytes, warnings: r.warnings };
+      return { ...base, parts: () => [r.bytes], warnings: r.warnings };
     }
     case 'gltf': {
       const r = writeEmbeddedGltf(samples, gltfOptions);
-      return { ...base, content: r.text, warnings: r.warnings };
+      return { ...base, parts: () => [r.text], warnings: r.warnings };
     }
     case 'csv':
-      return { ...base, content: writeBakedCsv(samples, fps), warnings: [] };
+      return { ...base, parts: () => bakedCsvParts(samples, fps), warnings: [] };
     case 'json':
-      return { ...base, content: writeBakedJson(samples, fps), warnings: [] };
-    case 'gsc':
-      return { ...base, content: writeGsc(samples, { ...options.gsc, fps }), warnings: [] };
+      return { ...base, parts: () => bakedJsonParts(samples, fps), warnings: [] };
+    case 'gsc': {
+      const gsc = { ...options.gsc, fps };
+      // Options are checked now (the generator would only check them when first read).
+      gscParts(samples, gsc).next();
+      return { ...base, parts: () => gscParts(samples, gsc), warnings: [] };
+    }
+  }
+}
+
+/** The text of a text export (small paths and tests; a long export should be written part by part). */
+export function exportText(result: ExportResult): string {
+  let text = '';
+  for (const part of result.parts()) {
+    if (typeof part !== 'string') throw new TypeError(`a .${result.extension} export is binary, not text`);
+    text += part;
+  }
+  return text;
+}
+
+/** What the export dialog shows before writing anything: one sampling of the frames, bounded by MAX_EXPORT_FRAMES. */
+export interface ExportPreview {
+  frames: number;
+  fps: number;
+  /** Why this export is refused (size, a non-finite camera, the core), or null. */
+  problem: string | null;
+  /** glTF's float32 warning without and with the origin shift (null: precise enough). */
+  gltf: { plain: string | null; shifted: string | null };
+}
+
+/** Frame count, refusal reason and glTF precision of an export of `doc`, without writing it. Never throws. */
+export function previewExport(doc: CameraDocument, core: PathSampler, fps: number = doc.settings.fps): ExportPreview {
+  const frames = exportFrameCount(doc, fps);
+  const none = { plain: null, shifted: null };
+  try {
+    checkInput(doc, fps);
+    const limit = exportLimitProblem(doc, fps);
+    if (limit) return { frames, fps, problem: limit, gltf: none };
+    return { frames, fps, problem: null, gltf: gltfPrecisionWarnings(sampleFrames(doc, core, fps)) };
+  } catch (error) {
+    return { frames, fps, problem: errorMessage(error), gltf: none };
   }
 }

@@ -10,7 +10,8 @@
  * zoom paths: with the origin at the final POI, the tiny steps near the target have tiny
  * coordinates, and the huge coordinates far away come with huge steps.
  */
-import { posesOf, distance } from './pose';
+import { distance, sampleCount } from './pose';
+import { sampleEye } from '../core/layout';
 import type { Vec3 } from '../model/document';
 
 /** float32 relative rounding bound, 2⁻²⁴. */
@@ -35,15 +36,16 @@ export interface PrecisionReport {
 const maxNorm = (e: Vec3, o: Vec3) => Math.max(Math.abs(e[0] - o[0]), Math.abs(e[1] - o[1]), Math.abs(e[2] - o[2]));
 
 export function float32Precision(samples: Float64Array, origin: Vec3 = [0, 0, 0]): PrecisionReport {
-  const eyes = posesOf(samples).map((p) => p.eye);
+  const n = sampleCount(samples);
   let magnitude = 0;
-  for (const e of eyes) magnitude = Math.max(magnitude, maxNorm(e, origin));
+  for (let i = 0; i < n; i++) magnitude = Math.max(magnitude, maxNorm(sampleEye(samples, i), origin));
   let smallestStep = Infinity;
   let relativeError = 0;
   let worstSample = 0;
-  for (let i = 1; i < eyes.length; i++) {
-    const a = eyes[i - 1]!;
-    const b = eyes[i]!;
+  let b = n > 0 ? sampleEye(samples, 0) : origin;
+  for (let i = 1; i < n; i++) {
+    const a = b;
+    b = sampleEye(samples, i);
     const d = distance(b, a);
     if (d === 0) continue;
     smallestStep = Math.min(smallestStep, d);

@@ -26,7 +26,8 @@
  */
 import { float32Precision, type PrecisionReport } from './float32Precision';
 import { packEmbeddedGltf, packGlb, type GltfJson } from './glb';
-import { distance, dot4, posesOf, type Quat } from './pose';
+import { distance, poseAt, sampleCount } from './pose';
+import { sampleOffset, samplePoi } from '../core/layout';
 import type { Vec3 } from '../model/document';
 
 export const YFOV_POINTER = '/cameras/0/perspective/yfov';
@@ -58,15 +59,25 @@ export interface GltfCameraExport {
   precision: PrecisionReport;
 }
 
-function continuousQuaternions(qs: Quat[]): Quat[] {
-  const out: Quat[] = [];
-  for (const q of qs) {
-    const n = Math.hypot(...q);
-    let u: Quat = [q[0] / n, q[1] / n, q[2] / n, q[3] / n];
-    const prev = out[out.length - 1];
-    if (prev && dot4(prev, u) < 0) u = [-u[0], -u[1], -u[2], -u[3]];
-    out.push(u);
+/** The samples' quaternions, normalised, each flipped when it points away from the previous one. */
+function continuousQuaternions(samples: Float64Array, n: number): Float32Array {
+  const out = new Float32Array(4 * n);
+  let previous = [0, 0, 0, 0];
+  for (let i = 0; i < n; i++) {
+    const o = sampleOffset(i, 'quaternion');
+    const q = [samples[o]!, samples[o + 1]!, samples[o + 2]!, samples[o + 3]!];
+    const norm = Math.hypot(q[0]!, q[1]!, q[2]!, q[3]!);
+    const sign = i > 0 && q.reduce((dot, c, k) => dot + c * previous[k]!, 0) < 0 ? -1 : 1;
+    previous = q.map((c) => (sign * c) / norm);
+    out.set(previous, 4 * i);
   }
+  return out;
+}
+
+/** Every sample's field `pick(i)` as float32. */
+function float32Of(n: number, pick: (i: number) => number): Float32Array {
+  const out = new Float32Array(n);
+  for (let i = 0; i < n; i++) out[i] = pick(i);
   return out;
 }
 
@@ -78,23 +89,22 @@ function resolveOrigin(option: GltfCameraOptions['originShift'], lastPoi: Vec3):
 
 /** Builds the glTF JSON and its binary buffer. Throws RangeError on unusable input. */
 export function buildCameraGltf(samples: Float64Array, options: GltfCameraOptions): GltfCameraExport {
-  const poses = posesOf(samples);
-  const n = poses.length;
+  const n = sampleCount(samples);
   if (n === 0) throw new RangeError('no samples to export');
   if (!(options.aspect > 0)) throw new RangeError(`aspect must be > 0, got ${options.aspect}`);
-  const origin = resolveOrigin(options.originShift, poses[n - 1]!.poi);
+  const origin = resolveOrigin(options.originShift, samplePoi(samples, n - 1));
   const shift = origin ?? [0, 0, 0];
   const name = options.name ?? 'OptFlowCam camera';
 
-  const times = new Float32Array(poses.map((p) => p.time));
+  const times = float32Of(n, (i) => samples[sampleOffset(i, 'time')]!);
   for (let i = 1; i < n; i++) {
     if (!(times[i]! > times[i - 1]!)) {
       throw new RangeError(`sample times must strictly increase in float32; samples ${i - 1} and ${i} give ${times[i - 1]} and ${times[i]} s`);
     }
   }
-  const translations = new Float32Array(poses.flatMap((p) => p.eye.map((c, k) => c - shift[k]!)));
-  const rotations = new Float32Array(continuousQuaternions(poses.map((p) => p.quaternion)).flat());
-  const yfovs = new Float32Array(poses.map((p) => p.vfovRad));
+  const translations = float32Of(3 * n, (j) => samples[sampleOffset(Math.floor(j / 3), 'eye') + (j % 3)]! - shift[j % 3]!);
+  const rotations = continuousQuaternions(samples, n);
+  const yfovs = float32Of(n, (i) => samples[sampleOffset(i, 'vfov')]!);
 
   const arrays = [times, translations, rotations, yfovs];
   const bin = new Uint8Array(arrays.reduce((s, a) => s + a.byteLength, 0));
@@ -113,7 +123,9 @@ export function buildCameraGltf(samples: Float64Array, options: GltfCameraOption
     accessor(3, 'SCALAR'),
   ];
 
-  const minPoiDistance = Math.min(...poses.map((p) => distance(p.eye, p.poi)));
+  // A loop, not Math.min(...): spreading 130k arguments overflows the call stack.
+  let minPoiDistance = Infinity;
+  for (let i = 0; i < n; i++) minPoiDistance = Math.min(minPoiDistance, poiDistance(samples, i));
   const znear = options.znear ?? Math.max(minPoiDistance * ZNEAR_FRACTION_OF_POI_DISTANCE, Number.MIN_VALUE);
   const extras = origin ? { extras: { originShift: origin } } : {};
   const cameraNode = { name, camera: 0, translation: Array.from(translations.subarray(0, 3)), rotation: Array.from(rotations.subarray(0, 4)), ...extras };
@@ -148,17 +160,38 @@ export function buildCameraGltf(samples: Float64Array, options: GltfCameraOption
   };
 
   const precision = float32Precision(samples, shift);
-  const warnings: string[] = [];
-  if (precision.lossy) {
-    const advice = origin ? 'even after the origin shift; shorten the path or export CSV/JSON (f64)' : 'use the originShift option';
-    const p = poses[precision.worstSample]!;
-    warnings.push(
-      `float32 precision: at ${p.time.toFixed(3)} s the eye moves ${distance(p.eye, poses[precision.worstSample - 1]!.eye).toExponential(3)} ` +
-      `per frame, a relative step error of ` +
-      `${precision.relativeError.toExponential(2)} in float32 (limit 1e-3; path coordinates up to ${precision.magnitude.toExponential(3)}); ${advice}`,
-    );
-  }
-  return { json, bin, warnings, origin, precision };
+  const warning = precisionWarning(samples, precision, origin !== null);
+  return { json, bin, warnings: warning ? [warning] : [], origin, precision };
+}
+
+/** The eye–POI distance of sample `i`, scene units. */
+function poiDistance(samples: Float64Array, i: number): number {
+  const p = poseAt(samples, i);
+  return distance(p.eye, p.poi);
+}
+
+/** The float32 precision warning for `report`, or null when float32 is precise enough. */
+function precisionWarning(samples: Float64Array, report: PrecisionReport, shifted: boolean): string | null {
+  if (!report.lossy) return null;
+  const advice = shifted ? 'even after the origin shift; shorten the path or export CSV/JSON (f64)' : 'use the originShift option';
+  const p = poseAt(samples, report.worstSample);
+  const step = distance(p.eye, poseAt(samples, report.worstSample - 1).eye);
+  return (
+    `float32 precision: at ${p.time.toFixed(3)} s the eye moves ${step.toExponential(3)} per frame, a relative step error of ` +
+    `${report.relativeError.toExponential(2)} in float32 (limit 1e-3; path coordinates up to ${report.magnitude.toExponential(3)}); ${advice}`
+  );
+}
+
+/**
+ * The glTF precision warnings of `samples` without and with the origin shift (the last
+ * POI), without building the file: what the export dialog shows.
+ */
+export function gltfPrecisionWarnings(samples: Float64Array): { plain: string | null; shifted: string | null } {
+  const n = sampleCount(samples);
+  if (n === 0) return { plain: null, shifted: null };
+  const plain = precisionWarning(samples, float32Precision(samples), false);
+  const shifted = plain === null ? null : precisionWarning(samples, float32Precision(samples, samplePoi(samples, n - 1)), true);
+  return { plain, shifted };
 }
 
 export function writeGlb(samples: Float64Array, options: GltfCameraOptions): { bytes: Uint8Array; warnings: string[] } {

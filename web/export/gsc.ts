@@ -15,11 +15,17 @@
  * mapping is the identity: our +Y ↦ north celestial pole, our +Z ↦ vernal equinox
  * direction, our +X ↦ RA 90°. Direction and up are unit vectors and are not scaled.
  */
-import { cameraForward, cameraUp, posesOf } from './pose';
+import { cameraForward, cameraUp, poseAt, sampleParts } from './pose';
 import type { Vec3 } from '../model/document';
 
 /** Metres → Gaia Sky internal units (1 iu = 1e9 m, Gaia Sky's default). */
 export const METRES_TO_GAIA_IU = 1e-9;
+/**
+ * Allowed `unitScale` range. Scaled positions stay finite (coordinates are at most a few
+ * 1e30, so the product stays below 1e61) and meaningful (no underflow to zero).
+ */
+export const UNIT_SCALE_MIN = 1e-30;
+export const UNIT_SCALE_MAX = 1e30;
 
 export interface GscOptions {
   /** Scene units → Gaia Sky internal units. Default {@link METRES_TO_GAIA_IU}. */
@@ -41,19 +47,25 @@ export interface GscRow {
   up: Vec3;
 }
 
-/** One row per sample (the caller samples at frame times). */
-export function writeGsc(samples: Float64Array, options: GscOptions): string {
+/** One row per sample (the caller samples at frame times), in parts (see `sampleParts` in pose.ts). */
+export function* gscParts(samples: Float64Array, options: GscOptions): Generator<string> {
   const scale = options.unitScale ?? METRES_TO_GAIA_IU;
   const origin = options.originIu ?? [0, 0, 0];
   const start = options.startEpochMs ?? 0;
-  if (!(scale > 0) || !Number.isFinite(scale)) throw new RangeError(`unitScale must be a positive finite number, got ${scale}`);
+  if (!(scale >= UNIT_SCALE_MIN && scale <= UNIT_SCALE_MAX)) throw new RangeError(`unitScale must be a positive number from ${UNIT_SCALE_MIN} to ${UNIT_SCALE_MAX}, got ${scale}`);
   if (!(options.fps > 0)) throw new RangeError(`fps must be > 0, got ${options.fps}`);
-  const rows = posesOf(samples).map((p) => {
-    const pos = p.eye.map((c, i) => c * scale + origin[i]!);
-    const values = [Math.round(start + p.time * 1000), ...pos, ...cameraForward(p.quaternion), ...cameraUp(p.quaternion)];
-    return values.map(String).join(',');
-  });
-  return [`#fps ${options.fps}`, GSC_HEADER, ...rows].join('\n') + '\n';
+  const row = (i: number) => {
+    const p = poseAt(samples, i);
+    const pos = p.eye.map((c, k) => c * scale + origin[k]!);
+    return `${[Math.round(start + p.time * 1000), ...pos, ...cameraForward(p.quaternion), ...cameraUp(p.quaternion)].join(',')}\n`;
+  };
+  yield `#fps ${options.fps}\n${GSC_HEADER}\n`;
+  yield* sampleParts(samples, row);
+}
+
+/** {@link gscParts} as one string. */
+export function writeGsc(samples: Float64Array, options: GscOptions): string {
+  return [...gscParts(samples, options)].join('');
 }
 
 /** Reads a `.gsc` file as Gaia Sky does (comma or white-space separated; `#` comments). Never throws. */

@@ -38,7 +38,23 @@ export function poseAt(samples: Float64Array, i: number): CameraPose {
   };
 }
 
-/** All samples as poses. */
+/** Samples per part of a text export: about 0.3 MB of CSV, 0.6 MB of baked JSON. */
+export const SAMPLES_PER_PART = 1000;
+
+/**
+ * `render(i)` of every sample, joined into parts of SAMPLES_PER_PART samples: a text
+ * export of any length without one giant string (and the CLI writes each part as it comes).
+ */
+export function* sampleParts(samples: Float64Array, render: (i: number) => string): Generator<string> {
+  const n = sampleCount(samples);
+  for (let start = 0; start < n; start += SAMPLES_PER_PART) {
+    let part = '';
+    for (let i = start; i < Math.min(n, start + SAMPLES_PER_PART); i++) part += render(i);
+    yield part;
+  }
+}
+
+/** All samples as poses (small paths and tests; exporters read sample by sample). */
 export function posesOf(samples: Float64Array): CameraPose[] {
   const n = sampleCount(samples);
   return Array.from({ length: n }, (_, i) => poseAt(samples, i));

@@ -2,16 +2,19 @@
  * The export dialog ("Export…"): one place for every camera-path format — glTF (.glb,
  * .gltf), baked cameras (CSV, JSON) and the Gaia Sky camera path (.gsc) — with the frame
  * count and fps, and for glTF the float32 precision warning of web/export with an
- * "Origin shift" checkbox when the warning applies.
+ * "Origin shift" checkbox when the warning applies. Opening it samples the path once
+ * (web/export's previewExport, bounded by MAX_EXPORT_FRAMES; an export over the limit is
+ * explained, not sampled) and writes nothing.
  */
 
 import type { ExportFormat } from '../../export/exportDocument';
-import { frameCount, duration } from '../../model/time';
+import { duration } from '../../model/time';
 import type { Editor } from '../editor';
 import { el } from '../dom';
+import { asSentence } from '../../model/errors';
 import { downloadName } from './fileNames';
 import { openModal } from '../dialogs/modal';
-import { exportAndDownload, exportBlocker, tryExport } from './pathExport';
+import { exportAndDownload, exportBlocker, exportPreview } from './pathExport';
 
 interface FormatChoice {
   format: ExportFormat;
@@ -29,34 +32,22 @@ const CHOICES: readonly FormatChoice[] = [
 
 const isGltf = (f: ExportFormat) => f === 'glb' || f === 'gltf';
 
-/** glTF precision outlook for the current path, computed once per dialog. */
-interface PrecisionOutlook {
-  /** The exporter's warning without an origin shift, or null when float32 is enough. */
-  plain: string | null;
-  /** The warning that remains with the origin shift, or null. */
-  shifted: string | null;
-}
-
-function precisionOutlook(editor: Editor): PrecisionOutlook {
-  const plain = tryExport(editor, 'glb')?.warnings[0] ?? null;
-  const shifted = plain === null ? null : (tryExport(editor, 'glb', { originShift: true })?.warnings[0] ?? null);
-  return { plain, shifted };
-}
-
 /** True when a glTF export of the current path would lose precision without an origin shift. */
 export function gltfNeedsOriginShift(editor: Editor): boolean {
-  return precisionOutlook(editor).plain !== null;
+  const preview = exportPreview(editor);
+  return preview !== null && preview.problem === null && preview.gltf.plain !== null;
 }
 
 /** Opens the dialog with `initial` selected. */
 export function openExportDialog(host: HTMLElement, editor: Editor, initial: ExportFormat = 'glb'): void {
   const blocker = exportBlocker(editor);
-  if (blocker) {
-    editor.setStatus(`Nothing to export: ${blocker}.`, 'error');
+  const preview = exportPreview(editor);
+  if (blocker || !preview) {
+    editor.setStatus(`Nothing to export: ${blocker ?? 'the path cannot be sampled'}.`, 'error');
     return;
   }
   const doc = editor.doc;
-  const outlook = precisionOutlook(editor);
+  const outlook = preview.gltf;
   let format: ExportFormat = initial;
 
   const radios = CHOICES.map((c) => {
@@ -80,11 +71,13 @@ export function openExportDialog(host: HTMLElement, editor: Editor, initial: Exp
     el('p', { className: 'export-hint', text: 'Subtracts the last POI from every eye; the camera hangs under an “origin” node, so world poses stay the same and the animated values stay precise.' }),
   );
   const fileName = el('span', { className: 'export-file-name' });
-  const frames = frameCount(doc);
+  const frames = preview.frames.toLocaleString('en-US');
   const summary = el('p', { className: 'export-summary' }, `${frames} frames at ${doc.settings.fps} fps (${duration(doc).toFixed(2)} s), sampled as the camera view shows them.`);
+  const refusal = preview.problem ? el('p', { className: 'export-warning', role: 'alert', 'data-tone': 'warning', text: `This path cannot be exported: ${asSentence(preview.problem)}` }) : null;
 
   const modal = openModal(host, 'Export camera path', 'export-dialog', (close) => [
     summary,
+    ...(refusal ? [refusal] : []),
     el('fieldset', { className: 'export-formats' }, el('legend', { text: 'Format' }), ...radios),
     gltfOptions,
     el(
@@ -96,6 +89,7 @@ export function openExportDialog(host: HTMLElement, editor: Editor, initial: Exp
         type: 'button',
         className: 'btn btn-text btn-primary',
         text: 'Download',
+        disabled: preview.problem !== null,
         onclick: () => {
           const options = isGltf(format) ? { originShift: originShift.checked && outlook.plain !== null } : {};
           if (exportAndDownload(editor, format, options)) close();

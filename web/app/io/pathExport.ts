@@ -4,7 +4,7 @@
  * Errors become status messages; the file is downloaded as `<scene>-camera.<ext>`.
  */
 
-import { exportDocument, type ExportFormat, type ExportOptions, type ExportResult } from '../../export/exportDocument';
+import { exportDocument, previewExport, type ExportFormat, type ExportOptions, type ExportPreview, type ExportResult } from '../../export/exportDocument';
 import type { Editor } from '../editor';
 import { errorMessage } from '../../model/errors';
 import { downloadFile } from './download';
@@ -18,14 +18,13 @@ export function exportBlocker(editor: Editor): string | null {
   return null;
 }
 
-/** Runs the exporter without downloading (for the dialog's precision preview); null on failure. */
-export function tryExport(editor: Editor, format: ExportFormat, options: ExportOptions = {}): ExportResult | null {
-  if (exportBlocker(editor) !== null) return null;
-  try {
-    return exportDocument(editor.doc, editor.core!, format, options);
-  } catch {
-    return null;
-  }
+/**
+ * Frame count, refusal reason and glTF precision of exporting the current path, without
+ * writing anything (one bounded sampling; none when the export is too large); null when
+ * the path cannot be exported at all.
+ */
+export function exportPreview(editor: Editor): ExportPreview | null {
+  return exportBlocker(editor) === null ? previewExport(editor.doc, editor.core!) : null;
 }
 
 /** Exports and downloads; reports the outcome in the status line. Returns true when a file was written. */
@@ -43,7 +42,7 @@ export function exportAndDownload(editor: Editor, format: ExportFormat, options:
     return false;
   }
   const name = downloadName(editor.doc, format);
-  downloadFile(name, result.content, result.mimeType);
+  downloadFile(name, result.parts(), result.mimeType);
   const summary = `Exported ${name}: ${result.frames} frames at ${result.fps} fps.`;
   if (result.warnings.length > 0) editor.setStatus(`${summary} Warning: ${result.warnings.join(' ')}`, 'warning');
   else editor.setStatus(summary, 'success');
