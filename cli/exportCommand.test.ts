@@ -1,3 +1,4 @@
+import { normalize } from 'node:path';
 import { describe, expect, test } from 'vitest';
 import * as THREE from 'three';
 import { eyeOf, type Keyframe, type Settings } from '../web/model/document';
@@ -35,16 +36,22 @@ function fakeIo(files: Record<string, string>, core: () => PathSampler = () => l
   const written = new Map<string, string | Uint8Array>();
   const out: string[] = [];
   const err: string[] = [];
+  const read = (p: string) => {
+    const text = Object.hasOwn(files, p) ? files[p] : undefined;
+    if (text === undefined) throw new Error(`ENOENT: no such file '${p}'`);
+    return text;
+  };
   const io: CliIo = {
-    readText: (p) => {
-      const text = Object.hasOwn(files, p) ? files[p] : undefined;
-      if (text === undefined) throw new Error(`ENOENT: no such file '${p}'`);
-      return text;
-    },
-    writeFile: (p, c) => {
+    fileSize: (p) => new TextEncoder().encode(read(p)).length,
+    readText: read,
+    writeFile: (p, parts) => {
       if (p.startsWith('/readonly/')) throw new Error('EACCES');
-      written.set(p, c);
+      const list = [...parts];
+      const content = list.every((c) => typeof c === 'string') ? list.join('') : (list[0] as Uint8Array);
+      written.set(p, content);
+      return typeof content === 'string' ? new TextEncoder().encode(content).length : content.length;
     },
+    samePath: (a, b) => normalize(a) === normalize(b),
     loadCore: core,
     out: (l) => out.push(l),
     err: (l) => err.push(l),
@@ -94,6 +101,16 @@ describe('export CLI', () => {
       [['p.json'], /missing --format/],
       [['p.json', '--format', 'fbx'], /--format must be one of/],
       [['p.json', '--format', 'glb', '--fps', '-3'], /--fps needs a positive number/],
+      [['p.json', '--format', 'glb', '--fps', '0x10'], /--fps needs a positive number from 1 to 240 \(a plain decimal\), got "0x10"/],
+      [['p.json', '--format', 'glb', '--fps', '241'], /--fps needs a positive number from 1 to 240/],
+      [['p.json', '--format', 'glb', '--fps', '0.5'], /--fps needs a positive number from 1 to 240/],
+      [['p.json', '--format', 'glb', '--fps', 'Infinity'], /--fps needs a positive number/],
+      [['p.json', '--format', 'glb', '--fps', '1e'], /--fps needs a positive number/],
+      [['p.json', '--format', 'glb', '--fps', ' 30'], /--fps needs a positive number/],
+      [['p.json', '--format', 'gsc', '--unit-scale', '1e31'], /--unit-scale needs a positive number from 1e-30 to 1e\+30/],
+      [['p.json', '--format', 'gsc', '--unit-scale', '0b1'], /--unit-scale needs a positive number/],
+      [['p.json', '--format', 'json', '--out', 'p.json'], /--out p\.json is the project file itself/],
+      [['p.json', '--format', 'json', '--out', './sub/../p.json'], /is the project file itself/],
       [['p.json', '--format', 'glb', '--fps'], /--fps needs a value/],
       [['p.json', '--format', 'glb', '--bogus'], /unknown option --bogus/],
       [['bad.json', '--format', 'glb'], /not JSON/],
@@ -121,5 +138,46 @@ describe('export CLI', () => {
     const noCore = fakeIo({ 'p.json': project }, () => { throw new Error('ENOENT optflowcam_core_bg.wasm'); });
     expect(runExport(['p.json', '--format', 'glb'], noCore.io)).toBe(EXIT_IO);
     expect(noCore.err[0]).toMatch(/build-core/);
+  });
+});
+
+describe('export CLI: bounded, strict, never a non-finite number', () => {
+  test('plain decimals within the document range are read as written', () => {
+    for (const [fps, frames] of [['29.97', 2], ['2.4e2', 2], ['+24', 2], ['1', 2]] as const) {
+      const f = fakeIo({ 'p.json': JSON.stringify({ ...editorLikeDocument(2), keyframes: editorLikeDocument(2).keyframes.map((k, i) => ({ ...k, time: i / Number(fps) })) }) });
+      expect(runExport(['p.json', '--format', 'csv', '--fps', fps], f.io), f.err.join('\n')).toBe(EXIT_OK);
+      expect(f.out[0]).toMatch(new RegExp(`${frames} frames at ${Number(fps)} fps`));
+    }
+  });
+
+  test('an invalid document with a thousand problems lists the first 20 and counts the rest', () => {
+    const doc = editorLikeDocument(1000);
+    for (const k of doc.keyframes) k.fov = 500;
+    const f = fakeIo({ 'p.json': JSON.stringify(doc) });
+    expect(runExport(['p.json', '--format', 'csv'], f.io)).toBe(EXIT_INVALID);
+    expect(f.err).toHaveLength(22);
+    expect(f.err.at(-1)).toBe('  … and 980 more problems');
+  });
+
+  test('a path without a valid camera somewhere exits 2 with the place and writes nothing', () => {
+    const nanCore: PathSampler = {
+      samplePath: (keys, settings, times) => {
+        const out = lerpSampler.samplePath(keys, settings, times);
+        out.fill(Number.NaN, 13 * 3 + 1, 13 * 4);
+        return out;
+      },
+    };
+    const f = fakeIo({ 'p.json': project }, () => nanCore);
+    expect(runExport(['p.json', '--format', 'gltf'], f.io)).toBe(EXIT_INVALID);
+    expect(f.err[0]).toMatch(/^error: cannot export p\.json: the interpolation gives no valid camera at 0\.100 s, between keyframes A and B/);
+    expect(f.written.size).toBe(0);
+  });
+
+  test('an export over the frame limit is refused before sampling', () => {
+    const doc = editorLikeDocument(2);
+    doc.keyframes[1]!.time = 1e6;
+    const f = fakeIo({ 'p.json': JSON.stringify(doc) }, () => ({ samplePath: () => { throw new Error('sampled'); } }));
+    expect(runExport(['p.json', '--format', 'csv', '--fps', '240'], f.io)).toBe(EXIT_INVALID);
+    expect(f.err[0]).toMatch(/240,000,001 frames .*at most 1,000,000 frames/);
   });
 });

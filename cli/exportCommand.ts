@@ -1,29 +1,43 @@
 /**
  * `npm run export -- <project.json> --format glb|gltf|csv|json|gsc [--out file] [--fps N]
- * [--origin-shift] [--unit-scale N]`: the headless exporter. I/O is injected so the command
- * is testable; cli/main.ts wires Node's file system and the wasm core.
+ * [--origin-shift] [--unit-scale N] [--force]`: the headless exporter. I/O is injected so the
+ * command is testable; cli/main.ts wires Node's file system and the wasm core.
+ *
+ * Input is checked before any work: numbers are plain decimals (`0x10`, `1e`, `Infinity`
+ * are refused) within the document's ranges (web/model LIMITS for --fps); `--out` naming the
+ * project file itself (after resolving paths and links) is refused unless `--force`; a project
+ * file over LIMITS.maxDocumentBytes is refused without reading it. The output is written part
+ * by part (never one giant string).
  *
  * Exit codes: 0 written; 1 I/O (cannot read the project, load the core or write the output);
- * 2 invalid input (bad arguments, invalid document, keyframes the core rejects).
+ * 2 invalid input (bad arguments, invalid or oversized document, keyframes the core rejects,
+ * a path with no valid camera somewhere, an export over MAX_EXPORT_FRAMES).
  */
 import { errorMessage } from '../web/model/errors';
-import { parseDocumentText } from '../web/model/parseText';
+import { issueLines, MAX_LISTED_ISSUES, parseDocumentText } from '../web/model/parseText';
+import { LIMITS } from '../web/model/schema';
 import { EXPORT_FORMATS, exportDocument, type ExportFormat, type PathSampler } from '../web/export/exportDocument';
+import { UNIT_SCALE_MAX, UNIT_SCALE_MIN } from '../web/export/gsc';
 
 export const EXIT_OK = 0;
 export const EXIT_IO = 1;
 export const EXIT_INVALID = 2;
 
 export interface CliIo {
+  /** Size of the file in bytes (throws when it cannot be read). */
+  fileSize(path: string): number;
   readText(path: string): string;
-  writeFile(path: string, content: string | Uint8Array): void;
+  /** Writes the parts in order; an existing file is replaced only once every part is written. Returns the bytes written. */
+  writeFile(path: string, parts: Iterable<string | Uint8Array>): number;
+  /** True when both paths name the same file (resolved, links followed). */
+  samePath(a: string, b: string): boolean;
   loadCore(): PathSampler;
   out(line: string): void;
   err(line: string): void;
 }
 
 export const USAGE =
-  'usage: npm run export -- <project.json> --format glb|gltf|csv|json|gsc [--out file] [--fps N] [--origin-shift] [--unit-scale N]';
+  'usage: npm run export -- <project.json> --format glb|gltf|csv|json|gsc [--out file] [--fps N] [--origin-shift] [--unit-scale N] [--force]';
 
 interface Args {
   input: string;
@@ -32,13 +46,17 @@ interface Args {
   fps?: number;
   originShift: boolean;
   unitScale?: number;
+  force: boolean;
 }
 
 class UsageError extends Error {}
 
-function positiveNumber(flag: string, raw: string | undefined): number {
-  const n = Number(raw);
-  if (raw === undefined || raw.trim() === '' || !Number.isFinite(n) || n <= 0) throw new UsageError(`${flag} needs a positive number, got "${raw ?? ''}"`);
+/** A plain decimal number: digits, an optional fraction and exponent (no hex, no Infinity, no spaces). */
+const DECIMAL = /^\+?(\d+(\.\d*)?|\.\d+)([eE][+-]?\d+)?$/;
+
+function positiveNumber(flag: string, raw: string, min: number, max: number): number {
+  const n = DECIMAL.test(raw) ? Number(raw) : Number.NaN;
+  if (!(n >= min && n <= max)) throw new UsageError(`${flag} needs a positive number from ${min} to ${max} (a plain decimal), got "${raw.slice(0, 40)}"`);
   return n;
 }
 
@@ -49,6 +67,7 @@ export function parseArgs(argv: readonly string[]): Args {
   let fps: number | undefined;
   let unitScale: number | undefined;
   let originShift = false;
+  let force = false;
   for (let i = 0; i < argv.length; i++) {
     const a = argv[i]!;
     const value = () => {
@@ -61,16 +80,17 @@ export function parseArgs(argv: readonly string[]): Args {
       if (!(EXPORT_FORMATS as readonly string[]).includes(f)) throw new UsageError(`--format must be one of ${EXPORT_FORMATS.join(', ')}; got "${f}"`);
       format = f as ExportFormat;
     } else if (a === '--out') out = value();
-    else if (a === '--fps') fps = positiveNumber('--fps', value());
-    else if (a === '--unit-scale') unitScale = positiveNumber('--unit-scale', value());
+    else if (a === '--fps') fps = positiveNumber('--fps', value(), LIMITS.fpsMin, LIMITS.fpsMax);
+    else if (a === '--unit-scale') unitScale = positiveNumber('--unit-scale', value(), UNIT_SCALE_MIN, UNIT_SCALE_MAX);
     else if (a === '--origin-shift') originShift = true;
+    else if (a === '--force') force = true;
     else if (a.startsWith('--')) throw new UsageError(`unknown option ${a}`);
     else if (input === undefined) input = a;
     else throw new UsageError(`unexpected argument "${a}" (one project file only)`);
   }
   if (input === undefined) throw new UsageError('missing <project.json>');
   if (format === undefined) throw new UsageError('missing --format');
-  return { input, format, out, fps, originShift, unitScale };
+  return { input, format, out, fps, originShift, unitScale, force };
 }
 
 function defaultOutput(input: string, format: ExportFormat): string {
@@ -87,8 +107,18 @@ export function runExport(argv: readonly string[], io: CliIo): number {
     io.err(USAGE);
     return EXIT_INVALID;
   }
+  const out = args.out ?? defaultOutput(args.input, args.format);
+  if (!args.force && io.samePath(args.input, out)) {
+    io.err(`error: --out ${out} is the project file itself; the export would replace it. Choose another --out (or add --force to overwrite the project).`);
+    return EXIT_INVALID;
+  }
   let text: string;
   try {
+    const size = io.fileSize(args.input);
+    if (size > LIMITS.maxDocumentBytes) {
+      io.err(`error: ${args.input} is ${size.toLocaleString('en-US')} bytes; project files are limited to ${LIMITS.maxDocumentBytes.toLocaleString('en-US')} bytes (4 MiB)`);
+      return EXIT_INVALID;
+    }
     text = io.readText(args.input);
   } catch (e) {
     io.err(`error: cannot read ${args.input}: ${errorMessage(e)}`);
@@ -100,7 +130,7 @@ export function runExport(argv: readonly string[], io: CliIo): number {
       io.err(`error: ${args.input} is not JSON: ${parsed.reason}`);
     } else {
       io.err(`error: ${args.input} is not a valid camera document:`);
-      for (const issue of parsed.issues) io.err(`  ${issue.path || '(document)'}: ${issue.message}`);
+      for (const line of issueLines(parsed.issues, MAX_LISTED_ISSUES)) io.err(`  ${line}`);
     }
     return EXIT_INVALID;
   }
@@ -121,14 +151,13 @@ export function runExport(argv: readonly string[], io: CliIo): number {
     return EXIT_INVALID;
   }
   for (const w of result.warnings) io.err(`warning: ${w}`);
-  const out = args.out ?? defaultOutput(args.input, args.format);
+  let bytes: number;
   try {
-    io.writeFile(out, result.content);
+    bytes = io.writeFile(out, result.parts());
   } catch (e) {
     io.err(`error: cannot write ${out}: ${errorMessage(e)}`);
     return EXIT_IO;
   }
-  const bytes = typeof result.content === 'string' ? new TextEncoder().encode(result.content).length : result.content.length;
   const seconds = (result.frames - 1) / result.fps;
   io.out(`wrote ${out}: ${args.format}, ${result.frames} frames at ${result.fps} fps (${seconds.toFixed(3)} s), ${bytes} bytes${result.warnings.length ? `, ${result.warnings.length} warning(s)` : ''}`);
   return EXIT_OK;

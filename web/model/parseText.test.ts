@@ -38,7 +38,7 @@ describe('issue summaries', () => {
   });
 
   it('gives one line per issue up to a limit, then a count', () => {
-    expect(issueLines(issues, 2)).toEqual(['keyframes[0].id: must be text', 'keyframes[1].id: must be text', '… and 3 more']);
+    expect(issueLines(issues, 2)).toEqual(['keyframes[0].id: must be text', 'keyframes[1].id: must be text', '… and 3 more problems']);
     expect(issueLines([{ path: '', message: 'The document could not be read.' }], 2)).toEqual(['The document could not be read.']);
   });
 });

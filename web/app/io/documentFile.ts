@@ -7,12 +7,9 @@
 import type { CameraDocument } from '../../model/document';
 import { issueLines, parseDocumentText } from '../../model/parseText';
 
-/** Issues listed one per line in the import-problem dialog. */
-export const DETAILED_ISSUES = 8;
-
 export type DocumentReadResult =
   | { ok: true; document: CameraDocument; migratedFrom?: number }
-  /** `details`: one line per problem (the first few), for the import-problem dialog. */
+  /** `details`: one line per problem (the first 20, then how many more), for the import-problem dialog. */
   | { ok: false; message: string; details: string[] };
 
 /** True for a file the editor reads as a camera document (by extension, as the drop routes it). */
@@ -25,7 +22,7 @@ export function readDocumentText(text: string, fileName: string): DocumentReadRe
   const parsed = parseDocumentText(text);
   if (parsed.ok) return parsed;
   const what = parsed.notJson ? `is not valid JSON (${parsed.reason})` : `is not a valid camera document: ${parsed.reason}`;
-  return { ok: false, message: `"${fileName}" ${what}. The current document is unchanged.`, details: issueLines(parsed.issues, DETAILED_ISSUES) };
+  return { ok: false, message: `"${fileName}" ${what}. The current document is unchanged.`, details: issueLines(parsed.issues) };
 }
 
 /** The document as the project JSON file holds it: pretty-printed, two spaces, final newline. */

@@ -5,7 +5,7 @@
  * offers to switch to that scene (in-page confirm).
  */
 
-import type { CameraDocument } from '../../model/document';
+import { LIMITS, type CameraDocument } from '../../model/document';
 import { el } from '../dom';
 import { errorMessage } from '../../model/errors';
 import { confirmDialog } from '../dialogs/confirmDialog';
@@ -53,6 +53,12 @@ export class ProjectFiles {
 
   /** Reads, validates and loads a project JSON file; the current document stays on any problem. */
   async importFile(file: File): Promise<void> {
+    if (file.size > LIMITS.maxDocumentBytes) {
+      // Refused before reading: parsing and checking 30 MB would keep the page busy for seconds.
+      const mib = (n: number) => (n / 1024 / 1024).toFixed(1);
+      this.editor.setStatus(`"${file.name}" is ${mib(file.size)} MiB; a camera document is at most ${mib(LIMITS.maxDocumentBytes)} MiB. The current document is unchanged.`, 'error');
+      return;
+    }
     let text: string;
     try {
       text = await file.text();
