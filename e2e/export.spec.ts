@@ -4,30 +4,19 @@
  * baked CSV/JSON and Gaia Sky files with one row per frame, share links opened in a fresh
  * browser, next to autosaved work (confirm first), and damaged or hostile.
  */
-import { readFileSync } from 'node:fs';
 import validator from 'gltf-validator';
-import type { Browser, Download, Locator, Page } from '@playwright/test';
 import { test, expect, EditorPage } from './fixtures';
 import { parseBakedCsv, parseBakedJson } from '../web/export/baked';
 import { parseGsc } from '../web/export/gsc';
 import { encodeShareFragment } from '../web/export/share';
 import { E2E_ORIGIN } from './origin';
+import { download, freshEditor, importJson, openAt } from './io';
 import { eyeOf, type CameraDocument } from '../web/model/document';
 
 /** Frames the exporters write: floor(duration·fps) + 1 (web/export frameTimes, same tolerance). */
 function expectedFrames(doc: CameraDocument): number {
   const keys = doc.keyframes;
   return Math.floor((keys[keys.length - 1]!.time - keys[0]!.time) * doc.settings.fps + 1e-9) + 1;
-}
-
-async function download(page: Page, trigger: Locator): Promise<{ name: string; bytes: Buffer }> {
-  const [file] = await Promise.all([page.waitForEvent('download'), trigger.click()]);
-  return { name: (file as Download).suggestedFilename(), bytes: readFileSync((await file.path())!) };
-}
-
-async function importJson(editor: EditorPage, name: string, text: string): Promise<void> {
-  const [chooser] = await Promise.all([editor.page.waitForEvent('filechooser'), editor.button('Import JSON').click()]);
-  await chooser.setFiles({ name, mimeType: 'application/json', buffer: Buffer.from(text) });
 }
 
 /** The JSON chunk of a .glb (12-byte header, then chunk length, type, data). */
@@ -44,21 +33,6 @@ async function expectValidGlb(bytes: Buffer): Promise<void> {
   expect(json.cameras).toHaveLength(1);
   expect(json.nodes.some((n) => n.camera === 0)).toBe(true);
   expect(json.animations?.[0]?.channels).toHaveLength(3);
-}
-
-/** Opens `url` in `page` and waits for the editor to start. */
-async function openAt(page: Page, url: string): Promise<EditorPage> {
-  const editor = new EditorPage(page);
-  await page.goto(url);
-  await page.waitForFunction(() => window.__optflowcamTest !== undefined);
-  await page.evaluate(() => window.__optflowcamTest!.ready);
-  return editor;
-}
-
-/** A fresh browser context (no autosave) with the editor open at `url`. */
-async function freshEditor(browser: Browser, url: string): Promise<EditorPage> {
-  const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
-  return openAt(await context.newPage(), url);
 }
 
 /** Adds a keyframe after the last one so the document differs from the sample's default. */

@@ -31,6 +31,7 @@ import { createInspector } from './panels/inspector';
 import { createInterpolationPanel } from './panels/interpolationPanel';
 import { createTimeline } from './panels/timeline';
 import { createStatusLine } from './panels/statusLine';
+import { createAutosaveBanner } from './panels/autosaveBanner';
 import { createHelpOverlay } from './dialogs/helpOverlay';
 import { createPathPanel } from './panels/pathPanel';
 import { installTestApi, type TestTargets } from './testApi';
@@ -175,8 +176,12 @@ async function build(host: HTMLElement): Promise<TestTargets> {
   bottom.append(timeline, analysis.panel.element, createStatusLine(editor));
   app.append(createHelpOverlay(editor, actions));
 
+  const banners = el('div', { className: 'viewport-banners' });
+  const autosaveBanner = createAutosaveBanner();
+  banners.append(autosaveBanner.element);
+  center.appendChild(banners);
   if (coreError) {
-    center.appendChild(
+    banners.prepend(
       el(
         'div',
         { className: 'viewport-banner', role: 'alert' },
@@ -192,12 +197,17 @@ async function build(host: HTMLElement): Promise<TestTargets> {
     editor.setStatus('The WebGL context was lost (GPU reset). Your work is saved; reload the page to continue.', 'error');
   });
 
-  // Autosave every committed change; report failures (quota, an unreadable autosave in the way) with what the user can do.
+  // Autosave every committed change; while it fails (quota, an unreadable autosave in the way) a banner says so, with what the user can do.
   let lastSave: SaveOutcome = { ok: true };
   const save = () => {
     const outcome = autosave.save(editor.doc);
-    if (!outcome.ok) editor.setStatus(outcome.message, 'error', autosaveActions(outcome));
-    else if (!lastSave.ok) editor.setStatus('Autosave works again.', 'success');
+    if (!outcome.ok) {
+      autosaveBanner.show(outcome.message, autosaveActions(outcome));
+      if (lastSave.ok) editor.setStatus(outcome.message, 'error', autosaveActions(outcome));
+    } else if (!lastSave.ok) {
+      autosaveBanner.hide();
+      editor.setStatus('Autosave works again.', 'success');
+    }
     lastSave = outcome;
   };
   const autosaveActions = (outcome: SaveOutcome): StatusAction[] => {

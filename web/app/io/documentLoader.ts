@@ -5,7 +5,8 @@
  */
 
 import type { CameraDocument, SceneRef } from '../../model/document';
-import type { Editor } from '../editor';
+import { asSentence } from '../../model/errors';
+import type { Editor, StatusTone } from '../editor';
 import type { SceneController } from '../sceneLoading/sceneController';
 import { loadSceneManifest, type SceneListing } from '../sceneLoading/sceneCatalog';
 
@@ -33,6 +34,17 @@ export class DocumentLoader {
   /** True when `scene` is a sample the catalogue offers. */
   isKnownSample(scene: SceneRef): boolean {
     return scene.kind === 'sample' && this.listings.some((s) => s.id === scene.id);
+  }
+
+  /**
+   * The status after a replace: `text`, or — when the new document's path cannot be
+   * computed (e.g. no valid camera between two keyframes) — `text` and why, as an error,
+   * so the reason is not hidden behind the success message.
+   */
+  report(text: string, tone: StatusTone): void {
+    const problem = this.editor.sampleError;
+    if (problem) this.editor.setStatus(`${text} The path cannot be computed: ${asSentence(problem)}`, 'error');
+    else this.editor.setStatus(text, tone);
   }
 
   /**

@@ -94,7 +94,7 @@ export class ProjectFiles {
     const current = editor.doc.scene;
     const label = `Import ${fileName}`;
     const done = (where: string) =>
-      editor.setStatus(`Imported "${fileName}"${migrated}: ${plural(imported.keyframes.length, 'keyframe')}${where}. Undo restores the previous document.`, 'success');
+      loader.report(`Imported "${fileName}"${migrated}: ${plural(imported.keyframes.length, 'keyframe')}${where}. Undo restores the previous document.`, 'success');
 
     if (sameScene(imported.scene, current)) {
       await loader.replace(label, imported, false);
@@ -107,13 +107,13 @@ export class ProjectFiles {
     }
     if (imported.scene.kind === 'file') {
       await loader.replace(label, imported, true);
-      editor.setStatus(`Imported "${fileName}"${migrated}: ${plural(imported.keyframes.length, 'keyframe')} made for the scene file ${loader.sceneName(imported.scene)}. Open that file with Open scene… to see the scene; Undo restores the previous document.`, 'warning');
+      loader.report(`Imported "${fileName}"${migrated}: ${plural(imported.keyframes.length, 'keyframe')} made for the scene file ${loader.sceneName(imported.scene)}. Open that file with Open scene… to see the scene; Undo restores the previous document.`, 'warning');
       return;
     }
     const target = loader.sceneName(imported.scene);
     if (!loader.isKnownSample(imported.scene)) {
       await loader.replace(label, { ...imported, scene: current }, false);
-      editor.setStatus(`Imported "${fileName}"${migrated}: ${plural(imported.keyframes.length, 'keyframe')} made for a sample scene this editor does not have (${target}); they were loaded into ${loader.sceneName(current)}. Undo restores the previous document.`, 'warning');
+      loader.report(`Imported "${fileName}"${migrated}: ${plural(imported.keyframes.length, 'keyframe')} made for a sample scene this editor does not have (${target}); they were loaded into ${loader.sceneName(current)}. Undo restores the previous document.`, 'warning');
       return;
     }
     const switchScene = await confirmDialog(this.dialogHost, {

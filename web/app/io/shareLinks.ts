@@ -93,11 +93,11 @@ export class ShareLinks {
     }
     await loader.replace('Open shared link', shared, true);
     if (decoded.sceneFileRequired) {
-      editor.setStatus(`Opened the shared document (${plural(shared.keyframes.length, 'keyframe')}). It was made for the scene file "${decoded.sceneFileRequired.name}", which links cannot carry: open that file with Open scene… to see it.`, 'warning');
+      loader.report(`Opened the shared document (${plural(shared.keyframes.length, 'keyframe')}). It was made for the scene file "${decoded.sceneFileRequired.name}", which links cannot carry: open that file with Open scene… to see it.`, 'warning');
     } else if (shared.scene.kind === 'sample' && !loader.isKnownSample(shared.scene)) {
-      editor.setStatus(`Opened the shared document (${plural(shared.keyframes.length, 'keyframe')}); its sample scene (${sceneName}) is not available in this editor.`, 'warning');
+      loader.report(`Opened the shared document (${plural(shared.keyframes.length, 'keyframe')}); its sample scene (${sceneName}) is not available in this editor.`, 'warning');
     } else {
-      editor.setStatus(`Opened the shared document: ${plural(shared.keyframes.length, 'keyframe')} in ${sceneName}. Undo restores the previous document.`, 'success');
+      loader.report(`Opened the shared document: ${plural(shared.keyframes.length, 'keyframe')} in ${sceneName}. Undo restores the previous document.`, 'success');
     }
   }
 }
