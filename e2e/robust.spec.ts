@@ -10,7 +10,7 @@ import { test, expect, type EditorPage } from './fixtures';
 import { download, importJson, openAt } from './io';
 import { bytesToBase64Url } from '../web/export/base64';
 import { encodeShareFragment } from '../web/export/share';
-import { createDocument, eyeOf, LIMITS, type CameraDocument } from '../web/model/document';
+import { createDocument, eyeOf, keyframeFromView, LIMITS, type CameraDocument } from '../web/model/document';
 import { testKey } from '../web/model/testing';
 
 const AUTOSAVE_KEY = 'optflowcam.autosave.v1';
@@ -129,10 +129,15 @@ test('a scene file named with a newline and 300 characters survives reload, a sh
 });
 
 test('a path whose interpolation breaks down (keyframes 0, 1e-5 and 1 s apart) is never drawn with NaN; the panel says why', async ({ editor }) => {
-  await importJson(editor, 'uneven.json', JSON.stringify(documentWith([0, 1e-5, 1])));
+  // Three different views (the issue's case): OptFlowCam's end extrapolation blows up with a knot ratio of 1e5.
+  const views = [[[0, 1, 5], [0, 0, 0]], [[3, 0.5, 0.2], [2.8, 0.4, 0]], [[40, 30, 60], [0, 0, 0]]] as const;
+  const doc = documentWith([0, 1e-5, 1]);
+  doc.keyframes = doc.keyframes.map((k, i) => ({ ...k, ...keyframeFromView({ eye: [...views[i]![0]], poi: [...views[i]![1]], up: [0, 1, 0], fov: 50 }) }));
+  await importJson(editor, 'uneven.json', JSON.stringify(doc));
   await expect(editor.status).toContainText('Imported');
   const samples = await editor.samples();
   expect(samples.every(Number.isFinite)).toBe(true);
+  // Either the core computes a finite path (then it is drawn), or nothing is drawn and the editor says why.
   if (samples.length === 0) {
     // No finite path: the status line and the Path panel say why, and exports are refused.
     await expect(editor.status).toContainText('The path cannot be computed:');
