@@ -172,3 +172,16 @@ describe('backups are pruned', () => {
     expect(storage.items.has(backup(-3000))).toBe(false);
   });
 });
+
+describe('autosaves of older versions', () => {
+  it('restores a version-1 autosave migrated to eye offsets, and the next save writes version 2', () => {
+    const storage = new FakeStorage();
+    const v1 = { ...testDocument(), version: 1, keyframes: testDocument().keyframes.map(({ eyeOffset, ...k }) => ({ ...k, eye: eyeOffset.map((c, i) => c + k.poi[i]!) })) };
+    storage.items.set(AUTOSAVE_KEY, JSON.stringify({ savedAt: 'x', document: v1 }));
+    const autosave = new Autosave(storage, () => NOW);
+    expect(autosave.load()).toEqual({ kind: 'restored', document: testDocument() });
+    expect(autosave.save(testDocument())).toEqual({ ok: true });
+    expect(JSON.parse(storage.items.get(AUTOSAVE_KEY)!).document.version).toBe(2);
+    expect(backupKeys(storage)).toEqual([]);
+  });
+});
