@@ -5,6 +5,7 @@
  */
 import { test, expect, type EditorPage } from './fixtures';
 import { eyeOf } from '../web/model/keyframeCamera';
+import { triangleGltf } from './io';
 
 const BLUE: [number, number, number] = [0x2f, 0x7d, 0xff];
 const RED: [number, number, number] = [0xff, 0x3b, 0x30];
@@ -227,20 +228,8 @@ test('opens a glTF file; a broken file leaves the scene untouched', async ({ edi
   await expect(editor.status).toContainText('Could not open the scene');
   expect((await editor.document()).scene).toEqual({ kind: 'sample', id: 'tabletop' });
 
-  // One triangle, buffer embedded as a data URI.
-  const positions = Buffer.from(new Float32Array([0, 0, 0, 1, 0, 0, 0, 1, 0]).buffer);
-  const gltf = {
-    asset: { version: '2.0' },
-    scene: 0,
-    scenes: [{ nodes: [0] }],
-    nodes: [{ mesh: 0 }],
-    meshes: [{ primitives: [{ attributes: { POSITION: 0 } }] }],
-    accessors: [{ bufferView: 0, componentType: 5126, count: 3, type: 'VEC3', min: [0, 0, 0], max: [1, 1, 0] }],
-    bufferViews: [{ buffer: 0, byteLength: positions.length }],
-    buffers: [{ byteLength: positions.length, uri: `data:application/octet-stream;base64,${positions.toString('base64')}` }],
-  };
   const keys = await editor.keyframeCount();
-  await chooser.setInputFiles({ name: 'triangle.gltf', mimeType: 'model/gltf+json', buffer: Buffer.from(JSON.stringify(gltf)) });
+  await chooser.setInputFiles({ name: 'triangle.gltf', mimeType: 'model/gltf+json', buffer: triangleGltf() });
   await expect(editor.status).toContainText('Opened "triangle.gltf"');
   const scene = (await editor.document()).scene;
   expect(scene.kind).toBe('file');

@@ -34,3 +34,19 @@ export async function freshEditor(browser: Browser, url: string): Promise<Editor
   return openAt(await context.newPage(), url);
 }
 
+
+/** A .gltf of one triangle with its buffer embedded as a data URI. */
+export function triangleGltf(): Buffer {
+  const positions = Buffer.from(new Float32Array([0, 0, 0, 1, 0, 0, 0, 1, 0]).buffer);
+  const gltf = {
+    asset: { version: '2.0' },
+    scene: 0,
+    scenes: [{ nodes: [0] }],
+    nodes: [{ mesh: 0 }],
+    meshes: [{ primitives: [{ attributes: { POSITION: 0 } }] }],
+    accessors: [{ bufferView: 0, componentType: 5126, count: 3, type: 'VEC3', min: [0, 0, 0], max: [1, 1, 0] }],
+    bufferViews: [{ buffer: 0, byteLength: positions.length }],
+    buffers: [{ byteLength: positions.length, uri: `data:application/octet-stream;base64,${positions.toString('base64')}` }],
+  };
+  return Buffer.from(JSON.stringify(gltf));
+}

@@ -7,11 +7,11 @@
 import type { Page } from '@playwright/test';
 import { deflateSync } from 'fflate';
 import { test, expect, type EditorPage } from './fixtures';
-import { download, importJson, openAt } from './io';
+import { download, importJson, openAt, triangleGltf } from './io';
 import { bytesToBase64Url } from '../web/export/base64';
 import { encodeShareFragment } from '../web/export/share';
 import { createDocument, eyeOf, keyframeFromView, LIMITS, type CameraDocument } from '../web/model/document';
-import { testKey } from '../web/model/testing';
+import { testKey, versionOneDocument } from '../web/model/testing';
 
 const AUTOSAVE_KEY = 'optflowcam.autosave.v1';
 
@@ -92,19 +92,8 @@ test.describe('autosave never loses work', () => {
 
 test('a scene file named with a newline and 300 characters survives reload, a share link and Export → Import JSON', async ({ page, browser }) => {
   const editor = await start(page);
-  const positions = Buffer.from(new Float32Array([0, 0, 0, 1, 0, 0, 0, 1, 0]).buffer);
-  const gltf = {
-    asset: { version: '2.0' },
-    scene: 0,
-    scenes: [{ nodes: [0] }],
-    nodes: [{ mesh: 0 }],
-    meshes: [{ primitives: [{ attributes: { POSITION: 0 } }] }],
-    accessors: [{ bufferView: 0, componentType: 5126, count: 3, type: 'VEC3', min: [0, 0, 0], max: [1, 1, 0] }],
-    bufferViews: [{ buffer: 0, byteLength: positions.length }],
-    buffers: [{ byteLength: positions.length, uri: `data:application/octet-stream;base64,${positions.toString('base64')}` }],
-  };
   const hostile = `city\nmodel ${'x'.repeat(290)}.gltf`;
-  await page.locator('input[type="file"][aria-label="Open scene file"]').setInputFiles({ name: hostile, mimeType: 'model/gltf+json', buffer: Buffer.from(JSON.stringify(gltf)) });
+  await page.locator('input[type="file"][aria-label="Open scene file"]').setInputFiles({ name: hostile, mimeType: 'model/gltf+json', buffer: triangleGltf() });
   await expect(editor.status).toContainText('Opened "citymodel xxx');
   const doc = await editor.document();
   expect(doc.scene.kind).toBe('file');
@@ -199,16 +188,10 @@ test('damaged share links give a message and keep the document', async ({ editor
 });
 
 test('a share link made by the version-1 editor still opens, migrated to POI + eye offset', async ({ browser }) => {
-  const v1 = {
-    format: 'optflowcam-document',
-    version: 1,
-    scene: { kind: 'sample', id: 'tabletop' },
-    settings: { method: 'optflowcam', parametrization: 'centripetal', rho: Math.SQRT2, fps: 30, aspect: 16 / 9 },
-    keyframes: [
-      { id: 'k1', time: 0, eye: [0, 2, 8], poi: [0, 0, 0], up: [0, 1, 0], fov: 50, origin: 'user' },
-      { id: 'k2', time: 3, eye: [6, 1, 2], poi: [5, 0, 0], up: [0, 1, 0], fov: 30, origin: 'user' },
-    ],
-  };
+  const v1 = versionOneDocument([
+    { time: 0, eye: [0, 2, 8], poi: [0, 0, 0] },
+    { time: 3, eye: [6, 1, 2], poi: [5, 0, 0], fov: 30 },
+  ]);
   const fragment = `#doc=v1.${bytesToBase64Url(deflateSync(new TextEncoder().encode(JSON.stringify(v1)), { level: 9 }))}`;
   const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
   const other = await openAt(await context.newPage(), `/${fragment}`);

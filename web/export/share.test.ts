@@ -7,6 +7,7 @@ import {
 } from './share';
 import { at } from './testing/access';
 import { editorLikeDocument } from './testing/documents';
+import { versionOneDocument } from '../model/testing';
 
 const BASE = 'https://example.org/optflowcam/';
 const fragmentOf = (bytes: Uint8Array) => `#doc=v1.${bytesToBase64Url(bytes)}`;
@@ -110,16 +111,10 @@ describe('share links', () => {
 
 describe('links from the version-1 editor', () => {
   test('still open: the absolute eyes migrate to eye offsets', () => {
-    const v1 = {
-      format: 'optflowcam-document',
-      version: 1,
-      scene: { kind: 'sample', id: 'tabletop' },
-      settings: { method: 'optflowcam', parametrization: 'centripetal', rho: Math.SQRT2, fps: 30, aspect: 16 / 9 },
-      keyframes: [
-        { id: 'k1', time: 0, eye: [0, 2, 8], poi: [0, 0, 0], up: [0, 1, 0], fov: 50, origin: 'user' },
-        { id: 'k2', time: 3, eye: [6, 1, 2], poi: [5, 0, 0], up: [0, 1, 0], fov: 30, origin: 'inserted' },
-      ],
-    };
+    const v1 = versionOneDocument([
+      { time: 0, eye: [0, 2, 8], poi: [0, 0, 0] },
+      { time: 3, eye: [6, 1, 2], poi: [5, 0, 0], fov: 30, origin: 'inserted' },
+    ]);
     const r = decodeShareFragment(fragmentOf(deflateText(JSON.stringify(v1))));
     if (!r.ok) throw new Error(r.message);
     expect(r.document.version).toBe(2);

@@ -1,6 +1,6 @@
 import { describe, it, expect } from 'vitest';
 import { DEFAULT_FOV, DEFAULT_SETTINGS, DOCUMENT_FORMAT, DOCUMENT_VERSION, LIMITS, migrations, parseDocument } from './document';
-import { asJson, testDocument } from './testing';
+import { asJson, testDocument, versionOneDocument } from './testing';
 
 const handKey = (x: number) => ({ eye: [x, 1, 5], poi: [0, 0, 0] });
 
@@ -76,16 +76,11 @@ describe('version 0: hand-written files', () => {
 });
 
 describe('version 1: absolute eyes', () => {
-  const v1 = () => ({
-    format: DOCUMENT_FORMAT,
-    version: 1,
-    scene: { kind: 'sample', id: 'tabletop' },
-    settings: { method: 'optflowcam', parametrization: 'centripetal', rho: Math.SQRT2, fps: 30, aspect: 16 / 9 },
-    keyframes: [
-      { id: 'k1', time: 0, eye: [0, 1, 5], poi: [0, 0, 0], up: [0, 1, 0], fov: 50, origin: 'user' },
-      { id: 'k2', time: 2, eye: [1.2000000000014, 0.5, 0], poi: [1.2, 0.5, 0], up: [0, 1, 0], fov: 40, origin: 'inserted' },
-    ],
-  });
+  const v1 = () =>
+    asJson(versionOneDocument([
+      { time: 0, eye: [0, 1, 5], poi: [0, 0, 0] },
+      { time: 2, eye: [1.2000000000014, 0.5, 0], poi: [1.2, 0.5, 0], fov: 40, origin: 'inserted' },
+    ]));
 
   it('turns each eye into eyeOffset = eye − poi, exactly, and drops eye', () => {
     const result = parseDocument(v1());
@@ -99,16 +94,16 @@ describe('version 1: absolute eyes', () => {
 
   it('reports an invalid version-1 eye or POI under its own path', () => {
     const badEye = v1();
-    (badEye.keyframes[0]!.eye as unknown[])[1] = 'up';
+    badEye.keyframes[0].eye[1] = 'up';
     expect(parseDocument(badEye)).toEqual({ ok: false, issues: [{ path: 'keyframes[0].eye[1]', message: expect.stringContaining('finite number') }] });
     const badPoi = v1();
-    badPoi.keyframes[1]!.poi = [1, 2] as unknown as number[];
+    badPoi.keyframes[1].poi = [1, 2];
     expect(parseDocument(badPoi)).toEqual({ ok: false, issues: [{ path: 'keyframes[1].poi', message: expect.stringContaining('3 numbers') }] });
   });
 
   it('reports an eye at the POI as a zero offset', () => {
     const same = v1();
-    same.keyframes[0]!.eye = [0, 0, 0];
+    same.keyframes[0].eye = [0, 0, 0];
     expect(parseDocument(same)).toEqual({ ok: false, issues: [{ path: 'keyframes[0].eyeOffset', message: expect.stringContaining('eye is at the point of interest') }] });
   });
 });

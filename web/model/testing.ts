@@ -17,6 +17,26 @@ export function testDocument(keys: Keyframe[] = [testKey('k1', 0), testKey('k2',
   return { format: DOCUMENT_FORMAT, version: DOCUMENT_VERSION, scene: { kind: 'sample', id: 'tabletop' }, settings: { ...DEFAULT_SETTINGS }, keyframes: keys };
 }
 
+/** One keyframe of a version-1 document: an absolute eye. */
+export interface VersionOneKey {
+  time: number;
+  eye: Vec3;
+  poi: Vec3;
+  fov?: number;
+  origin?: 'user' | 'inserted';
+}
+
+/** A document as the version-1 editor saved it (keyframes with absolute eyes, ids k1, k2, …), as untrusted JSON data. */
+export function versionOneDocument(keys: readonly VersionOneKey[]): Record<string, unknown> {
+  return {
+    format: DOCUMENT_FORMAT,
+    version: 1,
+    scene: { kind: 'sample', id: 'tabletop' },
+    settings: { method: 'optflowcam', parametrization: 'centripetal', rho: Math.SQRT2, fps: 30, aspect: 16 / 9 },
+    keyframes: keys.map((k, i) => ({ id: `k${i + 1}`, time: k.time, eye: k.eye, poi: k.poi, up: [0, 1, 0], fov: k.fov ?? 50, origin: k.origin ?? 'user' })),
+  };
+}
+
 /** A JSON round trip: what a saved file would give back, as untrusted input. */
 export function asJson(value: unknown): Record<string, any> {
   return JSON.parse(JSON.stringify(value));
