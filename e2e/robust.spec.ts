@@ -131,8 +131,7 @@ test('a path whose interpolation breaks down (keyframes 0, 1e-5 and 1 s apart) i
     // No finite path: the status line and the Path panel say why, and exports are refused.
     await expect(editor.status).toContainText('The path cannot be computed:');
     await expect(editor.page.getByRole('region', { name: 'Path' })).toContainText(/Cannot be computed: .+keyframes? [A-C]/);
-    await editor.button('Export…').click();
-    await expect(editor.status).toContainText('Nothing to export: the path cannot be computed');
+    for (const name of ['Export…', 'Export glTF']) await expect(editor.button(name)).toBeDisabled();
   }
 });
 
