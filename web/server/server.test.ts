@@ -3,7 +3,7 @@
  * directory, driven by raw requests (paths are sent exactly as written).
  */
 import Database from 'better-sqlite3';
-import { cpSync, existsSync, mkdirSync, readdirSync, readFileSync } from 'node:fs';
+import { cpSync, existsSync, mkdirSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { readFile } from 'node:fs/promises';
 import { request as httpRequest } from 'node:http';
@@ -229,6 +229,16 @@ describe('limits and bad input get a clear 4xx', () => {
       expect(response.body.toString(), path).not.toContain('SQLite format');
     }
     expect((await request(s, 'GET', '/index.html')).body.toString()).toContain('<title>test editor</title>');
+  });
+
+  test('the KTX2 transcoder worker of the build is served under its own narrow policy', async () => {
+    const s = await server();
+    mkdirSync(join(s.staticDir, 'three-decoders', 'basis'), { recursive: true });
+    writeFileSync(join(s.staticDir, 'three-decoders', 'basis', 'ktx2_worker.js'), '/* worker */');
+    const worker = await request(s, 'GET', '/three-decoders/basis/ktx2_worker.js');
+    expect(worker.status).toBe(200);
+    expect(worker.headers['content-security-policy']).toBe("default-src 'none'; script-src 'unsafe-eval' 'wasm-unsafe-eval'");
+    expect((await request(s, 'GET', '/index.html')).headers['content-security-policy']).toBeUndefined();
   });
 
   test('too many publishes from one client get 429 with Retry-After', async () => {

@@ -17,7 +17,8 @@ export function createStatusLine(editor: Editor): HTMLElement {
     const { text, tone } = editor.status;
     if (message.textContent !== text) {
       message.textContent = text;
-      message.title = text; // the line is cut with an ellipsis; the whole message on hover
+      // The line cuts long messages short; hovering shows all of it.
+      message.title = text;
     }
     message.dataset.tone = tone;
     if (shown !== editor.status) {
