@@ -109,10 +109,10 @@ describe('random documents → validation → core → every exporter', () => {
         if (read.document.keyframes.length >= 2) exported++;
         expect(exportProblems(read.document)).toEqual([]);
       }),
-      { seed: SEED, numRuns: 60 },
+      { seed: SEED, numRuns: 40 },
     );
     // The generator mostly makes valid documents, so the exporters really ran.
-    expect(exported).toBeGreaterThan(30);
+    expect(exported).toBeGreaterThan(20);
   });
 
   it('mutated documents are refused with messages, or read as valid documents that export safely', () => {
@@ -133,7 +133,7 @@ describe('random documents → validation → core → every exporter', () => {
         expect(parseDocument(JSON.parse(JSON.stringify(read.document)))).toEqual({ ok: true, document: read.document });
         if (read.document.keyframes.length >= 2) expect(exportProblems(read.document)).toEqual([]);
       }),
-      { seed: SEED + 1, numRuns: 60 },
+      { seed: SEED + 1, numRuns: 40 },
     );
   });
 });

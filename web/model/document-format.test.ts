@@ -1,7 +1,7 @@
 import { describe, it, expect } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
-import { DOCUMENT_VERSION, LIMITS, parseDocument } from './document';
+import { DOCUMENT_VERSION, LIMITS, parseDocument, SAME_POINT_RELATIVE_TOLERANCE } from './document';
 
 /** The JSON examples in docs/document-format.md must stay valid documents, and its tables must match the schema. */
 const markdown = readFileSync(fileURLToPath(new URL('../../docs/document-format.md', import.meta.url)), 'utf8');
@@ -38,6 +38,7 @@ describe('docs/document-format.md', () => {
     expect(markdown).toContain(`0 to ${LIMITS.maxKeyframes} keyframes`);
     expect(markdown).toContain(`each \\|component\\| ≤ ${LIMITS.maxAbsCoordinate.toExponential().replace('e+', 'e')}`);
     expect(markdown).toContain(`each \\|component\\| ≤ ${LIMITS.maxAbsOffset.toExponential().replace('e+', 'e')}`);
+    expect(markdown).toContain(`|eyeOffset| ≤ ${SAME_POINT_RELATIVE_TOLERANCE} · max(|poi|, |eye|)`);
     expect(markdown).toContain(`larger than ${LIMITS.maxDocumentBytes / 1024 / 1024} MiB`);
   });
 });

@@ -77,7 +77,7 @@ describe('parseDocument: valid input', () => {
       d.keyframes[0].eyeOffset = [-2e30, 0, 1]; // offsets reach twice the coordinate limit (eye and POI at opposite limits)
       d.keyframes[0].up = [0, 1e-200, 0];
       d.keyframes[1].poi = [1.2, 0, 0];
-      d.keyframes[1].eyeOffset = [1.4e-12, 1e-15, 0]; // relative to the POI's magnitude far below an f64's rounding
+      d.keyframes[1].eyeOffset = [1.4e-12, 1e-15, 0]; // 1.2e-12 of the POI's distance from the origin: just above the tolerance
       d.keyframes[2].fov = LIMITS.fovMax;
     });
     expect(parseDocument(input)).toMatchObject({ ok: true });
@@ -133,6 +133,14 @@ describe('parseDocument: never throws and names the path', () => {
     ['zero offset at a huge scale', withChange((d) => {
       d.keyframes[1].poi = [1e25, 0, 0];
       d.keyframes[1].eyeOffset = [-0, 0, 0];
+    }), 'keyframes[1].eyeOffset'],
+    ['an offset too small to tell the eye from the POI', withChange((d) => {
+      d.keyframes[1].poi = [1.2, 0, 0];
+      d.keyframes[1].eyeOffset = [1e-12, 0, 0];
+    }), 'keyframes[1].eyeOffset'],
+    ['an eye beyond the coordinate limit', withChange((d) => {
+      d.keyframes[1].poi = [1e30, 0, 0];
+      d.keyframes[1].eyeOffset = [1e28, 0, 1];
     }), 'keyframes[1].eyeOffset'],
     ['up parallel to the view', withChange((d) => (d.keyframes[0].up = [0, -2, -10])), 'keyframes[0].up'],
     ['up nearly parallel to the view', withChange((d) => (d.keyframes[0].up = [1e-9, -1, -5])), 'keyframes[0].up'],

@@ -178,6 +178,18 @@ export const ID_PATTERN = /^[A-Za-z0-9_-]{1,64}$/;
 export const SHA256_PATTERN = /^[0-9a-f]{64}$/;
 
 /**
+ * The eye counts as at the POI when |eyeOffset| ≤ this × max(|poi|, |eye|) (or the
+ * offset is zero): the two positions could not be told apart once written as absolute
+ * coordinates (drawn, exported). Relative, so it works at every scene scale; the core
+ * applies the same rule (core-rs/src/input.rs).
+ */
+export const SAME_POINT_RELATIVE_TOLERANCE = 1e-12;
+/**
+ * The eye, `poi + eyeOffset`, may exceed LIMITS.maxAbsCoordinate by this relative
+ * rounding (four ulps; the core allows the same).
+ */
+export const EYE_ROUNDING_SLACK = 4 * Number.EPSILON;
+/**
  * `up` counts as parallel to the view direction (`eyeOffset`) when the sine of the
  * angle between them is at most this (≈ 6e-5 degrees).
  */

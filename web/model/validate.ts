@@ -18,7 +18,9 @@ import {
   KEYFRAME_ORIGINS,
   LIMITS,
   METHODS,
+  EYE_ROUNDING_SLACK,
   PARAMETRIZATIONS,
+  SAME_POINT_RELATIVE_TOLERANCE,
   SHA256_PATTERN,
   TIMING_MODES,
   UP_PARALLEL_SINE_TOLERANCE,
@@ -210,9 +212,15 @@ function readKeyframe(raw: unknown, path: string, issues: Issue[]): Keyframe | u
   const up = readVec3(raw.up, `${path}.up`, LIMITS.maxAbsCoordinate, issues);
   const fov = readNumber(raw.fov, `${path}.fov`, LIMITS.fovMin, LIMITS.fovMax, 'The vertical field of view', ' degrees', issues);
   const origin = readChoice(raw.origin, `${path}.origin`, KEYFRAME_ORIGINS, issues);
-  if (eyeOffset) {
-    if (norm(eyeOffset) === 0) {
-      issues.push({ path: `${path}.eyeOffset`, message: 'The eye is at the point of interest (eyeOffset = eye − poi is zero); it must be away from the POI so the camera has a view direction.' });
+  if (eyeOffset && poi) {
+    const eye: Vec3 = [poi[0] + eyeOffset[0], poi[1] + eyeOffset[1], poi[2] + eyeOffset[2]];
+    if (eye.some((c) => Math.abs(c) > LIMITS.maxAbsCoordinate * (1 + EYE_ROUNDING_SLACK))) {
+      issues.push({ path: `${path}.eyeOffset`, message: `The eye (poi + eyeOffset) lies beyond ±${LIMITS.maxAbsCoordinate}; every coordinate of the eye must be within it.` });
+    } else if (norm(eyeOffset) <= SAME_POINT_RELATIVE_TOLERANCE * Math.max(norm(poi), norm(eye))) {
+      issues.push({
+        path: `${path}.eyeOffset`,
+        message: `The eye is at the point of interest (eyeOffset = eye − poi is zero, or at most ${SAME_POINT_RELATIVE_TOLERANCE} of their distance from the origin); it must be away from the POI so the camera has a view direction.`,
+      });
     } else if (up && upParallelToOffset(up, eyeOffset)) {
       issues.push({
         path: `${path}.up`,

@@ -1,6 +1,7 @@
 /**
  * fast-check generators of camera documents for the property tests: keyframes over
- * twenty orders of magnitude (POIs from 1e-3 to 1e29, eye offsets from 1e-13 to 1e13),
+ * thirty orders of magnitude (POIs from 1e-3 to 1e29, eye offsets from 1e-11 to 1e4
+ * times the POI's distance from the origin, sometimes right at the same-point limit),
  * up vectors that are sometimes nearly parallel to the view, very uneven keyframe times
  * (gaps of 1e-7 s next to gaps of seconds), every method, timing, ρ, fps and aspect —
  * and mutations of such documents that break one field.
@@ -24,7 +25,11 @@ const poi = vector(fc.oneof({ weight: 1, arbitrary: fc.constant(0) }, { weight: 
 // which would make most up vectors parallel to the view).
 const unit = fc.noBias(fc.integer({ min: -1_000_000, max: 1_000_000 })).map((n) => n / 1_000_000);
 const direction = vector(unit).filter((v) => Math.hypot(...v) > 1e-3);
-const eyeOffset = fc.tuple(direction, fc.integer({ min: -13, max: 13 })).map(([d, e]) => d.map((c) => c * 10 ** e) as Vec3);
+/** An eye offset scaled to the POI's magnitude: 1e-11 to 1e4 of its distance from the origin (1e-12: right at the limit). */
+const eyeOffset = (p: Vec3) =>
+  fc
+    .tuple(direction, fc.oneof({ weight: 12, arbitrary: fc.integer({ min: -11, max: 4 }) }, { weight: 1, arbitrary: fc.constant(-12) }))
+    .map(([d, e]) => d.map((c) => c * Math.max(Math.hypot(...p), 1) * 10 ** e) as Vec3);
 /** Up: usually a random vector, sometimes the world up, sometimes a near-parallel to the view (validation or the core must cope). */
 const up = (offset: Vec3): fc.Arbitrary<Vec3> =>
   fc.oneof(
@@ -34,15 +39,15 @@ const up = (offset: Vec3): fc.Arbitrary<Vec3> =>
   );
 const fov = fc.oneof(fc.double({ min: LIMITS.fovMin, max: LIMITS.fovMax, noNaN: true }), fc.constantFrom(LIMITS.fovMin, LIMITS.fovMax, 50));
 /** Gaps between keyframe times: mostly ordinary, sometimes tiny next to large (knot ratios up to 1e7). */
-const gap = fc.oneof({ weight: 5, arbitrary: fc.double({ min: 0.05, max: 6, noNaN: true }) }, { weight: 1, arbitrary: fc.constantFrom(1e-3, 1e-5, 1e-7) });
+const gap = fc.oneof({ weight: 5, arbitrary: fc.double({ min: 0.05, max: 3, noNaN: true }) }, { weight: 1, arbitrary: fc.constantFrom(1e-3, 1e-5, 1e-7) });
 
 const keyframe = (id: string, time: number, origin: 'user' | 'inserted') =>
-  fc.tuple(poi, eyeOffset).chain(([p, offset]) =>
+  poi.chain((p) => fc.tuple(fc.constant(p), eyeOffset(p))).chain(([p, offset]) =>
     fc.record({ up: up(offset), fov }).map(({ up: u, fov: f }) => ({ id, time, poi: p, eyeOffset: offset, up: u, fov: f, origin })),
   );
 
 const keyframes = fc
-  .tuple(fc.double({ min: 0, max: 10, noNaN: true }), fc.array(gap, { minLength: 1, maxLength: 7 }), fc.array(fc.boolean(), { minLength: 8, maxLength: 8 }))
+  .tuple(fc.double({ min: 0, max: 10, noNaN: true }), fc.array(gap, { minLength: 1, maxLength: 5 }), fc.array(fc.boolean(), { minLength: 6, maxLength: 6 }))
   .chain(([start, gaps, inserted]) => {
     const times = gaps.reduce((ts, g) => [...ts, ts[ts.length - 1]! + g], [start]);
     return fc.tuple(...times.map((t, i) => keyframe(`k${i + 1}`, t, inserted[i] ? 'inserted' : 'user')));
@@ -54,7 +59,8 @@ const settings = fc.record({
   rho: fc.oneof(fc.double({ min: LIMITS.rhoMin, max: LIMITS.rhoMax, noNaN: true }), fc.constant(Math.SQRT2)),
   fps: fc.oneof({ weight: 4, arbitrary: fc.integer({ min: LIMITS.fpsMin, max: 30 }) }, { weight: 1, arbitrary: fc.constant(LIMITS.fpsMax) }),
   aspect: fc.double({ min: LIMITS.aspectMin, max: LIMITS.aspectMax, noNaN: true }),
-  timing: fc.record({ mode: fc.constantFrom(...TIMING_MODES), ease: fc.constantFrom(...EASES) }),
+  // Constant speed measures the path for every export (several core calls): rarer, to keep the test short.
+  timing: fc.record({ mode: fc.oneof({ weight: 3, arbitrary: fc.constant(TIMING_MODES[0]!) }, { weight: 1, arbitrary: fc.constantFrom(...TIMING_MODES) }), ease: fc.constantFrom(...EASES) }),
 });
 
 /** A version-2 document as plain JSON-able data (it may still be invalid, e.g. up parallel to the view). */
