@@ -9,12 +9,12 @@
 
 import type * as THREE from 'three';
 import { createDocument, type CameraDocument } from '../model/document';
-import { Autosave, type SaveOutcome } from '../model/autosave';
+import { Autosave } from '../model/autosave';
 import { loadPreferences, type Preferences } from '../model/preferences';
 import type { Core } from '../core/index';
 import { createRenderer } from '../render/index';
 import { DEFAULT_SAMPLE_SCENE_ID, SAMPLE_SCENE_IDS } from '../render/scenes/index';
-import { Editor, type StatusAction } from './editor';
+import { Editor } from './editor';
 import { Commands } from './commands';
 import { PathCommands } from './pathCommands';
 import { Playback } from './playback';
@@ -37,8 +37,7 @@ import { createPathPanel } from './panels/pathPanel';
 import { installTestApi, type TestTargets } from './testApi';
 import { installAnalysis } from './speed/installAnalysis';
 import { EditorIo } from './io/editorIo';
-import { downloadFile } from './io/download';
-import { confirmDialog } from './dialogs/confirmDialog';
+import { AutosaveUi } from './io/autosaveUi';
 
 async function loadCoreOrExplain(): Promise<{ core: Core | null; error: string | null }> {
   try {
@@ -198,46 +197,9 @@ async function build(host: HTMLElement): Promise<TestTargets> {
     editor.setStatus('The WebGL context was lost (GPU reset). Your work is saved; reload the page to continue.', 'error');
   });
 
-  // Autosave every committed change; while it fails (quota, an unreadable autosave in the way) a banner says so, with what the user can do.
-  let lastSave: SaveOutcome = { ok: true };
-  const save = () => {
-    const outcome = autosave.save(editor.doc);
-    if (!outcome.ok) {
-      autosaveBanner.show(outcome.message, autosaveActions(outcome));
-      if (lastSave.ok) editor.setStatus(outcome.message, 'error', autosaveActions(outcome));
-    } else if (!lastSave.ok) {
-      autosaveBanner.hide();
-      editor.setStatus('Autosave works again.', 'success');
-    }
-    lastSave = outcome;
-  };
-  const autosaveActions = (outcome: SaveOutcome): StatusAction[] => {
-    if (outcome.ok) return [];
-    const exportJson: StatusAction = { label: 'Export JSON', run: () => io.files.exportJson() };
-    if (outcome.cause !== 'held') return [exportJson];
-    const download: StatusAction = {
-      label: 'Download old autosave',
-      run: () => {
-        const text = autosave.heldText();
-        if (text !== null) downloadFile('optflowcam-unreadable-autosave.json', text, 'application/json');
-      },
-    };
-    const discard: StatusAction = {
-      label: 'Discard old autosave',
-      run: () =>
-        void confirmDialog(app, {
-          title: 'Discard the unreadable autosave?',
-          message: 'The earlier autosave cannot be opened and there is no room to back it up. Discarding it deletes it from this browser (download it first to keep a copy) and autosave resumes with your current document.',
-          confirmLabel: 'Discard it',
-          cancelLabel: 'Keep it',
-        }).then((yes) => {
-          if (!yes) return;
-          autosave.discardHeld();
-          save();
-        }),
-    };
-    return [exportJson, download, discard];
-  };
+  // Autosave every committed change; while it fails, a banner says so with what the user can do.
+  const autosaveUi = new AutosaveUi(autosave, editor, autosaveBanner, () => io.files.exportJson(), app);
+  const save = () => autosaveUi.save();
   let previousGapCount = editor.gaps.length;
   let previousSampleError: string | null = null;
   editor.onSampled((reason) => {
@@ -259,7 +221,7 @@ async function build(host: HTMLElement): Promise<TestTargets> {
   save();
   installShortcuts(actions);
   // The startup message keeps the buttons of a failed first save (e.g. an unreadable autosave that could not be backed up).
-  if (initial.message) editor.setStatus(initial.message.text, initial.message.tone, autosaveActions(lastSave));
+  if (initial.message) editor.setStatus(initial.message.text, initial.message.tone, autosaveUi.actions());
   else if (editor.gaps.length > 0) editor.setStatus(gapMessage(editor), 'warning');
   else if (!prefs.helpSeen) {
     editor.setStatus('Orbit with drag, pan with right-drag, zoom with the wheel. Press ? for all keyboard shortcuts.');
