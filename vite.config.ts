@@ -20,7 +20,7 @@ export default defineConfig({
   // triggers vite's "new dependencies found, reloading" (which would reset a
   // user's first seconds and make e2e tests flaky).
   optimizeDeps: {
-    entries: ['index.html'],
+    entries: ['index.html', 'web/app/renderVideo/page/index.html'],
     include: [
       'three',
       'three/examples/jsm/controls/TransformControls.js',
@@ -31,6 +31,7 @@ export default defineConfig({
       'three/examples/jsm/loaders/KTX2Loader.js',
       'three/examples/jsm/libs/meshopt_decoder.module.js',
       'fflate',
+      'mediabunny',
     ],
   },
 });

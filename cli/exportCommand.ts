@@ -14,8 +14,8 @@
  * a path with no valid camera somewhere, an export over MAX_EXPORT_FRAMES).
  */
 import { errorMessage } from '../web/model/errors';
-import { issueLines, MAX_LISTED_ISSUES, parseDocumentText } from '../web/model/parseText';
 import { LIMITS } from '../web/model/schema';
+import { readProject } from './projectFile';
 import { EXPORT_FORMATS, exportDocument, type ExportFormat, type PathSampler } from '../web/export/exportDocument';
 import { UNIT_SCALE_MAX, UNIT_SCALE_MIN } from '../web/export/gsc';
 
@@ -112,27 +112,10 @@ export function runExport(argv: readonly string[], io: CliIo): number {
     io.err(`error: --out ${out} is the project file itself; the export would replace it. Choose another --out (or add --force to overwrite the project).`);
     return EXIT_INVALID;
   }
-  let text: string;
-  try {
-    const size = io.fileSize(args.input);
-    if (size > LIMITS.maxDocumentBytes) {
-      io.err(`error: ${args.input} is ${size.toLocaleString('en-US')} bytes; project files are limited to ${LIMITS.maxDocumentBytes.toLocaleString('en-US')} bytes (4 MiB)`);
-      return EXIT_INVALID;
-    }
-    text = io.readText(args.input);
-  } catch (e) {
-    io.err(`error: cannot read ${args.input}: ${errorMessage(e)}`);
-    return EXIT_IO;
-  }
-  const parsed = parseDocumentText(text);
-  if (!parsed.ok) {
-    if (parsed.notJson) {
-      io.err(`error: ${args.input} is not JSON: ${parsed.reason}`);
-    } else {
-      io.err(`error: ${args.input} is not a valid camera document:`);
-      for (const line of issueLines(parsed.issues, MAX_LISTED_ISSUES)) io.err(`  ${line}`);
-    }
-    return EXIT_INVALID;
+  const project = readProject(args.input, io);
+  if (!project.ok) {
+    for (const line of project.lines) io.err(line);
+    return project.unreadable ? EXIT_IO : EXIT_INVALID;
   }
   let core: PathSampler;
   try {
@@ -143,7 +126,7 @@ export function runExport(argv: readonly string[], io: CliIo): number {
   }
   let result;
   try {
-    result = exportDocument(parsed.document, core, args.format, {
+    result = exportDocument(project.document, core, args.format, {
       fps: args.fps, originShift: args.originShift, gsc: args.unitScale === undefined ? undefined : { unitScale: args.unitScale },
     });
   } catch (e) {

@@ -38,6 +38,8 @@ import { installTestApi, type TestTargets } from './testApi';
 import { installAnalysis } from './speed/installAnalysis';
 import { EditorIo } from './io/editorIo';
 import { AutosaveUi } from './io/autosaveUi';
+import { EditorShots } from './renderVideo/editorShots';
+import { openRenderDialog } from './renderVideo/renderDialog';
 
 async function loadCoreOrExplain(): Promise<{ core: Core | null; error: string | null }> {
   try {
@@ -142,7 +144,8 @@ async function build(host: HTMLElement): Promise<TestTargets> {
   const scenes = new SceneController(editor, viewport, app, listings);
   const io = new EditorIo(editor, scenes, listings, app);
   scenes.openDocumentFile = (file) => void io.files.importFile(file);
-  const actions = createActions({ commands, paths, playback, openScene: () => scenes.chooseFile(), io });
+  const shots = new EditorShots(editor, viewport);
+  const actions = createActions({ commands, paths, playback, openScene: () => scenes.chooseFile(), io, openRenderDialog: () => openRenderDialog(app, editor, shots) });
   const button = (id: ActionId, text = false, className?: string) => actionButton(actions.find((a) => a.id === id)!, { text, className });
 
   toolbar.append(
@@ -161,6 +164,7 @@ async function build(host: HTMLElement): Promise<TestTargets> {
     button('export-json'),
     button('export-gltf', true),
     button('export', true),
+    button('render-video'),
     button('copy-share-link'),
     button('publish', true),
     el('span', { className: 'toolbar-sep', 'aria-hidden': 'true' }),

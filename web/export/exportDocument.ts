@@ -125,6 +125,17 @@ function sampleFrames(doc: CameraDocument, core: PathSampler, fps: number): Floa
   return samples;
 }
 
+/**
+ * The camera of every exported frame (layout SAMPLE_STRIDE, time field = playback time) at
+ * `fps` (default the document's): what every export writes and the video renderer draws.
+ * Bounded and finite: throws ExportLimitError (over MAX_EXPORT_FRAMES, before any work),
+ * NonFiniteCameraError (no valid camera somewhere), the core's CoreError, or RangeError.
+ */
+export function sampleExportFrames(doc: CameraDocument, core: PathSampler, fps = doc.settings.fps): Float64Array {
+  checkInput(doc, fps);
+  return sampleFrames(doc, core, fps);
+}
+
 function checkInput(doc: CameraDocument, fps: number): void {
   if (!(fps > 0) || !Number.isFinite(fps)) throw new RangeError(`fps must be a positive number, got ${fps}`);
   if (doc.keyframes.length < 2) throw new RangeError(`the document has ${doc.keyframes.length} keyframe(s); a path needs at least 2`);
@@ -137,8 +148,7 @@ function checkInput(doc: CameraDocument, fps: number): void {
  */
 export function exportDocument(doc: CameraDocument, core: PathSampler, format: ExportFormat, options: ExportOptions = {}): ExportResult {
   const fps = options.fps ?? doc.settings.fps;
-  checkInput(doc, fps);
-  const samples = sampleFrames(doc, core, fps);
+  const samples = sampleExportFrames(doc, core, fps);
   const frames = sampleCount(samples);
   const base = { mimeType: MIME[format], extension: format, frames, fps };
   const gltfOptions = { aspect: doc.settings.aspect, originShift: options.originShift ?? false };

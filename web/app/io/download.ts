@@ -20,9 +20,15 @@ export function blobOf(parts: Iterable<string | Uint8Array>, type: string): Blob
   return new Blob([...blobs, ...pending], { type });
 }
 
-/** Starts a download of `content` (one text or the parts of a file) named `fileName`; the object URL is released afterwards. */
-export function downloadFile(fileName: string, content: string | Iterable<string | Uint8Array>, mimeType: string): void {
-  const url = URL.createObjectURL(blobOf(typeof content === 'string' ? [content] : content, mimeType));
+/** Starts a download of `content` (a text, bytes, or the parts of a file) named `fileName`; the object URL is released afterwards. */
+export function downloadFile(fileName: string, content: string | Uint8Array | Iterable<string | Uint8Array>, mimeType: string): void {
+  const parts = typeof content === 'string' || content instanceof Uint8Array ? [content] : content;
+  downloadBlob(fileName, blobOf(parts, mimeType));
+}
+
+/** Starts a download of `blob` named `fileName` (large files stay in the browser's blob storage). */
+export function downloadBlob(fileName: string, blob: Blob): void {
+  const url = URL.createObjectURL(blob);
   const anchor = document.createElement('a');
   anchor.href = url;
   anchor.download = fileName;
