@@ -40,7 +40,7 @@ fn bench(c: &mut Criterion) {
             b.iter(|| {
                 out.clear();
                 let path = CameraPath::new(black_box(&keys), Method::OptFlowCam, PAPER_RHO, 16.0 / 9.0);
-                path.sample_into(black_box(&times), &mut out);
+                path.sample_into(black_box(&times), &mut out).expect("a finite path");
                 black_box(out.len())
             });
         });

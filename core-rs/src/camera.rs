@@ -42,6 +42,17 @@ impl Camera {
         Self { m, s, q: DQuat::from_mat3(&r).normalize() }
     }
 
+    /// Whether every part is an ordinary `f64`: `m` and `q` finite, `s` positive,
+    /// normal and finite. Extrapolation inside the spline pyramid can leave the
+    /// `f64` range (see `crate::limits`); such a camera is never used further.
+    #[must_use]
+    pub fn is_representable(&self) -> bool {
+        self.m.is_finite() && self.q.is_finite() && self.s >= f64::MIN_POSITIVE && self.s.is_finite()
+    }
+
+    /// A camera of NaNs: what an evaluation returns once it has left the `f64` range.
+    pub const UNREPRESENTABLE: Self = Self { m: DVec3::NAN, s: f64::NAN, q: DQuat::from_xyzw(f64::NAN, f64::NAN, f64::NAN, f64::NAN) };
+
     /// The rotation matrix `R = (r u a)`.
     #[must_use]
     pub fn rotation(&self) -> DMat3 {

@@ -26,7 +26,9 @@
 
 use crate::camera::Camera;
 use crate::rotation::{angle_between, relative};
+use crate::limits::out_of_range;
 use crate::spline::CatmullRom;
+use crate::user_error::UserError;
 
 /// Samples per segment and level when bracketing roots of `w(t)`.
 pub const SCAN_STEPS: usize = 96;
@@ -105,8 +107,10 @@ impl Gap {
 }
 
 /// All gaps of `spline`, in time order.
-#[must_use]
-pub fn find_gaps(spline: &CatmullRom) -> Vec<Gap> {
+///
+/// # Errors
+/// Where the path beside a gap leaves the range of `f64` (`crate::limits`).
+pub fn find_gaps(spline: &CatmullRom) -> Result<Vec<Gap>, UserError> {
     let mut gaps = Vec::new();
     let knots = spline.knots();
     for seg in 0..spline.segment_count() {
@@ -135,16 +139,14 @@ pub fn find_gaps(spline: &CatmullRom) -> Vec<Gap> {
         found.sort_by(|a, b| a.0.total_cmp(&b.0));
         for (time, level) in found {
             let h = (t2 - t1) * 1e-9;
-            gaps.push(Gap {
-                time,
-                segment: seg,
-                level,
-                before: spline.pyramid_in(seg, time - h).c,
-                after: spline.pyramid_in(seg, time + h).c,
-            });
+            let (before, after) = (spline.pyramid_in(seg, time - h).c, spline.pyramid_in(seg, time + h).c);
+            if !(before.is_representable() && after.is_representable()) {
+                return Err(out_of_range(knots, seg));
+            }
+            gaps.push(Gap { time, segment: seg, level, before, after });
         }
     }
-    gaps
+    Ok(gaps)
 }
 
 /// Sign changes of a continuous `f` on `(a, b)`, bisected to full precision.
@@ -212,15 +214,20 @@ pub struct Repair {
 }
 
 /// Inserts keyframes just before each gap until none remain.
-#[must_use]
-pub fn repair_gaps(keys: &[Camera], knots: &[f64], rho: f64) -> Repair {
+///
+/// # Errors
+/// Where the path leaves the range of `f64` (`crate::limits`), before or
+/// after an insertion; keyframes are named as the caller numbered them.
+pub fn repair_gaps(keys: &[Camera], knots: &[f64], rho: f64) -> Result<Repair, UserError> {
     let (mut keys, mut knots) = (keys.to_vec(), knots.to_vec());
+    let original = knots.clone();
     let mut inserted = Vec::new();
     for pass in 0..=MAX_REPAIR_PASSES {
         let spline = CatmullRom::new(&keys, &knots, rho);
-        let gaps = find_gaps(&spline);
+        // An error on the repaired path names the caller's keyframes around it.
+        let gaps = find_gaps(&spline).map_err(|_| out_of_range_near(&original, &knots, &spline))?;
         if gaps.is_empty() || pass == MAX_REPAIR_PASSES {
-            return Repair { keys, knots, inserted, remaining: gaps, passes: pass };
+            return Ok(Repair { keys, knots, inserted, remaining: gaps, passes: pass });
         }
         // One insertion per segment and pass: the earliest gap of each segment.
         let mut new_keys: Vec<(f64, Camera, Gap)> = Vec::new();
@@ -236,7 +243,11 @@ pub fn repair_gaps(keys: &[Camera], knots: &[f64], rho: f64) -> Repair {
                 Side::After if gap.time + lead < t2 => gap.time + lead,
                 Side::After => 0.5 * (gap.time + t2),
             };
-            new_keys.push((time, spline.at(time), gap));
+            let camera = spline.at(time);
+            if !camera.is_representable() {
+                return Err(out_of_range_near(&original, &knots, &spline));
+            }
+            new_keys.push((time, camera, gap));
         }
         for (time, camera, gap) in new_keys {
             let at = knots.partition_point(|&k| k < time);
@@ -246,4 +257,17 @@ pub fn repair_gaps(keys: &[Camera], knots: &[f64], rho: f64) -> Repair {
         }
     }
     unreachable!("the last pass returns")
+}
+
+/// The error for a repaired spline that left the `f64` range, in terms of the
+/// caller's keyframes (`original` knots): the first segment whose samples fail,
+/// mapped back to the original segment containing it.
+fn out_of_range_near(original: &[f64], knots: &[f64], spline: &CatmullRom) -> UserError {
+    let bad = (0..knots.len() - 1).find(|&seg| {
+        let (t1, t2) = (knots[seg], knots[seg + 1]);
+        (0..=SCAN_STEPS).any(|i| !spline.at(t1 + (t2 - t1) * (i as f64 / SCAN_STEPS as f64)).is_representable())
+    });
+    let time = bad.map_or(original[0], |seg| 0.5 * (knots[seg] + knots[seg + 1]));
+    let segment = original.partition_point(|&k| k <= time).saturating_sub(1).min(original.len() - 2);
+    out_of_range(original, segment)
 }

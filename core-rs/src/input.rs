@@ -9,6 +9,7 @@
 //! Keyframes are numbered from 1 in messages, as the editor lists them.
 
 use crate::path::UserKey;
+use crate::user_error::UserError;
 use glam::DVec3;
 
 /// `f64`s per input keyframe.
@@ -25,24 +26,24 @@ const UP_PARALLEL_SINE: f64 = 1e-9;
 /// Reads and checks a flat keyframe array; `min_keys` is 2 for a path.
 ///
 /// # Errors
-/// A message naming the keyframe (from 1) and the problem.
-pub fn parse_keys(flat: &[f64], min_keys: usize) -> Result<Vec<UserKey>, String> {
+/// A message naming the keyframe and the problem.
+pub fn parse_keys(flat: &[f64], min_keys: usize) -> Result<Vec<UserKey>, UserError> {
     if flat.len() % KEY_STRIDE != 0 {
-        return Err(format!(
+        return Err(UserError::new(format!(
             "keyframe data has {} numbers, not a multiple of {KEY_STRIDE} (time, eye xyz, POI xyz, up xyz, FOV)",
             flat.len()
-        ));
+        )));
     }
     let n = flat.len() / KEY_STRIDE;
     if n < min_keys {
-        return Err(format!("a path needs at least {min_keys} keyframes, got {n}"));
+        return Err(UserError::new(format!("a path needs at least {min_keys} keyframes, got {n}")));
     }
     if n > MAX_KEYS {
-        return Err(format!("too many keyframes: {n} (at most {MAX_KEYS})"));
+        return Err(UserError::new(format!("too many keyframes: {n} (at most {MAX_KEYS})")));
     }
     let mut keys = Vec::with_capacity(n);
     for (i, k) in flat.chunks_exact(KEY_STRIDE).enumerate() {
-        let no = i + 1;
+        let refuse = |template: String| Err(UserError::about(&[i], template));
         if let Some(bad) = k.iter().position(|v| !v.is_finite()) {
             let field = match bad {
                 0 => "time",
@@ -51,7 +52,7 @@ pub fn parse_keys(flat: &[f64], min_keys: usize) -> Result<Vec<UserKey>, String>
                 7..=9 => "up",
                 _ => "FOV",
             };
-            return Err(format!("keyframe {no}: {field} is not a finite number"));
+            return refuse(format!("keyframe {{0}}: {field} is not a finite number"));
         }
         let key = UserKey {
             time: k[0],
@@ -63,22 +64,20 @@ pub fn parse_keys(flat: &[f64], min_keys: usize) -> Result<Vec<UserKey>, String>
         let view = key.poi - key.eye;
         let size = key.eye.length().max(key.poi.length());
         if !(view.length() > SAME_POINT_RELATIVE * size) || !view.length().is_finite() {
-            return Err(format!("keyframe {no}: the POI is at the eye; move it in front of the camera"));
+            return refuse("keyframe {0}: the POI is at the eye; move it in front of the camera".into());
         }
         let up_len = key.up.length();
         if !(up_len > 0.0) || key.up.cross(view).length() <= UP_PARALLEL_SINE * up_len * view.length() {
-            return Err(format!("keyframe {no}: the up vector is zero or parallel to the view direction"));
+            return refuse("keyframe {0}: the up vector is zero or parallel to the view direction".into());
         }
         if !(key.vfov > 0.0 && key.vfov < std::f64::consts::PI) {
-            return Err(format!("keyframe {no}: FOV {} rad is outside (0, π)", key.vfov));
+            return refuse(format!("keyframe {{0}}: FOV {} rad is outside (0, π)", key.vfov));
         }
         if let Some(prev) = keys.last().map(|p: &UserKey| p.time) {
             if key.time <= prev {
-                return Err(format!(
-                    "keyframe {no}: time {} s is not after keyframe {}'s {} s (times must strictly increase)",
-                    key.time,
-                    no - 1,
-                    prev
+                return Err(UserError::about(
+                    &[i, i - 1],
+                    format!("keyframe {{0}}: time {} s is not after keyframe {{1}}'s {prev} s (times must strictly increase)", key.time),
                 ));
             }
         }
@@ -91,12 +90,12 @@ pub fn parse_keys(flat: &[f64], min_keys: usize) -> Result<Vec<UserKey>, String>
 ///
 /// # Errors
 /// A message naming the setting.
-pub fn check_settings(rho: f64, aspect: f64) -> Result<(), String> {
+pub fn check_settings(rho: f64, aspect: f64) -> Result<(), UserError> {
     if !(rho.is_finite() && rho > 0.0) {
-        return Err(format!("zoom-out amount ρ must be a positive number, got {rho}"));
+        return Err(UserError::new(format!("zoom-out amount ρ must be a positive number, got {rho}")));
     }
     if !(aspect.is_finite() && aspect > 0.0) {
-        return Err(format!("output aspect must be a positive number, got {aspect}"));
+        return Err(UserError::new(format!("output aspect must be a positive number, got {aspect}")));
     }
     Ok(())
 }
@@ -122,19 +121,19 @@ mod tests {
     fn names_the_keyframe_and_the_problem() {
         let mut bad = key(1.0);
         bad[5] = f64::NAN;
-        assert_eq!(parse_keys(&flat(&[key(0.0), bad]), 2).unwrap_err(), "keyframe 2: POI is not a finite number");
+        assert_eq!(parse_keys(&flat(&[key(0.0), bad]), 2).unwrap_err().to_string(), "keyframe 2: POI is not a finite number");
         let mut same = key(1.0);
         same[4..7].copy_from_slice(&[0.0, 0.0, 5.0]);
-        assert!(parse_keys(&flat(&[key(0.0), same]), 2).unwrap_err().contains("POI is at the eye"));
+        assert!(parse_keys(&flat(&[key(0.0), same]), 2).unwrap_err().to_string().contains("POI is at the eye"));
         let mut parallel = key(1.0);
         parallel[7..10].copy_from_slice(&[0.0, 0.0, -2.0]);
-        assert!(parse_keys(&flat(&[key(0.0), parallel]), 2).unwrap_err().contains("parallel"));
+        assert!(parse_keys(&flat(&[key(0.0), parallel]), 2).unwrap_err().to_string().contains("parallel"));
         let mut fov = key(1.0);
         fov[10] = 3.5;
-        assert!(parse_keys(&flat(&[key(0.0), fov]), 2).unwrap_err().contains("FOV"));
-        assert!(parse_keys(&flat(&[key(1.0), key(1.0)]), 2).unwrap_err().contains("strictly increase"));
-        assert!(parse_keys(&flat(&[key(0.0)]), 2).unwrap_err().contains("at least 2"));
-        assert!(parse_keys(&[1.0, 2.0], 2).unwrap_err().contains("multiple of 11"));
+        assert!(parse_keys(&flat(&[key(0.0), fov]), 2).unwrap_err().to_string().contains("FOV"));
+        assert!(parse_keys(&flat(&[key(1.0), key(1.0)]), 2).unwrap_err().to_string().contains("strictly increase"));
+        assert!(parse_keys(&flat(&[key(0.0)]), 2).unwrap_err().to_string().contains("at least 2"));
+        assert!(parse_keys(&[1.0, 2.0], 2).unwrap_err().to_string().contains("multiple of 11"));
     }
 
     #[test]
@@ -148,7 +147,7 @@ mod tests {
     #[test]
     fn settings_are_checked() {
         assert!(check_settings(std::f64::consts::SQRT_2, 1.5).is_ok());
-        assert!(check_settings(0.0, 1.5).unwrap_err().contains("ρ"));
-        assert!(check_settings(1.0, f64::NAN).unwrap_err().contains("aspect"));
+        assert!(check_settings(0.0, 1.5).unwrap_err().to_string().contains("ρ"));
+        assert!(check_settings(1.0, f64::NAN).unwrap_err().to_string().contains("aspect"));
     }
 }

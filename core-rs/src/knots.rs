@@ -7,6 +7,7 @@
 
 use crate::camera::Camera;
 use crate::geodesic::distance;
+use crate::user_error::UserError;
 
 /// Knot parametrization of a Catmull-Rom spline.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -34,26 +35,39 @@ pub enum KnotError {
     TooFewKeys,
     /// Keyframes `i` and `i + 1` are the same camera, so they would share a knot.
     IdenticalNeighbours(usize),
+    /// Keyframes `i` and `i + 1` are so close, against the rest of the path,
+    /// that their knots would round to the same time.
+    TooClose(usize),
+}
+
+
+impl From<&KnotError> for UserError {
+    fn from(e: &KnotError) -> Self {
+        match *e {
+            KnotError::TooFewKeys => Self::new("at least two keyframes are needed to space times"),
+            KnotError::IdenticalNeighbours(i) => Self::about(
+                &[i, i + 1],
+                "keyframes {0} and {1} are the same camera; centripetal or chordal spacing needs distinct neighbours",
+            ),
+            KnotError::TooClose(i) => Self::about(
+                &[i, i + 1],
+                "keyframes {0} and {1} are too close against the rest of the path to get distinct times by distance",
+            ),
+        }
+    }
 }
 
 impl std::fmt::Display for KnotError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            Self::TooFewKeys => write!(f, "at least two keyframes are needed to space times"),
-            Self::IdenticalNeighbours(i) => write!(
-                f,
-                "keyframes {} and {} are the same camera; centripetal or chordal spacing needs distinct neighbours",
-                i + 1,
-                i + 2
-            ),
-        }
+        UserError::from(self).fmt(f)
     }
 }
 
 /// Knots with spacing `∝ dist^alpha` (geodesic distance for `rho`), from `first` to `last`.
 ///
 /// # Errors
-/// Fewer than two keys, or two neighbours at distance 0 with `alpha > 0`.
+/// Fewer than two keys, two neighbours at distance 0 with `alpha > 0`, or
+/// spacings so uneven that two knots would round to the same time.
 pub fn parametrized_knots(keys: &[Camera], alpha: f64, first: f64, last: f64, rho: f64) -> Result<Vec<f64>, KnotError> {
     if keys.len() < 2 {
         return Err(KnotError::TooFewKeys);
@@ -76,7 +90,10 @@ pub fn parametrized_knots(keys: &[Camera], alpha: f64, first: f64, last: f64, rh
         knots.push(first + (last - first) * (acc / total));
     }
     knots.push(last);
-    Ok(knots)
+    match knots.windows(2).position(|w| !(w[0] < w[1])) {
+        Some(i) => Err(KnotError::TooClose(i)),
+        None => Ok(knots),
+    }
 }
 
 #[cfg(test)]
@@ -110,5 +127,15 @@ mod tests {
         let k = [cam(0.0, 1.0), cam(0.0, 1.0), cam(1.0, 1.0)];
         assert_eq!(parametrized_knots(&k, 0.5, 0.0, 1.0, PAPER_RHO), Err(KnotError::IdenticalNeighbours(0)));
         assert!(parametrized_knots(&k, 0.0, 0.0, 1.0, PAPER_RHO).is_ok());
+    }
+
+    #[test]
+    fn knots_that_would_coincide_are_reported() {
+        // Zooms: distance 1e-16 between two of them against 6.9 on either side,
+        // so the knot step next to 0.5 is below one ulp.
+        let k = [cam(0.0, 1.0), cam(0.0, 1e6), cam(0.0, 1e6 * (1.0 + f64::EPSILON)), cam(0.0, 1e12)];
+        let e = parametrized_knots(&k, 1.0, 0.0, 1.0, PAPER_RHO).unwrap_err();
+        assert_eq!(e, KnotError::TooClose(1));
+        assert!(e.to_string().starts_with("keyframes 2 and 3 are too close"), "{e}");
     }
 }

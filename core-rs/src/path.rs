@@ -15,6 +15,8 @@
 
 use crate::baselines::{linear_eye_poi, locate, transformation, EuclideanCatmullRom};
 use crate::camera::{focal_from_vfov, Camera};
+use crate::limits::out_of_range;
+use crate::user_error::UserError;
 use crate::spline::CatmullRom;
 use glam::DVec3;
 
@@ -129,10 +131,22 @@ impl CameraPath {
     }
 
     /// Appends one sample per time to `out` in the [`SAMPLE_STRIDE`] layout.
-    pub fn sample_into(&self, times: &[f64], out: &mut Vec<f64>) {
+    ///
+    /// # Errors
+    /// Where the path leaves the range of `f64` (`crate::limits`): a message
+    /// naming the keyframes; `out` then holds the samples before that time.
+    pub fn sample_into(&self, times: &[f64], out: &mut Vec<f64>) -> Result<(), UserError> {
         out.reserve(times.len() * SAMPLE_STRIDE);
+        let mut failed_at = None;
         let mut push = |t: f64, camera: Camera, f: f64, vfov: f64| {
             let eye = camera.eye(f);
+            if !(camera.is_representable() && eye.is_finite()) {
+                failed_at.get_or_insert(t);
+                return;
+            }
+            if failed_at.is_some() {
+                return;
+            }
             let q = camera.three_quaternion();
             out.extend_from_slice(&[t, eye.x, eye.y, eye.z, camera.m.x, camera.m.y, camera.m.z]);
             out.extend_from_slice(&[q.x, q.y, q.z, q.w, camera.s, vfov]);
@@ -150,6 +164,17 @@ impl CameraPath {
                 }
             }
         }
+        match failed_at {
+            None => Ok(()),
+            Some(t) => Err(self.out_of_range_at(t)),
+        }
+    }
+
+    /// The error for a sample at `t` that left the `f64` range.
+    #[must_use]
+    pub fn out_of_range_at(&self, t: f64) -> UserError {
+        let segment = locate(&self.knots, t).0;
+        out_of_range(&self.knots, segment)
     }
 
     /// Vertical FOV at `t`, from `ln tan(vfov/2)`.
@@ -210,7 +235,7 @@ mod tests {
             let method = Method::from_code(code).unwrap();
             let path = CameraPath::new(&keys(), method, PAPER_RHO, 16.0 / 9.0);
             let mut out = Vec::new();
-            path.sample_into(&[0.0, 2.0, 5.0], &mut out);
+            path.sample_into(&[0.0, 2.0, 5.0], &mut out).unwrap();
             for (i, k) in keys().iter().enumerate() {
                 let s = &out[i * SAMPLE_STRIDE..(i + 1) * SAMPLE_STRIDE];
                 let eye = DVec3::new(s[1], s[2], s[3]);
@@ -238,7 +263,7 @@ mod tests {
     fn samples_look_from_the_eye_to_the_poi() {
         let path = CameraPath::new(&keys(), Method::OptFlowCam, PAPER_RHO, 16.0 / 9.0);
         let mut out = Vec::new();
-        path.sample_into(&[0.7, 3.3], &mut out);
+        path.sample_into(&[0.7, 3.3], &mut out).unwrap();
         for s in out.chunks(SAMPLE_STRIDE) {
             let eye = DVec3::new(s[1], s[2], s[3]);
             let poi = DVec3::new(s[4], s[5], s[6]);

@@ -31,7 +31,10 @@ pub fn speed_at(path: impl Fn(f64) -> Camera, t: f64, h: f64) -> f64 {
 }
 
 /// Speed per sample of a [`SAMPLE_STRIDE`] sample array (central differences,
-/// one-sided at the ends). Fewer than two samples give zeros.
+/// one-sided at the ends). Samples at the same time share the speed measured
+/// between their distinct neighbours; fewer than two distinct times give zeros.
+/// Always finite (a step over a time difference below the `f64` range is
+/// reported as `f64::MAX`).
 #[must_use]
 pub fn speed_of_samples(samples: &[f64]) -> Vec<f64> {
     let n = samples.len() / SAMPLE_STRIDE;
@@ -39,18 +42,24 @@ pub fn speed_of_samples(samples: &[f64]) -> Vec<f64> {
         let s = &samples[i * SAMPLE_STRIDE..(i + 1) * SAMPLE_STRIDE];
         (s[0], Camera { m: DVec3::new(s[4], s[5], s[6]), s: s[11], q: DQuat::from_xyzw(s[7], s[8], s[9], s[10]) })
     };
-    if n < 2 {
-        return vec![0.0; n];
-    }
-    (0..n)
-        .map(|i| {
-            let (lo, hi) = (i.saturating_sub(1), (i + 1).min(n - 1));
-            let ((t0, c0), (t1, c1), (_, here)) = (cam(lo), cam(hi), cam(i));
+    let time = |i: usize| samples[i * SAMPLE_STRIDE];
+    let mut speeds = vec![0.0; n];
+    let mut start = 0;
+    while start < n {
+        let t = time(start);
+        let end = (start + 1..n).find(|&j| time(j) != t).unwrap_or(n);
+        // The run [start, end) is one camera; differences to its distinct neighbours.
+        let (lo, hi) = (start.saturating_sub(1), if end < n { end } else { end - 1 });
+        let ((t0, c0), (t1, c1), (_, here)) = (cam(lo), cam(hi), cam(start));
+        if t1 != t0 {
             // The three.js quaternion differs from R's by a fixed local turn, which
             // leaves relative rotation angles unchanged.
-            step_length(&c0, &c1, here.s) / (t1 - t0)
-        })
-        .collect()
+            let v = step_length(&c0, &c1, here.s) / (t1 - t0).abs();
+            speeds[start..end].fill(v.min(f64::MAX));
+        }
+        start = end;
+    }
+    speeds
 }
 
 #[cfg(test)]
@@ -68,5 +77,25 @@ mod tests {
             let v = speed_at(|t| g.at(t), t, 1e-5);
             assert!((v - dist).abs() < 1e-7 * dist, "t={t}: speed {v} vs distance {dist}");
         }
+    }
+
+    #[test]
+    fn repeated_times_share_their_neighbours_speed() {
+        let g = Geodesic::new(
+            Camera { m: DVec3::ZERO, s: 1.0, q: DQuat::IDENTITY },
+            Camera { m: DVec3::X, s: 2.0, q: DQuat::from_axis_angle(DVec3::Y, 0.5) },
+            PAPER_RHO,
+        );
+        let mut samples = Vec::new();
+        for t in [0.0, 0.5, 0.5, 0.5, 1.0] {
+            let c = g.at(t);
+            let q = c.three_quaternion();
+            samples.extend_from_slice(&[t, 0.0, 0.0, 0.0, c.m.x, c.m.y, c.m.z, q.x, q.y, q.z, q.w, c.s, 0.8]);
+        }
+        let v = speed_of_samples(&samples);
+        assert!(v.iter().all(|x| x.is_finite() && *x > 0.0), "{v:?}");
+        assert_eq!((v[1], v[2]), (v[3], v[3]));
+        let still: Vec<f64> = samples[..SAMPLE_STRIDE].repeat(3);
+        assert_eq!(speed_of_samples(&still), vec![0.0; 3]);
     }
 }

@@ -19,6 +19,7 @@
 
 use crate::camera::Camera;
 use crate::geodesic::{Geodesic, GeodesicStepper, STEPPER_RESEED};
+use crate::log_geodesic::{LogCamera, LogGeodesic};
 
 /// Whether two time steps are the same up to rounding of the sample times.
 fn same_step(dt: f64, step: f64) -> bool {
@@ -98,6 +99,8 @@ impl CatmullRom {
     }
 
     /// The camera at time `t`. Outside the knot range the end segments extrapolate.
+    /// Not [`Camera::is_representable`] where the path itself leaves the `f64`
+    /// range (`crate::limits`).
     #[must_use]
     pub fn at(&self, t: f64) -> Camera {
         self.pyramid_in(self.segment_of(t), t).c
@@ -116,14 +119,40 @@ impl CatmullRom {
     }
 
     /// Levels 2 and 3 of segment `seg` at time `t` from its level-1 cameras.
+    ///
+    /// Where a level leaves the `f64` range (extrapolation at large knot ratios,
+    /// see `crate::limits`), the pyramid is evaluated again with `ln s`
+    /// ([`Self::log_pyramid`]).
     fn upper_levels(&self, seg: usize, t: f64, a: [Camera; 3]) -> Pyramid {
         let [t0, t1, t2, t3] = self.segments[seg].t;
-        let b = [
-            Geodesic::new(a[0], a[1], self.rho).at((t - t0) / (t2 - t0)),
-            Geodesic::new(a[1], a[2], self.rho).at((t - t1) / (t3 - t1)),
-        ];
-        let c = Geodesic::new(b[0], b[1], self.rho).at((t - t1) / (t2 - t1));
-        Pyramid { a, b, c }
+        if a.iter().all(Camera::is_representable) {
+            let b = [
+                Geodesic::new(a[0], a[1], self.rho).at((t - t0) / (t2 - t0)),
+                Geodesic::new(a[1], a[2], self.rho).at((t - t1) / (t3 - t1)),
+            ];
+            if b.iter().all(Camera::is_representable) {
+                let c = Geodesic::new(b[0], b[1], self.rho).at((t - t1) / (t2 - t1));
+                if c.is_representable() {
+                    return Pyramid { a, b, c };
+                }
+            }
+        }
+        self.log_pyramid(seg, t)
+    }
+
+    /// The pyramid with every scale as `ln s` (`crate::log_geodesic`): exact where
+    /// level-1 or level-2 cameras are beyond the `f64` range but the path is not.
+    /// Cameras whose scale is out of range come back with `s` = 0 or ∞ (their `m`
+    /// and rotation are exact, which is what gap detection reads).
+    #[cold]
+    fn log_pyramid(&self, seg: usize, t: f64) -> Pyramid {
+        let Segment { t: [t0, t1, t2, t3], level1: [g01, g12, g23] } = &self.segments[seg];
+        let kappa = self.rho * self.rho;
+        let a = [g01.at_ln((t - t0) / (t1 - t0)), g12.at_ln((t - t1) / (t2 - t1)), g23.at_ln((t - t2) / (t3 - t2))];
+        let join = |p: &LogCamera, q: &LogCamera, u: f64| LogGeodesic::new(p, q, kappa).at(u);
+        let b = [join(&a[0], &a[1], (t - t0) / (t2 - t0)), join(&a[1], &a[2], (t - t1) / (t3 - t1))];
+        let c = join(&b[0], &b[1], (t - t1) / (t2 - t1));
+        Pyramid { a: a.map(LogCamera::to_camera), b: b.map(LogCamera::to_camera), c: c.to_camera() }
     }
 
     /// Evaluates at sorted `times`, handing each camera to `emit`; no allocation

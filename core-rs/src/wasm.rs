@@ -8,13 +8,17 @@
 //!
 //! Worked example: sample `i`'s eye is `out[13·i + 1 .. 13·i + 4]`.
 //!
-//! Every function validates its input and returns a JavaScript `Error` with a
-//! clear message instead of panicking (a panic would poison the module).
+//! Every function validates its input and throws a [`Failure`] (a message
+//! template and the keyframes it names, see [`UserError`]) instead of
+//! panicking (a panic would poison the module). Every number returned is
+//! finite (`crate::limits`).
 
 use crate::camera::Camera;
 use crate::gaps::{find_gaps as find_spline_gaps, repair_gaps, Gap};
 use crate::geodesic::Geodesic;
 use crate::input::{check_settings, parse_keys, KEY_STRIDE, MAX_SAMPLES};
+use crate::limits::out_of_range;
+use crate::user_error::UserError;
 use crate::knots::parametrized_knots;
 use crate::path::{CameraPath, Method, UserKey, SAMPLE_STRIDE};
 use crate::spline::CatmullRom;
@@ -34,14 +38,51 @@ pub fn layout() -> Vec<u32> {
     [KEY_STRIDE, SAMPLE_STRIDE, GAP_STRIDE, MSR_STRIDE].iter().map(|&v| v as u32).collect()
 }
 
-fn err(message: impl AsRef<str>) -> JsError {
-    JsError::new(message.as_ref())
+/// What every function throws: a problem with the caller's data.
+///
+/// `template` is the sentence with `{0}`, `{1}`, … where the keyframes of
+/// `keys` (0-based, time order) go; `message` is it with keyframes numbered
+/// from 1. The facade reads all three and frees the object.
+#[wasm_bindgen]
+pub struct Failure {
+    error: UserError,
 }
 
-fn path_from(keys: &[f64], method: u32, rho: f64, aspect: f64) -> Result<(Vec<UserKey>, CameraPath), JsError> {
-    check_settings(rho, aspect).map_err(err)?;
+#[wasm_bindgen]
+impl Failure {
+    #[wasm_bindgen(getter)]
+    #[must_use]
+    pub fn template(&self) -> String {
+        self.error.template().to_owned()
+    }
+
+    #[wasm_bindgen(getter)]
+    #[must_use]
+    pub fn keys(&self) -> Vec<u32> {
+        self.error.keys().iter().map(|&k| k as u32).collect()
+    }
+
+    #[wasm_bindgen(getter)]
+    #[must_use]
+    pub fn message(&self) -> String {
+        self.error.to_string()
+    }
+}
+
+impl From<UserError> for Failure {
+    fn from(error: UserError) -> Self {
+        Self { error }
+    }
+}
+
+fn err(message: impl Into<String>) -> Failure {
+    UserError::new(message).into()
+}
+
+fn path_from(keys: &[f64], method: u32, rho: f64, aspect: f64) -> Result<(Vec<UserKey>, CameraPath), Failure> {
+    check_settings(rho, aspect)?;
     let method = Method::from_code(method).ok_or_else(|| err(format!("unknown interpolation method code {method}")))?;
-    let user = parse_keys(keys, 2).map_err(err)?;
+    let user = parse_keys(keys, 2)?;
     let path = CameraPath::new(&user, method, rho, aspect);
     Ok((user, path))
 }
@@ -51,7 +92,7 @@ fn path_from(keys: &[f64], method: u32, rho: f64, aspect: f64) -> Result<(Vec<Us
 /// # Errors
 /// Invalid keyframes or settings, non-finite times, too many samples.
 #[wasm_bindgen]
-pub fn sample_path(keys: &[f64], method: u32, rho: f64, aspect: f64, times: &[f64]) -> Result<Vec<f64>, JsError> {
+pub fn sample_path(keys: &[f64], method: u32, rho: f64, aspect: f64, times: &[f64]) -> Result<Vec<f64>, Failure> {
     if times.len() > MAX_SAMPLES {
         return Err(err(format!("too many samples requested: {} (at most {MAX_SAMPLES})", times.len())));
     }
@@ -60,7 +101,7 @@ pub fn sample_path(keys: &[f64], method: u32, rho: f64, aspect: f64, times: &[f6
     }
     let (_, path) = path_from(keys, method, rho, aspect)?;
     let mut out = Vec::new();
-    path.sample_into(times, &mut out);
+    path.sample_into(times, &mut out)?;
     Ok(out)
 }
 
@@ -69,7 +110,7 @@ pub fn sample_path(keys: &[f64], method: u32, rho: f64, aspect: f64, times: &[f6
 /// # Errors
 /// As [`sample_path`]; `count` must be at least 2.
 #[wasm_bindgen]
-pub fn sample_uniform(keys: &[f64], method: u32, rho: f64, aspect: f64, count: u32) -> Result<Vec<f64>, JsError> {
+pub fn sample_uniform(keys: &[f64], method: u32, rho: f64, aspect: f64, count: u32) -> Result<Vec<f64>, Failure> {
     let count = count as usize;
     if !(2..=MAX_SAMPLES).contains(&count) {
         return Err(err(format!("sample count must be between 2 and {MAX_SAMPLES}, got {count}")));
@@ -79,7 +120,7 @@ pub fn sample_uniform(keys: &[f64], method: u32, rho: f64, aspect: f64, count: u
     let step = (last - first) / (count - 1) as f64;
     let times: Vec<f64> = (0..count).map(|i| if i + 1 == count { last } else { first + step * i as f64 }).collect();
     let mut out = Vec::with_capacity(count * SAMPLE_STRIDE);
-    path.sample_into(&times, &mut out);
+    path.sample_into(&times, &mut out)?;
     Ok(out)
 }
 
@@ -89,13 +130,13 @@ pub fn sample_uniform(keys: &[f64], method: u32, rho: f64, aspect: f64, count: u
 /// # Errors
 /// Invalid keyframes, or neighbours at distance 0 with `alpha > 0`.
 #[wasm_bindgen]
-pub fn redistribute_times(keys: &[f64], rho: f64, aspect: f64, alpha: f64) -> Result<Vec<f64>, JsError> {
+pub fn redistribute_times(keys: &[f64], rho: f64, aspect: f64, alpha: f64) -> Result<Vec<f64>, Failure> {
     if !(alpha.is_finite() && (0.0..=1.0).contains(&alpha)) {
         return Err(err(format!("parametrization exponent must be in [0, 1], got {alpha}")));
     }
     let (user, path) = path_from(keys, 0, rho, aspect)?;
     let (first, last) = (user[0].time, user[user.len() - 1].time);
-    parametrized_knots(path.key_cameras(), alpha, first, last, rho).map_err(|e| err(e.to_string()))
+    parametrized_knots(path.key_cameras(), alpha, first, last, rho).map_err(|e| UserError::from(&e).into())
 }
 
 fn push_gap(out: &mut Vec<f64>, gap: &Gap, path: &CameraPath) {
@@ -109,11 +150,11 @@ fn push_gap(out: &mut Vec<f64>, gap: &Gap, path: &CameraPath) {
 /// # Errors
 /// Invalid keyframes or settings.
 #[wasm_bindgen]
-pub fn find_gaps(keys: &[f64], rho: f64, aspect: f64) -> Result<Vec<f64>, JsError> {
+pub fn find_gaps(keys: &[f64], rho: f64, aspect: f64) -> Result<Vec<f64>, Failure> {
     let (_, path) = path_from(keys, 0, rho, aspect)?;
     let mut out = Vec::new();
     if let Some(spline) = path.spline() {
-        for gap in find_spline_gaps(spline) {
+        for gap in find_spline_gaps(spline)? {
             push_gap(&mut out, &gap, &path);
         }
     }
@@ -128,10 +169,10 @@ pub fn find_gaps(keys: &[f64], rho: f64, aspect: f64) -> Result<Vec<f64>, JsErro
 /// # Errors
 /// Invalid keyframes or settings.
 #[wasm_bindgen]
-pub fn fix_gaps(keys: &[f64], rho: f64, aspect: f64) -> Result<Vec<f64>, JsError> {
+pub fn fix_gaps(keys: &[f64], rho: f64, aspect: f64) -> Result<Vec<f64>, Failure> {
     let (_, path) = path_from(keys, 0, rho, aspect)?;
     let knots: Vec<f64> = keys.chunks_exact(KEY_STRIDE).map(|k| k[0]).collect();
-    let repair = repair_gaps(path.key_cameras(), &knots, rho);
+    let repair = repair_gaps(path.key_cameras(), &knots, rho)?;
     let mut out = vec![repair.passes as f64, repair.inserted.len() as f64, repair.remaining.len() as f64];
     for ins in &repair.inserted {
         let vfov = path.vfov_at(ins.time);
@@ -152,14 +193,14 @@ pub fn fix_gaps(keys: &[f64], rho: f64, aspect: f64) -> Result<Vec<f64>, JsError
 /// # Errors
 /// A length that is not a whole number of samples.
 #[wasm_bindgen]
-pub fn image_flow_speed(samples: &[f64]) -> Result<Vec<f64>, JsError> {
+pub fn image_flow_speed(samples: &[f64]) -> Result<Vec<f64>, Failure> {
     if samples.len() % SAMPLE_STRIDE != 0 {
         return Err(err(format!("sample data length {} is not a multiple of {SAMPLE_STRIDE}", samples.len())));
     }
     Ok(speed_of_samples(samples))
 }
 
-fn msr_cameras(flat: &[f64]) -> Result<Vec<Camera>, JsError> {
+fn msr_cameras(flat: &[f64]) -> Result<Vec<Camera>, Failure> {
     if flat.len() % MSR_STRIDE != 0 || flat.iter().any(|v| !v.is_finite()) {
         return Err(err("cameras must be finite numbers, 13 per camera (m xyz, s, R row-major)"));
     }
@@ -171,7 +212,7 @@ fn msr_cameras(flat: &[f64]) -> Result<Vec<Camera>, JsError> {
                 DVec3::new(c[5], c[8], c[11]),
                 DVec3::new(c[6], c[9], c[12]),
             );
-            if !(c[3] > 0.0) {
+            if !(c[3] >= f64::MIN_POSITIVE) {
                 return Err(err(format!("camera {}: s must be positive, got {}", i + 1, c[3])));
             }
             if crate::camera::rotation_error(&r) > 1e-6 {
@@ -195,19 +236,26 @@ fn push_msr(out: &mut Vec<f64>, c: &Camera) {
 /// # Errors
 /// Bad cameras, fewer than 2, or knots that do not strictly increase.
 #[wasm_bindgen]
-pub fn spline_msr(knots: &[f64], cameras: &[f64], times: &[f64], rho: f64) -> Result<Vec<f64>, JsError> {
+pub fn spline_msr(knots: &[f64], cameras: &[f64], times: &[f64], rho: f64) -> Result<Vec<f64>, Failure> {
     let cams = msr_cameras(cameras)?;
+    if times.iter().any(|t| !t.is_finite()) {
+        return Err(err("sample times must be finite numbers"));
+    }
     if cams.len() < 2 || cams.len() != knots.len() {
         return Err(err("need at least 2 cameras and one knot per camera"));
     }
     if !knots.windows(2).all(|w| w[0] < w[1]) || knots.iter().any(|k| !k.is_finite()) {
         return Err(err("knots must be finite and strictly increasing"));
     }
-    check_settings(rho, 1.0).map_err(err)?;
+    check_settings(rho, 1.0)?;
     let spline = CatmullRom::new(&cams, knots, rho);
     let mut out = Vec::with_capacity(times.len() * MSR_STRIDE);
     for &t in times {
-        push_msr(&mut out, &spline.at(t));
+        let c = spline.at(t);
+        if !c.is_representable() {
+            return Err(out_of_range(knots, spline.segment_of(t)).into());
+        }
+        push_msr(&mut out, &c);
     }
     Ok(out)
 }
@@ -217,17 +265,21 @@ pub fn spline_msr(knots: &[f64], cameras: &[f64], times: &[f64], rho: f64) -> Re
 /// # Errors
 /// Bad cameras.
 #[wasm_bindgen]
-pub fn geodesic_msr(c0: &[f64], c1: &[f64], ts: &[f64], rho: f64) -> Result<Vec<f64>, JsError> {
+pub fn geodesic_msr(c0: &[f64], c1: &[f64], ts: &[f64], rho: f64) -> Result<Vec<f64>, Failure> {
     let (a, b) = (msr_cameras(c0)?, msr_cameras(c1)?);
     if a.len() != 1 || b.len() != 1 {
         return Err(err("geodesic_msr takes exactly one camera at each end"));
     }
-    check_settings(rho, 1.0).map_err(err)?;
+    check_settings(rho, 1.0)?;
     let g = Geodesic::new(a[0], b[0], rho);
     let mut out = Vec::with_capacity(ts.len() * MSR_STRIDE + 1);
     out.push(g.distance());
     for &t in ts {
-        push_msr(&mut out, &g.at(t));
+        let c = g.at(t);
+        if !c.is_representable() {
+            return Err(err(format!("the geodesic at parameter {t} leaves the range of numbers")));
+        }
+        push_msr(&mut out, &c);
     }
     Ok(out)
 }

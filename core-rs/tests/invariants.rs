@@ -98,7 +98,7 @@ fn spline_is_c1_at_knots_away_from_gaps() {
         let keys = tour(5, seed);
         let knots: Vec<f64> = (0..keys.len()).map(|i| i as f64 * 2.0 + f64::from(seed % 3) * 0.1 * i as f64).collect();
         let spline = CatmullRom::new(&keys, &knots, PAPER_RHO);
-        if !find_gaps(&spline).is_empty() {
+        if !find_gaps(&spline).expect("finite path").is_empty() {
             continue;
         }
         checked += 1;
@@ -131,7 +131,7 @@ fn no_gaps_on_smooth_paths() {
         })
         .collect();
     let path = CameraPath::new(&keys, Method::OptFlowCam, PAPER_RHO, 1.5);
-    assert!(find_gaps(path.spline().unwrap()).is_empty());
+    assert!(find_gaps(path.spline().unwrap()).expect("finite path").is_empty());
 }
 
 fn tour(n: usize, seed: u32) -> Vec<Camera> {

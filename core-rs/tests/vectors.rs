@@ -151,7 +151,10 @@ fn check_spline(case: &Value) -> Vec<String> {
     }
 
     if let Some(disc) = exp["discontinuities"].as_array() {
-        let found = find_gaps(&spline);
+        let found = match find_gaps(&spline) {
+            Ok(found) => found,
+            Err(e) => return vec![format!("gap search: {e}")],
+        };
         let times: Vec<f64> = found.iter().map(|g| g.time).collect();
         let time_tol = 1e-9 * span;
         for d in disc {

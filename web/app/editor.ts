@@ -16,11 +16,11 @@
  * identity (the samples come straight from `sampleUniform`).
  */
 
-import type { CameraDocument, Keyframe } from '../model/document';
+import { keyframeLabels, sortedByTime, type CameraDocument, type Keyframe } from '../model/document';
 import { History } from '../model/history';
 import { duration } from '../model/time';
 import type { Preferences } from '../model/preferences';
-import type { Core, Gap } from '../core/index';
+import { CoreError, type Core, type Gap } from '../core/index';
 import { buildTimeWarp, evenTimes, samplePlayback, type TimeWarp } from '../analysis/timing';
 import { describeError } from './errorCard';
 import type { PathCollision } from './viewport/collisions';
@@ -204,9 +204,20 @@ export class Editor {
       // Gap search costs as much as sampling; during a live drag it waits for the commit.
       if (reason !== 'update') this.gaps = this.core.findGaps(doc.keyframes, doc.settings);
     } catch (error) {
-      this.sampleError = describeError(error);
+      this.sampleError = this.describePathError(error);
       this.gaps = [];
     }
+  }
+
+  /**
+   * A core failure as the user reads it: keyframes the core names by index
+   * (CoreError.keyframes, time order) get their labels (A, B, … / a, b, …).
+   */
+  describePathError(error: unknown): string {
+    if (!(error instanceof CoreError)) return describeError(error);
+    const keys = sortedByTime(this.doc.keyframes);
+    const labels = keyframeLabels(keys);
+    return error.labelled((i) => labels.get(keys[i]?.id ?? '') ?? String(i + 1));
   }
 
   /**

@@ -7,7 +7,6 @@ import { keyframeLabels, validateSettings, type Parametrization, type Timing } f
 import { addKeyframe, scaleDuration, setKeyframeTimes, updateSettings, deleteKeyframe, type SettingsPatch } from '../model/edit';
 import type { CameraDocument, Issue } from '../model/document';
 import type { Editor } from './editor';
-import { describeError } from './errorCard';
 import { formatSeconds } from './dom';
 
 const SETTING_NAMES: Record<keyof SettingsPatch, string> = {
@@ -65,7 +64,7 @@ export class PathCommands {
       editor.history.apply(`Redistribute times (${parametrization})`, () => next);
       editor.setStatus(`Keyframe times redistributed (${parametrization}). Undo restores the previous times.`, 'success');
     } catch (error) {
-      editor.setStatus(`Redistribute times failed: ${describeError(error)}`, 'error');
+      editor.setStatus(`Redistribute times failed: ${editor.describePathError(error)}`, 'error');
     }
   }
 
@@ -95,7 +94,7 @@ export class PathCommands {
       const remaining = fix.remaining.length > 0 ? ` ${fix.remaining.length} gap(s) remain.` : '';
       editor.setStatus(`Fix gaps inserted ${count} keyframe${count === 1 ? '' : 's'}: ${where}.${remaining} Undo removes ${count === 1 ? 'it' : 'them'}.`, 'success');
     } catch (error) {
-      editor.setStatus(`Fix gaps failed: ${describeError(error)}`, 'error');
+      editor.setStatus(`Fix gaps failed: ${editor.describePathError(error)}`, 'error');
     }
   }
 

@@ -102,6 +102,17 @@ function key(id: string, time: number, eye: [number, number, number], poi: [numb
 }
 
 const settings: Settings = { ...DEFAULT_SETTINGS };
+
+/** The CoreError `f` throws (fails the test when it throws nothing or something else). */
+function thrownCoreError(f: () => unknown): CoreError {
+  try {
+    f();
+  } catch (e) {
+    expect(e).toBeInstanceOf(CoreError);
+    return e as CoreError;
+  }
+  throw new Error('expected a CoreError, but nothing was thrown');
+}
 const keys = [key('a', 0, [0, 2, 8], [0, 0, 0]), key('b', 2, [6, 1, 2], [5, 0, 0], 30), key('c', 5, [1, 30, 40], [0, 0, 0], 55)];
 
 describe('facade', () => {
@@ -128,6 +139,22 @@ describe('facade', () => {
     expect(() => core.sampleUniform([keys[0]!], settings, 10)).toThrow(/at least 2 keyframes/);
     expect(() => core.sampleUniform(keys, { ...settings, rho: -1 }, 10)).toThrow(/ρ/);
     expect(core.sampleUniform(keys, settings, 10).length).toBe(10 * SAMPLE_STRIDE);
+  });
+
+  it('refuses a path that leaves the range of numbers, naming the keyframes (issue 10)', () => {
+    // Keyframes at 0 s, 1e-5 s and 1 s: the knot ratio 1e5 makes the spline overshoot beyond f64.
+    const uneven = [keys[0]!, { ...keys[1]!, time: 1e-5 }, { ...keys[2]!, time: 1 }];
+    const e = thrownCoreError(() => core.sampleUniform(uneven, settings, 1000));
+    expect(e.keyframes).toEqual([0, 1]);
+    expect(e.message).toMatch(/^Sampling the path: keyframes 1 and 2 are 1e-5 s apart but their neighbours 1 s: the spline overshoots/);
+    expect(e.labelled((i) => 'ABC'[i]!)).toMatch(/^Sampling the path: keyframes A and B are 1e-5 s apart/);
+    // Input errors name their keyframe the same way.
+    const input = thrownCoreError(() => core.sampleUniform([keys[0]!, { ...keys[1]!, poi: keys[1]!.eye }], settings, 10));
+    expect(input.keyframes).toEqual([1]);
+    expect(input.labelled(() => 'B')).toBe('Sampling the path: keyframe B: the POI is at the eye; move it in front of the camera');
+    // The other methods, and 1e-2 s spacing, are finite.
+    expect(core.sampleUniform(uneven, { ...settings, method: 'linear' }, 1000).every(Number.isFinite)).toBe(true);
+    expect(core.sampleUniform([keys[0]!, { ...keys[1]!, time: 1e-2 }, { ...keys[2]!, time: 1 }], settings, 1000).every(Number.isFinite)).toBe(true);
   });
 
   it('redistributes times keeping the ends', () => {
