@@ -21,7 +21,7 @@ fn tour(n: usize) -> Vec<UserKey> {
             let (az, el) = (rnd() * std::f64::consts::TAU, 0.1 + rnd() * 0.9);
             let dir = DVec3::new(az.cos() * el.cos(), el.sin(), az.sin() * el.cos());
             let _fov_draw = rnd(); // the benchmark paths keep one FOV (45°), the common case
-            UserKey { time: i as f64 * 2.0, eye: poi + dir * dist, poi, up: DVec3::Y, vfov: 45f64.to_radians() }
+            UserKey { time: i as f64 * 2.0, poi, offset: dir * dist, up: DVec3::Y, vfov: 45f64.to_radians() }
         })
         .collect()
 }

@@ -77,20 +77,41 @@ impl Camera {
         self.m - (f * self.s) * self.view()
     }
 
-    /// The camera of a user's look-at description.
+    /// The camera of a keyframe given as its POI and the eye's offset from it,
+    /// `offset = eye − poi` (Eq. 9 read backwards): `a = −offset/|offset|`,
+    /// `s = |offset| / f`.
     ///
-    /// `up` only needs to be non-parallel to the view; it is made orthogonal
-    /// (it sets the roll). `s = |poi − eye| / f`. Preconditions (checked where
-    /// user data enters, see `crate::input`): `poi ≠ eye`, `up ∦ poi − eye`, `f > 0`.
+    /// Nothing here subtracts two absolute positions, so `s` and `a` keep their
+    /// full relative precision at any zoom (a camera 1e-12 from a surface at
+    /// |m| ≈ 1 has 16 digits of `s`, not 4). Lengths are taken after scaling by
+    /// the largest component, so vectors of length 1e-200 neither underflow nor
+    /// overflow. `up` only needs to be non-parallel to the view; it is made
+    /// orthogonal (it sets the roll). Preconditions (checked where user data
+    /// enters, `crate::input`): `offset ≠ 0`, `up ∦ offset`, `f > 0`.
     #[must_use]
-    pub fn from_look_at(eye: DVec3, poi: DVec3, up: DVec3, f: f64) -> Self {
-        let to_poi = poi - eye;
-        let dist = to_poi.length();
+    pub fn from_offset(poi: DVec3, offset: DVec3, up: DVec3, f: f64) -> Self {
+        let (back, dist) = unit_and_length(offset);
+        let (up, _) = unit_and_length(up);
         debug_assert!(dist > 0.0 && f > 0.0);
-        let a = to_poi / dist;
+        let a = -back;
         let r = up.cross(a).normalize();
         let u = a.cross(r);
         Self::from_msr(poi, dist / f, DMat3::from_cols(r, u, a))
+    }
+
+    /// The camera looking from `eye` at `poi`: [`Self::from_offset`] with
+    /// `offset = eye − poi` (which loses precision when both are far from the
+    /// origin compared with their distance; keyframes carry the offset instead).
+    #[must_use]
+    pub fn from_look_at(eye: DVec3, poi: DVec3, up: DVec3, f: f64) -> Self {
+        Self::from_offset(poi, eye - poi, up, f)
+    }
+
+    /// The eye's offset from the POI, `eye − m = −f·s·a` (Eq. 9), formed without
+    /// subtracting positions.
+    #[must_use]
+    pub fn eye_offset(&self, f: f64) -> DVec3 {
+        -(f * self.s) * self.view()
     }
 
     /// The world rotation of the equivalent three.js / glTF camera, `(−r, u, −a)`.
@@ -99,6 +120,20 @@ impl Camera {
         // (−r, u, −a) = (r u a) · diag(−1, 1, −1): a half turn about the local Y axis.
         self.q * DQuat::from_xyzw(0.0, 1.0, 0.0, 0.0)
     }
+}
+
+/// The unit vector along `v` and the length of `v`, computed after scaling by
+/// the largest component (no underflow for `|v| = 1e-300`, no overflow near
+/// `f64::MAX`). `(0, 0)` for the zero vector.
+#[must_use]
+pub fn unit_and_length(v: DVec3) -> (DVec3, f64) {
+    let scale = v.abs().max_element();
+    if !(scale > 0.0) || !scale.is_finite() {
+        return (DVec3::ZERO, if scale.is_nan() { f64::NAN } else { scale });
+    }
+    let w = v / scale;
+    let len = w.length();
+    (w / len, len * scale)
 }
 
 /// `f` of Eq. (9) from the vertical FOV (radians) and the output aspect (width/height).
@@ -132,6 +167,31 @@ mod tests {
         assert!((c.eye(f) - eye).length() < EPS * 10.0, "eye {:?} vs {:?}", c.eye(f), eye);
         assert_eq!(c.m, poi);
         assert!((c.s * f - (poi - eye).length()).abs() < EPS);
+    }
+
+    #[test]
+    fn offset_keeps_full_precision_at_extreme_zoom() {
+        // The paper's Mandelbulb case: 1.4e-12 from a surface at |m| ≈ 1.2.
+        let poi = DVec3::new(1.2, -0.3, 0.05);
+        let offset = DVec3::new(1.0, 2.0, -0.5).normalize() * 1.4e-12;
+        let f = 1.3;
+        let c = Camera::from_offset(poi, offset, DVec3::Y, f);
+        assert!((c.s * f / 1.4e-12 - 1.0).abs() < 4.0 * f64::EPSILON, "s = {:e}", c.s);
+        assert!((c.eye_offset(f) - offset).length() < 4.0 * f64::EPSILON * 1.4e-12);
+        // Through absolute eye and POI the same camera keeps about 4 digits.
+        let rebuilt = Camera::from_look_at(poi + offset, poi, DVec3::Y, f);
+        assert!((rebuilt.s * f / 1.4e-12 - 1.0).abs() > 1e-6, "expected the look-at form to lose digits");
+    }
+
+    #[test]
+    fn tiny_and_huge_vectors_keep_their_direction() {
+        for scale in [1e-300, 1e-200, 1.0, 1e200, 1e300] {
+            let (u, len) = unit_and_length(DVec3::new(3.0, 4.0, 0.0) * scale);
+            assert!((u - DVec3::new(0.6, 0.8, 0.0)).length() < 1e-15 && (len / (5.0 * scale) - 1.0).abs() < 1e-15, "{scale:e}");
+            let c = Camera::from_offset(DVec3::ZERO, DVec3::new(0.0, 0.0, 5.0) * scale, DVec3::Y * scale, 1.0);
+            assert!((c.view() - DVec3::NEG_Z).length() < 1e-15 && (c.up() - DVec3::Y).length() < 1e-15, "{scale:e}");
+        }
+        assert_eq!(unit_and_length(DVec3::ZERO), (DVec3::ZERO, 0.0));
     }
 
     #[test]

@@ -4,10 +4,15 @@
 //!
 //! | offset | 0 | 1–3 | 4–6 | 7–9 | 10 |
 //! |---|---|---|---|---|---|
-//! | value | time (s) | eye xyz | POI xyz | up xyz | vertical FOV (rad) |
+//! | value | time (s) | POI xyz | eye offset xyz (`eye − POI`) | up xyz | vertical FOV (rad) |
+//!
+//! The eye is given relative to the POI so that the view direction and the
+//! distance keep full relative precision at any zoom (issue 10: a camera
+//! 1.4e-12 from a surface at |m| ≈ 1.2 kept 4 digits as an absolute eye).
 //!
 //! Keyframes are numbered from 1 in messages, as the editor lists them.
 
+use crate::camera::unit_and_length;
 use crate::path::UserKey;
 use crate::user_error::UserError;
 use glam::DVec3;
@@ -18,8 +23,6 @@ pub const KEY_STRIDE: usize = 11;
 pub const MAX_SAMPLES: usize = 4_000_000;
 /// Largest keyframe count accepted.
 pub const MAX_KEYS: usize = 100_000;
-/// `|poi − eye|` must exceed this fraction of the coordinates' size, or the view direction is lost to rounding.
-const SAME_POINT_RELATIVE: f64 = 1e-13;
 /// Sine of the angle between up and the view below which the roll is undefined.
 const UP_PARALLEL_SINE: f64 = 1e-9;
 
@@ -30,7 +33,7 @@ const UP_PARALLEL_SINE: f64 = 1e-9;
 pub fn parse_keys(flat: &[f64], min_keys: usize) -> Result<Vec<UserKey>, UserError> {
     if flat.len() % KEY_STRIDE != 0 {
         return Err(UserError::new(format!(
-            "keyframe data has {} numbers, not a multiple of {KEY_STRIDE} (time, eye xyz, POI xyz, up xyz, FOV)",
+            "keyframe data has {} numbers, not a multiple of {KEY_STRIDE} (time, POI xyz, eye offset xyz, up xyz, FOV)",
             flat.len()
         )));
     }
@@ -47,8 +50,8 @@ pub fn parse_keys(flat: &[f64], min_keys: usize) -> Result<Vec<UserKey>, UserErr
         if let Some(bad) = k.iter().position(|v| !v.is_finite()) {
             let field = match bad {
                 0 => "time",
-                1..=3 => "eye",
-                4..=6 => "POI",
+                1..=3 => "POI",
+                4..=6 => "eye offset",
                 7..=9 => "up",
                 _ => "FOV",
             };
@@ -56,18 +59,18 @@ pub fn parse_keys(flat: &[f64], min_keys: usize) -> Result<Vec<UserKey>, UserErr
         }
         let key = UserKey {
             time: k[0],
-            eye: DVec3::new(k[1], k[2], k[3]),
-            poi: DVec3::new(k[4], k[5], k[6]),
+            poi: DVec3::new(k[1], k[2], k[3]),
+            offset: DVec3::new(k[4], k[5], k[6]),
             up: DVec3::new(k[7], k[8], k[9]),
             vfov: k[10],
         };
-        let view = key.poi - key.eye;
-        let size = key.eye.length().max(key.poi.length());
-        if !(view.length() > SAME_POINT_RELATIVE * size) || !view.length().is_finite() {
+        // Scale-safe lengths: offsets and up vectors of 1e-200 are fine.
+        let (back, distance) = unit_and_length(key.offset);
+        if !(distance >= f64::MIN_POSITIVE && distance.is_finite()) {
             return refuse("keyframe {0}: the POI is at the eye; move it in front of the camera".into());
         }
-        let up_len = key.up.length();
-        if !(up_len > 0.0) || key.up.cross(view).length() <= UP_PARALLEL_SINE * up_len * view.length() {
+        let (up, up_len) = unit_and_length(key.up);
+        if !(up_len >= f64::MIN_POSITIVE) || up.cross(back).length() <= UP_PARALLEL_SINE {
             return refuse("keyframe {0}: the up vector is zero or parallel to the view direction".into());
         }
         if !(key.vfov > 0.0 && key.vfov < std::f64::consts::PI) {
@@ -104,8 +107,9 @@ pub fn check_settings(rho: f64, aspect: f64) -> Result<(), UserError> {
 mod tests {
     use super::*;
 
+    /// POI at the origin, eye at +5 z, up +y.
     fn key(t: f64) -> [f64; KEY_STRIDE] {
-        [t, 0.0, 0.0, 5.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.8]
+        [t, 0.0, 0.0, 0.0, 0.0, 0.0, 5.0, 0.0, 1.0, 0.0, 0.8]
     }
 
     fn flat(keys: &[[f64; KEY_STRIDE]]) -> Vec<f64> {
@@ -120,10 +124,13 @@ mod tests {
     #[test]
     fn names_the_keyframe_and_the_problem() {
         let mut bad = key(1.0);
-        bad[5] = f64::NAN;
+        bad[2] = f64::NAN;
         assert_eq!(parse_keys(&flat(&[key(0.0), bad]), 2).unwrap_err().to_string(), "keyframe 2: POI is not a finite number");
+        bad[2] = 0.0;
+        bad[5] = f64::INFINITY;
+        assert_eq!(parse_keys(&flat(&[key(0.0), bad]), 2).unwrap_err().to_string(), "keyframe 2: eye offset is not a finite number");
         let mut same = key(1.0);
-        same[4..7].copy_from_slice(&[0.0, 0.0, 5.0]);
+        same[4..7].copy_from_slice(&[0.0, 0.0, 0.0]);
         assert!(parse_keys(&flat(&[key(0.0), same]), 2).unwrap_err().to_string().contains("POI is at the eye"));
         let mut parallel = key(1.0);
         parallel[7..10].copy_from_slice(&[0.0, 0.0, -2.0]);
@@ -139,8 +146,12 @@ mod tests {
     #[test]
     fn tiny_scales_are_not_mistaken_for_degenerate_keys() {
         let mut k = key(1.0);
-        k[1..4].copy_from_slice(&[1.0, 0.0, 1e-12]);
-        k[4..7].copy_from_slice(&[1.0, 0.0, 0.0]);
+        k[1..4].copy_from_slice(&[1.0, 0.0, 0.0]);
+        k[4..7].copy_from_slice(&[0.0, 0.0, 1e-12]);
+        assert!(parse_keys(&flat(&[key(0.0), k]), 2).is_ok());
+        // Offsets and up vectors of length 1e-200 (their squares underflow).
+        k[4..7].copy_from_slice(&[0.0, 0.0, 1e-200]);
+        k[7..10].copy_from_slice(&[0.0, 1e-200, 0.0]);
         assert!(parse_keys(&flat(&[key(0.0), k]), 2).is_ok());
     }
 

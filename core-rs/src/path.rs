@@ -1,8 +1,9 @@
 //! A user's camera path: look-at keyframes at times, an interpolation method,
 //! and the flat sample layout of the wasm boundary.
 //!
-//! Keyframes carry eye, POI, up and a vertical FOV; the document's output
-//! aspect turns the FOV into `f` (see [`crate::camera`]). The FOV itself is
+//! Keyframes carry the POI, the eye's offset from it (`eye − POI`, so that
+//! extreme zooms keep their precision), up and a vertical FOV; the document's
+//! output aspect turns the FOV into `f` (see [`crate::camera`]). The FOV itself is
 //! interpolated as `ln tan(vfov/2)` (zoom lenses change it multiplicatively):
 //! with a scalar Barry–Goldman Catmull-Rom on the same knots for the spline
 //! methods, piecewise linearly for the piecewise methods.
@@ -55,12 +56,28 @@ impl Method {
 pub struct UserKey {
     /// Seconds.
     pub time: f64,
-    pub eye: DVec3,
+    /// Point of interest (`m`), world units.
     pub poi: DVec3,
+    /// `eye − poi`, world units (never zero).
+    pub offset: DVec3,
     /// Any vector not parallel to the view; sets the roll.
     pub up: DVec3,
     /// Vertical field of view, radians, in `(0, π)`.
     pub vfov: f64,
+}
+
+impl UserKey {
+    /// A keyframe looking from `eye` at `poi` (the offset `eye − poi` is formed here).
+    #[must_use]
+    pub fn look_at(time: f64, eye: DVec3, poi: DVec3, up: DVec3, vfov: f64) -> Self {
+        Self { time, poi, offset: eye - poi, up, vfov }
+    }
+
+    /// The eye point, `poi + offset`.
+    #[must_use]
+    pub fn eye(&self) -> DVec3 {
+        self.poi + self.offset
+    }
 }
 
 /// A sampled camera in user terms.
@@ -95,7 +112,7 @@ impl CameraPath {
         let knots: Vec<f64> = keys.iter().map(|k| k.time).collect();
         let key_f: Vec<f64> = keys.iter().map(|k| focal_from_vfov(k.vfov, aspect)).collect();
         let cams: Vec<Camera> =
-            keys.iter().zip(&key_f).map(|(k, &f)| Camera::from_look_at(k.eye, k.poi, k.up, f)).collect();
+            keys.iter().zip(&key_f).map(|(k, &f)| Camera::from_offset(k.poi, k.offset, k.up, f)).collect();
         let lens = keys.iter().map(|k| (0.5 * k.vfov).tan().ln()).collect();
         let spline = (method == Method::OptFlowCam).then(|| CatmullRom::new(&cams, &knots, rho));
         let euclidean =
@@ -219,12 +236,8 @@ mod tests {
     use crate::geodesic::PAPER_RHO;
 
     fn keys() -> Vec<UserKey> {
-        let k = |time: f64, eye: [f64; 3], poi: [f64; 3], fov: f64| UserKey {
-            time,
-            eye: DVec3::from_array(eye),
-            poi: DVec3::from_array(poi),
-            up: DVec3::Y,
-            vfov: fov.to_radians(),
+        let k = |time: f64, eye: [f64; 3], poi: [f64; 3], fov: f64| {
+            UserKey::look_at(time, DVec3::from_array(eye), DVec3::from_array(poi), DVec3::Y, fov.to_radians())
         };
         vec![k(0.0, [0.0, 1.0, 5.0], [0.0, 0.0, 0.0], 50.0), k(2.0, [4.0, 2.0, 1.0], [3.0, 0.0, 0.0], 30.0), k(5.0, [1.0, 8.0, 9.0], [0.0, 0.0, 0.0], 60.0)]
     }
@@ -240,7 +253,7 @@ mod tests {
                 let s = &out[i * SAMPLE_STRIDE..(i + 1) * SAMPLE_STRIDE];
                 let eye = DVec3::new(s[1], s[2], s[3]);
                 let poi = DVec3::new(s[4], s[5], s[6]);
-                assert!((eye - k.eye).length() < 1e-12, "{method:?} key {i}: eye {eye:?}");
+                assert!((eye - k.eye()).length() < 1e-12, "{method:?} key {i}: eye {eye:?}");
                 assert!((poi - k.poi).length() < 1e-12, "{method:?} key {i}: poi {poi:?}");
                 assert!((s[12] - k.vfov).abs() < 1e-14, "{method:?} key {i}: fov");
             }

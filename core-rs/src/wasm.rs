@@ -1,7 +1,7 @@
 //! The wasm-bindgen API: one call per path, flat `Float64Array`s in and out.
 //!
 //! Layouts (documented once, mirrored in `web/core/layout.ts`):
-//! * keyframes in: [`KEY_STRIDE`] = 11 — time, eye xyz, POI xyz, up xyz, vertical FOV (rad);
+//! * keyframes in: [`KEY_STRIDE`] = 11 — time, POI xyz, eye offset xyz (`eye − POI`), up xyz, vertical FOV (rad);
 //! * samples out: [`SAMPLE_STRIDE`] = 13 — time, eye xyz, POI xyz, three.js quaternion xyzw, s, vertical FOV;
 //! * gaps out: [`GAP_STRIDE`] = 5 — time, segment, level (0 B0, 1 B1, 2 C), eye jump, rotation jump (rad);
 //! * paper cameras (`*_msr`): [`MSR_STRIDE`] = 13 — m xyz, s, R row-major (9).
@@ -177,9 +177,10 @@ pub fn fix_gaps(keys: &[f64], rho: f64, aspect: f64) -> Result<Vec<f64>, Failure
     for ins in &repair.inserted {
         let vfov = path.vfov_at(ins.time);
         let f = path.at(ins.time).f;
-        let eye = ins.camera.eye(f);
+        // −f·s·a directly, not eye − m: full precision at any zoom.
+        let offset = ins.camera.eye_offset(f);
         let (poi, up) = (ins.camera.m, ins.camera.up());
-        out.extend_from_slice(&[ins.time, eye.x, eye.y, eye.z, poi.x, poi.y, poi.z, up.x, up.y, up.z, vfov]);
+        out.extend_from_slice(&[ins.time, poi.x, poi.y, poi.z, offset.x, offset.y, offset.z, up.x, up.y, up.z, vfov]);
         push_gap(&mut out, &ins.gap, &path);
     }
     for gap in &repair.remaining {

@@ -127,7 +127,7 @@ fn no_gaps_on_smooth_paths() {
     let keys: Vec<UserKey> = (0..4)
         .map(|i| {
             let z = 10f64.powi(2 * i);
-            UserKey { time: f64::from(i), eye: DVec3::new(0.0, 0.0, z), poi: DVec3::ZERO, up: DVec3::Y, vfov: 0.8 }
+            UserKey { time: f64::from(i), poi: DVec3::ZERO, offset: DVec3::new(0.0, 0.0, z), up: DVec3::Y, vfov: 0.8 }
         })
         .collect();
     let path = CameraPath::new(&keys, Method::OptFlowCam, PAPER_RHO, 1.5);

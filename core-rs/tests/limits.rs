@@ -47,7 +47,7 @@ fn path_case(max_ratio: f64) -> impl Strategy<Value = (Vec<Camera>, Vec<f64>)> {
 
 fn user_keys(keys: &[Camera], knots: &[f64]) -> Vec<UserKey> {
     let f = focal_from_vfov(VFOV, ASPECT);
-    keys.iter().zip(knots).map(|(c, &time)| UserKey { time, eye: c.eye(f), poi: c.m, up: c.up(), vfov: VFOV }).collect()
+    keys.iter().zip(knots).map(|(c, &time)| UserKey { time, poi: c.m, offset: c.eye_offset(f), up: c.up(), vfov: VFOV }).collect()
 }
 
 fn sample_times(knots: &[f64], count: usize) -> Vec<f64> {
@@ -125,12 +125,8 @@ proptest! {
 /// form and this check, 624 of 1000 samples came out non-finite, silently.
 #[test]
 fn keyframes_1e5_apart_next_to_1_s_name_the_short_pair() {
-    let key = |time: f64, eye: [f64; 3], poi: [f64; 3]| UserKey {
-        time,
-        eye: DVec3::from_array(eye),
-        poi: DVec3::from_array(poi),
-        up: DVec3::Y,
-        vfov: VFOV,
+    let key = |time: f64, eye: [f64; 3], poi: [f64; 3]| {
+        UserKey::look_at(time, DVec3::from_array(eye), DVec3::from_array(poi), DVec3::Y, VFOV)
     };
     let keys = [key(0.0, [0.0, 1.0, 5.0], [0.0; 3]), key(1e-5, [4.0, 2.0, 1.0], [3.0, 0.0, 0.0]), key(1.0, [1.0, 8.0, 9.0], [0.0; 3])];
     let path = CameraPath::new(&keys, Method::OptFlowCam, PAPER_RHO, ASPECT);

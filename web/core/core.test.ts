@@ -199,4 +199,12 @@ describe('gaps through the facade', () => {
     }
     expect(fix.inserted[0]!.reason).toMatch(/gap at 1\.209 s/);
   });
+
+  it('returns inserted keyframes with the eye offset from the POI (full precision) and the absolute eye', () => {
+    for (const k of core.fixGaps(gapKeys, s1).inserted) {
+      expect(k.eyeOffset.every(Number.isFinite)).toBe(true);
+      expect(Math.hypot(...k.eyeOffset)).toBeGreaterThan(0);
+      k.eye.forEach((e, j) => expect(e).toBe(k.poi[j]! + k.eyeOffset[j]!));
+    }
+  });
 });

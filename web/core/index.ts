@@ -8,9 +8,9 @@
  */
 import init, * as wasm from './pkg/optflowcam_core.js';
 import type { Keyframe, Method, Parametrization, Settings, Vec3 } from '../model/document';
-import { GAP_STRIDE, KEY_STRIDE, MSR_STRIDE, SAMPLE_STRIDE } from './layout';
+import { GAP_STRIDE, KEY, KEY_STRIDE, MSR_STRIDE, SAMPLE_STRIDE } from './layout';
 
-export { GAP_STRIDE, KEY_STRIDE, MSR_STRIDE, SAMPLE, SAMPLE_STRIDE } from './layout';
+export { GAP_STRIDE, KEY, KEY_STRIDE, MSR_STRIDE, SAMPLE, SAMPLE_STRIDE } from './layout';
 
 /**
  * A failure reported by the core (bad input, or a path that leaves the range
@@ -64,7 +64,10 @@ export interface Gap {
 
 export interface InsertedKey {
   time: number;
+  /** `poi + eyeOffset` (for documents that store absolute eyes). */
   eye: Vec3;
+  /** `eye − poi` as the core computed it (−f·s·a, full precision at any zoom). */
+  eyeOffset: Vec3;
   poi: Vec3;
   up: Vec3;
   /** Vertical, degrees. */
@@ -102,11 +105,16 @@ const METHOD_CODE: Record<Method, number> = { optflowcam: 0, linear: 1, transfor
 const ALPHA: Record<Parametrization, number> = { uniform: 0, centripetal: 0.5, chordal: 1 };
 const DEG = Math.PI / 180;
 
-/** Keyframes as the flat `KEY_STRIDE` array, FOV in radians. */
+/** The eye's offset from the POI, `eye − poi`: the one line that changes when documents store the offset. */
+function eyeOffsetOf(k: Keyframe): Vec3 {
+  return [k.eye[0] - k.poi[0], k.eye[1] - k.poi[1], k.eye[2] - k.poi[2]];
+}
+
+/** Keyframes as the flat `KEY_STRIDE` array (time, POI, eye offset, up, FOV in radians). */
 export function packKeys(keys: readonly Keyframe[]): Float64Array {
   const out = new Float64Array(keys.length * KEY_STRIDE);
   keys.forEach((k, i) => {
-    out.set([k.time, ...k.eye, ...k.poi, ...k.up, k.fov * DEG], i * KEY_STRIDE);
+    out.set([k.time, ...k.poi, ...eyeOffsetOf(k), ...k.up, k.fov * DEG], i * KEY_STRIDE);
   });
   return out;
 }
@@ -172,12 +180,15 @@ function makeCore(): Core {
           const o = 3 + i * record;
           const gap = unpackGap(a, o + KEY_STRIDE);
           const side = a[o]! < gap.time ? 'just before' : 'just after';
+          const poi = vec(a, o + KEY.poi);
+          const eyeOffset = vec(a, o + KEY.eyeOffset);
           inserted.push({
-            time: a[o]!,
-            eye: vec(a, o + 1),
-            poi: vec(a, o + 4),
-            up: vec(a, o + 7),
-            fov: a[o + 10]! / DEG,
+            time: a[o + KEY.time]!,
+            eye: [poi[0] + eyeOffset[0], poi[1] + eyeOffset[1], poi[2] + eyeOffset[2]],
+            eyeOffset,
+            poi,
+            up: vec(a, o + KEY.up),
+            fov: a[o + KEY.vfov]! / DEG,
             gap,
             reason: `${side} the gap at ${gap.time.toFixed(3)} s (pyramid level ${gap.level}: its rotation passes 180°; ` +
               `eye jumps ${gap.eyeJump.toPrecision(3)}, view turns ${gap.rotationJumpDeg.toFixed(1)}°)`,
