@@ -18,7 +18,7 @@
 use crate::camera::Camera;
 use crate::rotation::RotationGeodesic;
 use crate::log_geodesic::LogCamera;
-use crate::zoom_pan::{exp_pm, ZoomPan};
+use crate::zoom_pan::{exp_pm, ZoomPan, ZoomPanParameters};
 
 /// ρ of the paper (Eq. 22): zoom-out amount √2.
 pub const PAPER_RHO: f64 = std::f64::consts::SQRT_2;
@@ -80,6 +80,12 @@ impl Geodesic {
     #[must_use]
     pub fn dr(&self) -> f64 {
         self.zoom_pan.dr()
+    }
+
+    /// `d`, `b_i`, `r_i` of Eqs. (28)–(29) (`None` when `d = 0`), for inspection.
+    #[must_use]
+    pub fn zoom_pan_parameters(&self) -> Option<ZoomPanParameters> {
+        ZoomPanParameters::of(&self.c0, &self.c1, self.kappa)
     }
 
     /// The rotation part.

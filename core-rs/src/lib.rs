@@ -37,3 +37,4 @@ pub use rotation::{angle_between, RotationGeodesic};
 pub use speed::{speed_at, speed_of_samples, step_length};
 pub use spline::{CatmullRom, Pyramid};
 pub use user_error::UserError;
+pub use zoom_pan::ZoomPanParameters;

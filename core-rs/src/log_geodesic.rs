@@ -108,15 +108,7 @@ impl LogZoomPan {
         if huge0 && huge1 && (p0 > 0.0) == (p1 > 0.0) {
             return zoom; // d negligible against both scales: Eqs. (33)–(34)
         }
-        let r = |p: f64, sigma: f64, ln_sigma: f64, huge: bool| {
-            if huge {
-                // asinh|b| = ln 2|b| + O(b⁻²), exact in f64 beyond 1e8.
-                -(LN_2 + p.abs().ln() - ln_sigma).copysign(p)
-            } else {
-                -(p / sigma).asinh()
-            }
-        };
-        let (r0, r1) = (r(p0, sigma0, ln_sigma0, huge0), r(p1, sigma1, ln_sigma1, huge1));
+        let (r0, r1) = (r_of(p0, sigma0, ln_sigma0, huge0), r_of(p1, sigma1, ln_sigma1, huge1));
         let top = sigma0.hypot(p0);
         let factored = r0.abs() <= R_FACTORED;
         Self::Pan(LogPan {
@@ -174,6 +166,16 @@ impl LogPan {
         };
         let m = if offset == 0.0 { self.m0 } else { self.m0 + (self.lambda * offset) * self.dir };
         (m, ln_s)
+    }
+}
+
+/// `r = −asinh(p/σ)` (Eq. 29 with `b = p/σ`), in log form when `huge` (`p/σ` beyond [`B_LOG_FORM`] or σ = 0).
+pub(crate) fn r_of(p: f64, sigma: f64, ln_sigma: f64, huge: bool) -> f64 {
+    if huge {
+        // asinh|b| = ln 2|b| + O(b⁻²), exact in f64 beyond 1e8.
+        -(LN_2 + p.abs().ln() - ln_sigma).copysign(p)
+    } else {
+        -(p / sigma).asinh()
     }
 }
 

@@ -29,8 +29,37 @@
 //!   so small against *both* scales that `b0` and `b1` overflow together.
 
 use crate::camera::Camera;
-use crate::log_geodesic::{LogPan, LogZoomPan, B_LOG_FORM};
+use crate::log_geodesic::{r_of, LogPan, LogZoomPan, B_LOG_FORM};
 use glam::DVec3;
+
+/// The quantities of Eqs. (28)–(29) for a pair with `d > 0`, for inspection
+/// (the reference vectors list them).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ZoomPanParameters {
+    /// `d = |m1 − m0|`.
+    pub d: f64,
+    /// `b0, b1` (Eq. 28); infinite where they overflow `f64`.
+    pub b: [f64; 2],
+    /// `r_i = −asinh(b_i)` (Eq. 29), exact also where `b_i` overflows.
+    pub r: [f64; 2],
+}
+
+impl ZoomPanParameters {
+    /// Eqs. (28)–(29) for `c0`, `c1` and `κ`; `None` when `d = 0`.
+    #[must_use]
+    pub fn of(c0: &Camera, c1: &Camera, kappa: f64) -> Option<Self> {
+        let d = (c1.m - c0.m).length();
+        if d == 0.0 {
+            return None;
+        }
+        let g = (c1.s - c0.s) * (c1.s + c0.s) * (0.5 / kappa) / d;
+        let h = 0.5 * kappa * d;
+        let (p, s) = ([g + h, g - h], [c0.s, c1.s]);
+        let b = [p[0] / s[0], p[1] / s[1]];
+        let r = [0, 1].map(|i| r_of(p[i], s[i], s[i].ln(), !(b[i].abs() <= B_LOG_FORM)));
+        Some(Self { d, b, r })
+    }
+}
 
 /// The `(m, s)` part of a geodesic, Eqs. (27)–(34).
 #[derive(Clone, Copy, Debug)]
