@@ -10,6 +10,17 @@
 //! distance keep full relative precision at any zoom (issue 10: a camera
 //! 1.4e-12 from a surface at |m| ≈ 1.2 kept 4 digits as an absolute eye).
 //!
+//! # One set of rules
+//!
+//! The limits below are the document's (`web/model/schema.ts`: `LIMITS`,
+//! `SAME_POINT_RELATIVE_TOLERANCE`, `MIN_VECTOR_LENGTH`,
+//! `UP_PARALLEL_SINE_TOLERANCE`), so a keyframe the editor accepts is one the
+//! core accepts and the other way round. [`VALIDATION_LIMITS`] exports them
+//! across the boundary (the facade's tests compare), and both sides are tested
+//! against one table of cases (`tests/validation-cases.json`). Every rule is
+//! relative or about the range of `f64`, never in scene units: lengths are
+//! taken after scaling by the largest component, so vectors of 1e-200 are fine.
+//!
 //! Keyframes are numbered from 1 in messages, as the editor lists them.
 
 use crate::camera::unit_and_length;
@@ -21,10 +32,45 @@ use glam::DVec3;
 pub const KEY_STRIDE: usize = 11;
 /// Largest sample count one call produces (keeps a hostile request from exhausting memory).
 pub const MAX_SAMPLES: usize = 4_000_000;
-/// Largest keyframe count accepted.
-pub const MAX_KEYS: usize = 100_000;
-/// Sine of the angle between up and the view below which the roll is undefined.
-const UP_PARALLEL_SINE: f64 = 1e-9;
+/// Largest keyframe count accepted (`LIMITS.maxKeyframes`).
+pub const MAX_KEYS: usize = 1000;
+/// Keyframe times lie in `[0, MAX_TIME]` seconds (`LIMITS.maxTime`).
+pub const MAX_TIME: f64 = 1e6;
+/// Vertical FOV range in degrees, inclusive (`LIMITS.fovMin`, `LIMITS.fovMax`); radians cross the boundary.
+pub const FOV_MIN_DEG: f64 = 0.01;
+pub const FOV_MAX_DEG: f64 = 179.0;
+/// Largest |component| of the POI, the eye and up, scene units (`LIMITS.maxAbsCoordinate`).
+pub const MAX_ABS_COORDINATE: f64 = 1e30;
+/// The POI counts as at the eye when `|eye − poi| ≤` this × `max(|eye|, |poi|)`
+/// (`SAME_POINT_RELATIVE_TOLERANCE`): relative, so it holds at every scale.
+pub const SAME_POINT_RELATIVE: f64 = 1e-12;
+/// Eye offsets and up vectors shorter than this count as zero (`MIN_VECTOR_LENGTH`):
+/// `s = |offset|/f` must stay a normal `f64` for every allowed FOV and aspect.
+pub const MIN_VECTOR_LENGTH: f64 = 1e-300;
+/// Sine of the angle between up and the view at or below which the roll is
+/// undefined (`UP_PARALLEL_SINE_TOLERANCE`).
+pub const UP_PARALLEL_SINE: f64 = 1e-6;
+
+/// The limits above in one array for the facade: `[MAX_KEYS, MAX_TIME,
+/// FOV_MIN_DEG, FOV_MAX_DEG, MAX_ABS_COORDINATE, SAME_POINT_RELATIVE,
+/// MIN_VECTOR_LENGTH, UP_PARALLEL_SINE]`.
+pub const VALIDATION_LIMITS: [f64; 8] = [
+    MAX_KEYS as f64,
+    MAX_TIME,
+    FOV_MIN_DEG,
+    FOV_MAX_DEG,
+    MAX_ABS_COORDINATE,
+    SAME_POINT_RELATIVE,
+    MIN_VECTOR_LENGTH,
+    UP_PARALLEL_SINE,
+];
+
+/// Radians per degree, as the facade converts (`fov · (π/180)`), so the FOV
+/// limits compare equal on both sides to the last bit.
+const DEG: f64 = std::f64::consts::PI / 180.0;
+/// The eye is `poi + offset`, which may differ from the document's eye by an
+/// ulp; the coordinate limit allows that rounding.
+const EYE_ROUNDING: f64 = 4.0 * f64::EPSILON;
 
 /// Reads and checks a flat keyframe array; `min_keys` is 2 for a path.
 ///
@@ -44,39 +90,10 @@ pub fn parse_keys(flat: &[f64], min_keys: usize) -> Result<Vec<UserKey>, UserErr
     if n > MAX_KEYS {
         return Err(UserError::new(format!("too many keyframes: {n} (at most {MAX_KEYS})")));
     }
-    let mut keys = Vec::with_capacity(n);
+    let mut keys: Vec<UserKey> = Vec::with_capacity(n);
     for (i, k) in flat.chunks_exact(KEY_STRIDE).enumerate() {
-        let refuse = |template: String| Err(UserError::about(&[i], template));
-        if let Some(bad) = k.iter().position(|v| !v.is_finite()) {
-            let field = match bad {
-                0 => "time",
-                1..=3 => "POI",
-                4..=6 => "eye offset",
-                7..=9 => "up",
-                _ => "FOV",
-            };
-            return refuse(format!("keyframe {{0}}: {field} is not a finite number"));
-        }
-        let key = UserKey {
-            time: k[0],
-            poi: DVec3::new(k[1], k[2], k[3]),
-            offset: DVec3::new(k[4], k[5], k[6]),
-            up: DVec3::new(k[7], k[8], k[9]),
-            vfov: k[10],
-        };
-        // Scale-safe lengths: offsets and up vectors of 1e-200 are fine.
-        let (back, distance) = unit_and_length(key.offset);
-        if !(distance >= f64::MIN_POSITIVE && distance.is_finite()) {
-            return refuse("keyframe {0}: the POI is at the eye; move it in front of the camera".into());
-        }
-        let (up, up_len) = unit_and_length(key.up);
-        if !(up_len >= f64::MIN_POSITIVE) || up.cross(back).length() <= UP_PARALLEL_SINE {
-            return refuse("keyframe {0}: the up vector is zero or parallel to the view direction".into());
-        }
-        if !(key.vfov > 0.0 && key.vfov < std::f64::consts::PI) {
-            return refuse(format!("keyframe {{0}}: FOV {} rad is outside (0, π)", key.vfov));
-        }
-        if let Some(prev) = keys.last().map(|p: &UserKey| p.time) {
+        let key = check_key(k).map_err(|template| UserError::about(&[i], template))?;
+        if let Some(prev) = keys.last().map(|p| p.time) {
             if key.time <= prev {
                 return Err(UserError::about(
                     &[i, i - 1],
@@ -87,6 +104,51 @@ pub fn parse_keys(flat: &[f64], min_keys: usize) -> Result<Vec<UserKey>, UserErr
         keys.push(key);
     }
     Ok(keys)
+}
+
+/// One keyframe record, or the problem as a template naming it `{0}`.
+fn check_key(k: &[f64]) -> Result<UserKey, String> {
+    if let Some(bad) = k.iter().position(|v| !v.is_finite()) {
+        let field = match bad {
+            0 => "time",
+            1..=3 => "POI",
+            4..=6 => "eye offset",
+            7..=9 => "up",
+            _ => "FOV",
+        };
+        return Err(format!("keyframe {{0}}: {field} is not a finite number"));
+    }
+    let key = UserKey {
+        time: k[0],
+        poi: DVec3::new(k[1], k[2], k[3]),
+        offset: DVec3::new(k[4], k[5], k[6]),
+        up: DVec3::new(k[7], k[8], k[9]),
+        vfov: k[10],
+    };
+    if !(0.0..=MAX_TIME).contains(&key.time) {
+        return Err(format!("keyframe {{0}}: time {} s is outside 0 to {MAX_TIME} s", key.time));
+    }
+    let eye = key.eye();
+    let too_far = |v: DVec3, slack: f64| v.abs().max_element() > MAX_ABS_COORDINATE * (1.0 + slack);
+    if too_far(key.poi, 0.0) || too_far(eye, EYE_ROUNDING) || too_far(key.up, 0.0) {
+        return Err(format!("keyframe {{0}}: a coordinate of the POI, the eye or up is beyond ±{MAX_ABS_COORDINATE:e}"));
+    }
+    let (back, distance) = unit_and_length(key.offset);
+    let size = unit_and_length(key.poi).1.max(unit_and_length(eye).1);
+    if !(distance >= MIN_VECTOR_LENGTH && distance > SAME_POINT_RELATIVE * size) {
+        return Err("keyframe {0}: the POI is at the eye; move it in front of the camera".into());
+    }
+    let (up, up_len) = unit_and_length(key.up);
+    if !(up_len >= MIN_VECTOR_LENGTH) || up.cross(back).length() <= UP_PARALLEL_SINE {
+        return Err("keyframe {0}: the up vector is zero or parallel to the view direction".into());
+    }
+    if !(key.vfov >= FOV_MIN_DEG * DEG && key.vfov <= FOV_MAX_DEG * DEG) {
+        return Err(format!(
+            "keyframe {{0}}: vertical FOV {}° is outside {FOV_MIN_DEG}° to {FOV_MAX_DEG}°",
+            key.vfov / DEG
+        ));
+    }
+    Ok(key)
 }
 
 /// Checks the path settings shared by every call.
@@ -138,6 +200,9 @@ mod tests {
         let mut fov = key(1.0);
         fov[10] = 3.5;
         assert!(parse_keys(&flat(&[key(0.0), fov]), 2).unwrap_err().to_string().contains("FOV"));
+        let mut late = key(2e6);
+        late[0] = 2e6;
+        assert!(parse_keys(&flat(&[key(0.0), late]), 2).unwrap_err().to_string().contains("outside 0 to"));
         assert!(parse_keys(&flat(&[key(1.0), key(1.0)]), 2).unwrap_err().to_string().contains("strictly increase"));
         assert!(parse_keys(&flat(&[key(0.0)]), 2).unwrap_err().to_string().contains("at least 2"));
         assert!(parse_keys(&[1.0, 2.0], 2).unwrap_err().to_string().contains("multiple of 11"));
@@ -147,8 +212,11 @@ mod tests {
     fn tiny_scales_are_not_mistaken_for_degenerate_keys() {
         let mut k = key(1.0);
         k[1..4].copy_from_slice(&[1.0, 0.0, 0.0]);
-        k[4..7].copy_from_slice(&[0.0, 0.0, 1e-12]);
+        k[4..7].copy_from_slice(&[0.0, 0.0, 2e-12]); // just above SAME_POINT_RELATIVE
         assert!(parse_keys(&flat(&[key(0.0), k]), 2).is_ok());
+        k[4..7].copy_from_slice(&[0.0, 0.0, 0.5e-12]);
+        assert!(parse_keys(&flat(&[key(0.0), k]), 2).is_err());
+        k[1..4].copy_from_slice(&[0.0, 0.0, 0.0]);
         // Offsets and up vectors of length 1e-200 (their squares underflow).
         k[4..7].copy_from_slice(&[0.0, 0.0, 1e-200]);
         k[7..10].copy_from_slice(&[0.0, 1e-200, 0.0]);

@@ -16,7 +16,7 @@
 use crate::camera::Camera;
 use crate::gaps::{find_gaps as find_spline_gaps, repair_gaps, Gap};
 use crate::geodesic::Geodesic;
-use crate::input::{check_settings, parse_keys, KEY_STRIDE, MAX_SAMPLES};
+use crate::input::{check_settings, parse_keys, KEY_STRIDE, MAX_SAMPLES, VALIDATION_LIMITS};
 use crate::limits::out_of_range;
 use crate::user_error::UserError;
 use crate::knots::parametrized_knots;
@@ -73,6 +73,16 @@ impl From<UserError> for Failure {
     fn from(error: UserError) -> Self {
         Self { error }
     }
+}
+
+/// The validation limits the core applies (`crate::input::VALIDATION_LIMITS`:
+/// max keyframes, max time, FOV min/max in degrees, max |coordinate|, same-point
+/// relative tolerance, min vector length, up-parallel sine), so the editor's
+/// tests can check they are the document's.
+#[wasm_bindgen]
+#[must_use]
+pub fn validation_limits() -> Vec<f64> {
+    VALIDATION_LIMITS.to_vec()
 }
 
 fn err(message: impl Into<String>) -> Failure {

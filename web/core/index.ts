@@ -85,7 +85,23 @@ export interface GapFix {
   iterations: number;
 }
 
+/** The keyframe rules the core applies (core-rs/src/input.rs); the same as web/model's. */
+export interface ValidationLimits {
+  maxKeyframes: number;
+  /** Seconds. */
+  maxTime: number;
+  /** Vertical FOV, degrees, inclusive. */
+  fovMin: number;
+  fovMax: number;
+  maxAbsCoordinate: number;
+  samePointRelative: number;
+  minVectorLength: number;
+  upParallelSine: number;
+}
+
 export interface Core {
+  /** The validation limits the core applies, for checking they match the document's. */
+  validationLimits(): ValidationLimits;
   /** Samples at the given times (seconds). Throws CoreError on bad keyframes. */
   samplePath(keys: readonly Keyframe[], settings: Settings, times: Float64Array): Float64Array;
   /** `count` samples equally spaced from the first to the last keyframe time, both included. */
@@ -159,6 +175,10 @@ function makeCore(): Core {
     throw new CoreError(`the wasm core's layout ${layout.join()} does not match this editor's ${expected.join()}; rebuild it (npm run prepare-core)`);
   }
   return {
+    validationLimits: () => {
+      const [maxKeyframes, maxTime, fovMin, fovMax, maxAbsCoordinate, samePointRelative, minVectorLength, upParallelSine] = Array.from(wasm.validation_limits());
+      return { maxKeyframes: maxKeyframes!, maxTime: maxTime!, fovMin: fovMin!, fovMax: fovMax!, maxAbsCoordinate: maxAbsCoordinate!, samePointRelative: samePointRelative!, minVectorLength: minVectorLength!, upParallelSine: upParallelSine! };
+    },
     samplePath: (keys, s, times) =>
       call('Sampling the path', () => wasm.sample_path(packKeys(keys), METHOD_CODE[s.method], s.rho, s.aspect, times)),
     sampleUniform: (keys, s, count) =>

@@ -150,6 +150,15 @@ export const SAME_POINT_RELATIVE_TOLERANCE = 1e-12;
  * between them is at most this (≈ 6e-5 degrees).
  */
 export const UP_PARALLEL_SINE_TOLERANCE = 1e-6;
+/**
+ * The eye offset (`eye − poi`) and `up` count as zero when shorter than this:
+ * the camera's scale `|eye − poi| / f` must stay an ordinary number for every
+ * allowed FOV and aspect. Not a scene unit: about the range of doubles.
+ *
+ * These rules and LIMITS are the core's too (core-rs/src/input.rs); both sides
+ * are tested against one table, core-rs/tests/validation-cases.json.
+ */
+export const MIN_VECTOR_LENGTH = 1e-300;
 
 /** One problem found in a document. `path` is like `keyframes[2].fov`; `''` is the whole document. */
 export interface Issue {

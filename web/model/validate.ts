@@ -15,6 +15,7 @@ import {
   KEYFRAME_ORIGINS,
   LIMITS,
   METHODS,
+  MIN_VECTOR_LENGTH,
   PARAMETRIZATIONS,
   SAME_POINT_RELATIVE_TOLERANCE,
   SHA256_PATTERN,
@@ -280,14 +281,15 @@ function unit(v: Vec3): Vec3 | undefined {
   return [v[0] / n, v[1] / n, v[2] / n];
 }
 
-/** True when |poi − eye| ≤ SAME_POINT_RELATIVE_TOLERANCE · max(|eye|, |poi|), or both are zero. */
+/** True when |poi − eye| ≤ SAME_POINT_RELATIVE_TOLERANCE · max(|eye|, |poi|), or below MIN_VECTOR_LENGTH. */
 export function samePoint(eye: Vec3, poi: Vec3): boolean {
   const gap = norm([poi[0] - eye[0], poi[1] - eye[1], poi[2] - eye[2]]);
-  return gap <= SAME_POINT_RELATIVE_TOLERANCE * Math.max(norm(eye), norm(poi));
+  return gap < MIN_VECTOR_LENGTH || gap <= SAME_POINT_RELATIVE_TOLERANCE * Math.max(norm(eye), norm(poi));
 }
 
-/** True when `up` is zero or the sine of its angle to `poi − eye` is at most UP_PARALLEL_SINE_TOLERANCE. */
+/** True when `up` is shorter than MIN_VECTOR_LENGTH or the sine of its angle to `poi − eye` is at most UP_PARALLEL_SINE_TOLERANCE. */
 export function upParallelToView(up: Vec3, eye: Vec3, poi: Vec3): boolean {
+  if (norm(up) < MIN_VECTOR_LENGTH) return true;
   const u = unit(up);
   const a = unit([poi[0] - eye[0], poi[1] - eye[1], poi[2] - eye[2]]);
   if (!u || !a) return true;
