@@ -22,7 +22,7 @@ import { duration } from '../model/time';
 import type { Preferences } from '../model/preferences';
 import { CoreError, type Core, type Gap } from '../core/index';
 import { buildTimeWarp, evenTimes, samplePlayback, type TimeWarp } from '../analysis/timing';
-import { describeError } from './errorCard';
+import { errorMessage } from '../model/errors';
 import type { PathCollision } from './viewport/collisions';
 
 export type GizmoHandle = 'eye' | 'poi';
@@ -214,7 +214,7 @@ export class Editor {
    * (CoreError.keyframes, time order) get their labels (A, B, … / a, b, …).
    */
   describePathError(error: unknown): string {
-    if (!(error instanceof CoreError)) return describeError(error);
+    if (!(error instanceof CoreError)) return errorMessage(error);
     const keys = sortedByTime(this.doc.keyframes);
     const labels = keyframeLabels(keys);
     return error.labelled((i) => labels.get(keys[i]?.id ?? '') ?? String(i + 1));

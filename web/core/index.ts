@@ -7,7 +7,8 @@
  * from eye to POI. See ARCHITECTURE.md.
  */
 import init, * as wasm from './pkg/optflowcam_core.js';
-import type { Keyframe, Method, Parametrization, Settings, Vec3 } from '../model/document';
+import type { CameraView, Keyframe, Method, Parametrization, Settings, Vec3 } from '../model/document';
+import { errorMessage } from '../model/errors';
 import { GAP_STRIDE, KEY, KEY_STRIDE, MSR_STRIDE, SAMPLE_STRIDE } from './layout';
 
 export { GAP_STRIDE, KEY, KEY_STRIDE, MSR_STRIDE, SAMPLE, SAMPLE_STRIDE } from './layout';
@@ -62,16 +63,11 @@ export interface Gap {
   rotationJumpDeg: number;
 }
 
-export interface InsertedKey {
+/** A keyframe inserted by gap repair: a look-at view (FOV vertical, degrees) at a time. */
+export interface InsertedKey extends CameraView {
   time: number;
-  /** `poi + eyeOffset` (for documents that store absolute eyes). */
-  eye: Vec3;
-  /** `eye − poi` as the core computed it (−f·s·a, full precision at any zoom). */
+  /** `eye − poi` as the core computed it (−f·s·a, full precision at any zoom); `eye` is `poi + eyeOffset`. */
   eyeOffset: Vec3;
-  poi: Vec3;
-  up: Vec3;
-  /** Vertical, degrees. */
-  fov: number;
   /** Why it was inserted, in words. */
   reason: string;
   /** The gap it repairs. */
@@ -165,7 +161,7 @@ function toCoreError(what: string, e: unknown): CoreError {
     e.free();
     return new CoreError(prefix + fillTemplate(template, keyframes, (i) => String(i + 1)), keyframes, template, prefix);
   }
-  return new CoreError(prefix + (e instanceof Error ? e.message : String(e)));
+  return new CoreError(prefix + errorMessage(e));
 }
 
 function makeCore(): Core {
@@ -234,7 +230,7 @@ let loaded: Promise<Core> | undefined;
 export function loadCore(): Promise<Core> {
   loaded ??= init().then(makeCore, (e: unknown) => {
     loaded = undefined;
-    throw new CoreError(`The WebAssembly core could not be loaded: ${e instanceof Error ? e.message : String(e)}`);
+    throw new CoreError(`The WebAssembly core could not be loaded: ${errorMessage(e)}`);
   });
   return loaded;
 }
