@@ -84,6 +84,27 @@ impl EuclideanCatmullRom {
         }
     }
 
+    /// Replaces keyframe `i` (camera, focal factor, time).
+    pub fn replace_key(&mut self, i: usize, key: &Camera, f: f64, time: f64) {
+        (self.eyes[i], self.pois[i], self.rotations[i], self.knots[i]) = (key.eye(f), key.m, key.q, time);
+    }
+
+    /// Inserts a keyframe as index `i`.
+    pub fn insert_key(&mut self, i: usize, key: &Camera, f: f64, time: f64) {
+        self.eyes.insert(i, key.eye(f));
+        self.pois.insert(i, key.m);
+        self.rotations.insert(i, key.q);
+        self.knots.insert(i, time);
+    }
+
+    /// Removes keyframe `i`.
+    pub fn remove_key(&mut self, i: usize) {
+        self.eyes.remove(i);
+        self.pois.remove(i);
+        self.rotations.remove(i);
+        self.knots.remove(i);
+    }
+
     /// The camera at time `t` with focal factor `f`.
     #[must_use]
     pub fn at(&self, t: f64, f: f64) -> Camera {

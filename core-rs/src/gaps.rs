@@ -12,31 +12,30 @@
 //!
 //! # Detection
 //!
-//! The gaps are the roots of `w(t)`, found per segment and level by sampling
-//! ([`SCAN_STEPS`] steps) and bisection to full `f64` precision. There is no
-//! tolerance in scene units and nothing fires on smooth paths, however fast
-//! they decelerate (the add-on's length rule does).
+//! The gaps are the roots of `w(t)`, found per segment (`crate::gap_search`:
+//! one scan of all three levels' rotations, bisection to full `f64`
+//! precision). There is no tolerance in scene units and nothing fires on
+//! smooth paths, however fast they decelerate (the add-on's length rule does).
+//! A [`GapCache`] keeps each segment's gaps, so an edit searches again only the
+//! segments it changed.
 //!
 //! # Repair
 //!
 //! As in the paper, a keyframe is inserted just before each gap, on its
 //! continuous side, at its true time; the spline is rebuilt and searched again
 //! until no gap remains (at most [`MAX_REPAIR_PASSES`] passes, one insertion per
-//! segment and pass).
+//! segment and pass). Each pass inserts into the same spline in place and
+//! searches only the segments around the insertions again.
 
 use crate::camera::Camera;
-use crate::rotation::{angle_between, relative};
+use crate::gap_search::{scan_steps, segment_gap_times, MIN_SCAN_STEPS};
 use crate::limits::out_of_range;
+use crate::rotation::angle_between;
 use crate::spline::CatmullRom;
 use crate::user_error::UserError;
 
-/// Samples per segment and level when bracketing roots of `w(t)`.
-pub const SCAN_STEPS: usize = 96;
 /// Passes of insert-and-search before the repair gives up.
 pub const MAX_REPAIR_PASSES: usize = 8;
-/// `|w|` beside a bracketed sign change must be below this for a continuous root
-/// (a quaternion sign jump has `|w|` near 1 on both sides).
-const ROOT_CONTINUITY: f64 = 1e-3;
 /// Where the repair keyframe goes: this fraction of the segment before the gap.
 pub const INSERT_LEAD: f64 = 0.02;
 
@@ -106,90 +105,83 @@ impl Gap {
     }
 }
 
+/// The gaps of segment `seg` of `spline`, in time order.
+///
+/// # Errors
+/// Where the path beside a gap leaves the range of `f64` (`crate::limits`).
+pub fn segment_gaps(spline: &CatmullRom, seg: usize) -> Result<Vec<Gap>, UserError> {
+    let (t1, t2) = spline.segment_range(seg);
+    let h = (t2 - t1) * 1e-9;
+    segment_gap_times(spline, seg, scan_steps(spline, seg))
+        .into_iter()
+        .map(|(time, level)| {
+            let (before, after) = (spline.pyramid_in(seg, time - h).c, spline.pyramid_in(seg, time + h).c);
+            if before.is_representable() && after.is_representable() {
+                Ok(Gap { time, segment: seg, level, before, after })
+            } else {
+                Err(out_of_range(spline.knots(), seg))
+            }
+        })
+        .collect()
+}
+
 /// All gaps of `spline`, in time order.
 ///
 /// # Errors
 /// Where the path beside a gap leaves the range of `f64` (`crate::limits`).
 pub fn find_gaps(spline: &CatmullRom) -> Result<Vec<Gap>, UserError> {
-    let mut gaps = Vec::new();
-    let knots = spline.knots();
-    for seg in 0..spline.segment_count() {
-        let (t1, t2) = (knots[seg], knots[seg + 1]);
-        let w_b = |level: usize| move |t: f64| {
-            let p = spline.pyramid_in(seg, t);
-            relative(p.a[level].q, p.a[level + 1].q).w
-        };
-        let mut found: Vec<(f64, GapLevel)> = Vec::new();
-        found.extend(roots(w_b(0), t1, t2).into_iter().map(|t| (t, GapLevel::B0)));
-        found.extend(roots(w_b(1), t1, t2).into_iter().map(|t| (t, GapLevel::B1)));
-        found.sort_by(|a, b| a.0.total_cmp(&b.0));
-        // C is continuous only between the jumps of B0 and B1.
-        let w_c = |t: f64| {
-            let p = spline.pyramid_in(seg, t);
-            relative(p.b[0].q, p.b[1].q).w
-        };
-        let mut bounds = vec![t1];
-        bounds.extend(found.iter().map(|f| f.0));
-        bounds.push(t2);
-        for pair in bounds.windows(2) {
-            let (a, b) = (pair[0], pair[1]);
-            let shrink = (b - a) * 1e-12;
-            found.extend(roots(w_c, a + shrink, b - shrink).into_iter().map(|t| (t, GapLevel::C)));
-        }
-        found.sort_by(|a, b| a.0.total_cmp(&b.0));
-        for (time, level) in found {
-            let h = (t2 - t1) * 1e-9;
-            let (before, after) = (spline.pyramid_in(seg, time - h).c, spline.pyramid_in(seg, time + h).c);
-            if !(before.is_representable() && after.is_representable()) {
-                return Err(out_of_range(knots, seg));
-            }
-            gaps.push(Gap { time, segment: seg, level, before, after });
-        }
-    }
-    Ok(gaps)
+    GapCache::new(spline.segment_count()).gaps(spline)
 }
 
-/// Sign changes of a continuous `f` on `(a, b)`, bisected to full precision.
-fn roots(f: impl Fn(f64) -> f64, a: f64, b: f64) -> Vec<f64> {
-    let mut out = Vec::new();
-    if !(b > a) {
-        return out;
-    }
-    let at = |i: usize| a + (b - a) * (i as f64 / SCAN_STEPS as f64);
-    let (mut lo, mut f_lo) = (a, f(a));
-    for i in 1..=SCAN_STEPS {
-        let hi = at(i);
-        let f_hi = f(hi);
-        if f_lo != 0.0 && f_hi != 0.0 && (f_lo < 0.0) != (f_hi < 0.0) {
-            let root = bisect(&f, lo, hi, f_lo < 0.0);
-            // A real root: f passes through zero continuously (no jump of f itself).
-            let probe = (hi - lo) * 1e-6;
-            if f(root - probe).abs().max(f(root + probe).abs()) < ROOT_CONTINUITY {
-                out.push(root);
-            }
-        }
-        if f_hi != 0.0 {
-            (lo, f_lo) = (hi, f_hi);
-        }
-    }
-    out
+/// Each segment's gaps, searched when first asked for and kept until an edit
+/// of the spline invalidates the segment.
+#[derive(Clone, Debug, Default)]
+pub struct GapCache {
+    segments: Vec<Option<Vec<Gap>>>,
 }
 
-fn bisect(f: &impl Fn(f64) -> f64, mut lo: f64, mut hi: f64, lo_negative: bool) -> f64 {
-    loop {
-        let mid = 0.5 * (lo + hi);
-        if mid <= lo || mid >= hi {
-            return mid;
+impl GapCache {
+    /// Nothing searched yet for a spline of `segments` segments.
+    #[must_use]
+    pub fn new(segments: usize) -> Self {
+        Self { segments: vec![None; segments] }
+    }
+
+    /// Forgets the gaps of `range` (segments set up again by an edit).
+    pub fn invalidate(&mut self, range: std::ops::RangeInclusive<usize>) {
+        let last = self.segments.len().saturating_sub(1);
+        for entry in &mut self.segments[*range.start()..=(*range.end()).min(last)] {
+            *entry = None;
         }
-        let v = f(mid);
-        if v == 0.0 {
-            return mid;
+    }
+
+    /// A keyframe was inserted as index `key` (`CatmullRom::insert_key` returned `changed`).
+    pub fn key_inserted(&mut self, key: usize, changed: std::ops::RangeInclusive<usize>) {
+        self.segments.insert(key.min(self.segments.len()), None);
+        self.invalidate(changed);
+    }
+
+    /// Keyframe `key` was removed (`CatmullRom::remove_key` returned `changed`).
+    pub fn key_removed(&mut self, key: usize, changed: std::ops::RangeInclusive<usize>) {
+        self.segments.remove(key.min(self.segments.len() - 1));
+        self.invalidate(changed);
+    }
+
+    /// All gaps of `spline` in time order, searching only segments not known yet.
+    ///
+    /// # Errors
+    /// As [`segment_gaps`].
+    pub fn gaps(&mut self, spline: &CatmullRom) -> Result<Vec<Gap>, UserError> {
+        debug_assert_eq!(self.segments.len(), spline.segment_count());
+        let mut all = Vec::new();
+        for (seg, entry) in self.segments.iter_mut().enumerate() {
+            let gaps = match entry {
+                Some(gaps) => gaps,
+                None => entry.insert(segment_gaps(spline, seg)?),
+            };
+            all.extend(gaps.iter().map(|g| Gap { segment: seg, ..*g }));
         }
-        if (v < 0.0) == lo_negative {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
+        Ok(all)
     }
 }
 
@@ -219,23 +211,24 @@ pub struct Repair {
 /// Where the path leaves the range of `f64` (`crate::limits`), before or
 /// after an insertion; keyframes are named as the caller numbered them.
 pub fn repair_gaps(keys: &[Camera], knots: &[f64], rho: f64) -> Result<Repair, UserError> {
-    let (mut keys, mut knots) = (keys.to_vec(), knots.to_vec());
-    let original = knots.clone();
+    let mut spline = CatmullRom::new(keys, knots, rho);
+    let mut cache = GapCache::new(spline.segment_count());
     let mut inserted = Vec::new();
     for pass in 0..=MAX_REPAIR_PASSES {
-        let spline = CatmullRom::new(&keys, &knots, rho);
         // An error on the repaired path names the caller's keyframes around it.
-        let gaps = find_gaps(&spline).map_err(|_| out_of_range_near(&original, &knots, &spline))?;
+        let gaps = cache.gaps(&spline).map_err(|_| out_of_range_near(knots, &spline))?;
         if gaps.is_empty() || pass == MAX_REPAIR_PASSES {
+            let (keys, knots) = (spline.keys().to_vec(), spline.knots().to_vec());
             return Ok(Repair { keys, knots, inserted, remaining: gaps, passes: pass });
         }
-        // One insertion per segment and pass: the earliest gap of each segment.
+        // One insertion per segment and pass: the earliest gap of each segment,
+        // all placed on this pass's spline.
         let mut new_keys: Vec<(f64, Camera, Gap)> = Vec::new();
         for gap in gaps {
             if new_keys.last().is_some_and(|(_, _, g)| g.segment == gap.segment) {
                 continue;
             }
-            let (t1, t2) = (knots[gap.segment], knots[gap.segment + 1]);
+            let (t1, t2) = spline.segment_range(gap.segment);
             let lead = INSERT_LEAD * (t2 - t1);
             let time = match gap.level.repair_side() {
                 Side::Before if gap.time - lead > t1 => gap.time - lead,
@@ -245,14 +238,14 @@ pub fn repair_gaps(keys: &[Camera], knots: &[f64], rho: f64) -> Result<Repair, U
             };
             let camera = spline.at(time);
             if !camera.is_representable() {
-                return Err(out_of_range_near(&original, &knots, &spline));
+                return Err(out_of_range_near(knots, &spline));
             }
             new_keys.push((time, camera, gap));
         }
         for (time, camera, gap) in new_keys {
-            let at = knots.partition_point(|&k| k < time);
-            knots.insert(at, time);
-            keys.insert(at, camera);
+            let at = spline.knots().partition_point(|&k| k < time);
+            let changed = spline.insert_key(at, camera, time);
+            cache.key_inserted(at, changed);
             inserted.push(Insertion { time, camera, gap });
         }
     }
@@ -262,12 +255,15 @@ pub fn repair_gaps(keys: &[Camera], knots: &[f64], rho: f64) -> Result<Repair, U
 /// The error for a repaired spline that left the `f64` range, in terms of the
 /// caller's keyframes (`original` knots): the first segment whose samples fail,
 /// mapped back to the original segment containing it.
-fn out_of_range_near(original: &[f64], knots: &[f64], spline: &CatmullRom) -> UserError {
-    let bad = (0..knots.len() - 1).find(|&seg| {
-        let (t1, t2) = (knots[seg], knots[seg + 1]);
-        (0..=SCAN_STEPS).any(|i| !spline.at(t1 + (t2 - t1) * (i as f64 / SCAN_STEPS as f64)).is_representable())
+fn out_of_range_near(original: &[f64], spline: &CatmullRom) -> UserError {
+    let bad = (0..spline.segment_count()).find(|&seg| {
+        let (t1, t2) = spline.segment_range(seg);
+        (0..=MIN_SCAN_STEPS).any(|i| !spline.at(t1 + (t2 - t1) * (i as f64 / MIN_SCAN_STEPS as f64)).is_representable())
     });
-    let time = bad.map_or(original[0], |seg| 0.5 * (knots[seg] + knots[seg + 1]));
+    let time = bad.map_or(original[0], |seg| {
+        let (t1, t2) = spline.segment_range(seg);
+        0.5 * (t1 + t2)
+    });
     let segment = original.partition_point(|&k| k <= time).saturating_sub(1).min(original.len() - 2);
     out_of_range(original, segment)
 }

@@ -69,6 +69,18 @@ impl Geodesic {
         Camera { m, s, q: self.rotation.at(t) }
     }
 
+    /// The rotation of [`Self::at`] alone (endpoints exact as there).
+    #[must_use]
+    pub(crate) fn rotation_at(&self, t: f64) -> glam::DQuat {
+        if t == 0.0 {
+            self.c0.q
+        } else if t == 1.0 {
+            self.c1.q * self.rotation.end_sign()
+        } else {
+            self.rotation.at(t)
+        }
+    }
+
     /// [`Self::at`] with the scale as `ln s`, for parameters where `s` leaves the
     /// `f64` range (far extrapolation inside the spline pyramid).
     pub(crate) fn at_ln(&self, t: f64) -> LogCamera {

@@ -106,6 +106,19 @@ pub fn parse_keys(flat: &[f64], min_keys: usize) -> Result<Vec<UserKey>, UserErr
     Ok(keys)
 }
 
+/// One keyframe record for an edit, to become keyframe `index` of a path:
+/// the rules of [`parse_keys`] for one keyframe (the caller checks its time
+/// against the neighbours').
+///
+/// # Errors
+/// A message naming keyframe `index` and the problem.
+pub fn parse_key_at(record: &[f64], index: usize) -> Result<UserKey, UserError> {
+    if record.len() != KEY_STRIDE {
+        return Err(UserError::new(format!("a keyframe is {KEY_STRIDE} numbers (time, POI xyz, eye offset xyz, up xyz, FOV), got {}", record.len())));
+    }
+    check_key(record).map_err(|template| UserError::about(&[index], template))
+}
+
 /// One keyframe record, or the problem as a template naming it `{0}`.
 fn check_key(k: &[f64]) -> Result<UserKey, String> {
     if let Some(bad) = k.iter().position(|v| !v.is_finite()) {

@@ -10,8 +10,10 @@
 //! The wasm-bindgen API (one call per path, flat `Float64Array`s) is in
 //! [`wasm`].
 
+mod arc_length;
 mod baselines;
 pub mod camera;
+mod gap_search;
 mod gaps;
 mod geodesic;
 pub mod input;
@@ -25,14 +27,17 @@ mod spline;
 mod user_error;
 mod zoom_pan;
 pub mod wasm;
+pub mod wasm_path;
 
+pub use arc_length::{measure_arc_length, ArcLengthTable, BASE_INTERVALS, MAX_NODES, MAX_REFINE_ROUNDS, MAX_REFINE_SPLIT, REFINE_SPEED_RATIO};
 pub use baselines::{linear_eye_poi, transformation, EuclideanCatmullRom};
 pub use camera::{focal_from_vfov, rotation_error, Camera};
-pub use gaps::{find_gaps, repair_gaps, Gap, GapLevel, Insertion, Repair, Side};
+pub use gap_search::{scan_steps, segment_gap_times, MAX_SCAN_STEPS, MIN_SCAN_STEPS, SCAN_STEP_TURN};
+pub use gaps::{find_gaps, repair_gaps, segment_gaps, Gap, GapCache, GapLevel, Insertion, Repair, Side};
 pub use geodesic::{distance, Geodesic, PAPER_RHO};
 pub use knots::{parametrized_knots, KnotError, Parametrization};
 pub use limits::{knot_ratio, out_of_range, KNOT_RATIO_LIMIT};
-pub use path::{CameraPath, Method, PathPoint, UserKey, SAMPLE_STRIDE};
+pub use path::{CameraPath, Change, Method, PathPoint, UserKey, SAMPLE_STRIDE};
 pub use rotation::{angle_between, RotationGeodesic};
 pub use speed::{speed_at, speed_of_samples, step_length};
 pub use spline::{CatmullRom, Pyramid};

@@ -88,11 +88,15 @@ pub struct PathPoint {
     pub vfov: f64,
 }
 
-/// A camera path ready to be sampled.
+/// A camera path ready to be sampled, and edited in place: replacing,
+/// inserting or removing one keyframe sets up again only the segments whose
+/// pyramid uses it (four for the splines) and says which ([`Change`]).
 #[derive(Clone, Debug)]
 pub struct CameraPath {
     method: Method,
     aspect: f64,
+    rho: f64,
+    user: Vec<UserKey>,
     knots: Vec<f64>,
     keys: Vec<Camera>,
     key_f: Vec<f64>,
@@ -113,12 +117,101 @@ impl CameraPath {
         let key_f: Vec<f64> = keys.iter().map(|k| focal_from_vfov(k.vfov, aspect)).collect();
         let cams: Vec<Camera> =
             keys.iter().zip(&key_f).map(|(k, &f)| Camera::from_offset(k.poi, k.offset, k.up, f)).collect();
-        let lens = keys.iter().map(|k| (0.5 * k.vfov).tan().ln()).collect();
+        let lens = keys.iter().map(|k| lens_of(k.vfov)).collect();
         let spline = (method == Method::OptFlowCam).then(|| CatmullRom::new(&cams, &knots, rho));
         let euclidean =
             (method == Method::EuclideanCatmullRom).then(|| EuclideanCatmullRom::new(&cams, &key_f, &knots));
-        let constant_vfov = keys.iter().all(|k| k.vfov == keys[0].vfov).then_some(keys[0].vfov);
-        Self { method, aspect, knots, keys: cams, key_f, lens, spline, euclidean, constant_vfov }
+        let constant_vfov = constant_vfov(keys);
+        Self { method, aspect, rho, user: keys.to_vec(), knots, keys: cams, key_f, lens, spline, euclidean, constant_vfov }
+    }
+
+    /// The keyframes as given.
+    #[must_use]
+    pub fn user_keys(&self) -> &[UserKey] {
+        &self.user
+    }
+
+    /// The interpolation method, zoom-out amount ρ and output aspect the path was built for.
+    #[must_use]
+    pub fn settings(&self) -> (Method, f64, f64) {
+        (self.method, self.rho, self.aspect)
+    }
+
+    /// Replaces keyframe `i`; its time must stay strictly between its
+    /// neighbours' (checked where user data enters).
+    pub fn replace_key(&mut self, i: usize, key: UserKey) -> Change {
+        let (cam, f) = self.camera_of(&key);
+        self.user[i] = key;
+        self.knots[i] = key.time;
+        self.keys[i] = cam;
+        self.key_f[i] = f;
+        self.lens[i] = lens_of(key.vfov);
+        if let Some(e) = &mut self.euclidean {
+            e.replace_key(i, &cam, f, key.time);
+        }
+        let segments = match &mut self.spline {
+            Some(spline) => spline.replace_key(i, cam, key.time),
+            None => self.segments_using(i),
+        };
+        self.changed(segments)
+    }
+
+    /// Inserts `key` as keyframe `i` (times must stay strictly increasing).
+    pub fn insert_key(&mut self, i: usize, key: UserKey) -> Change {
+        let (cam, f) = self.camera_of(&key);
+        self.user.insert(i, key);
+        self.knots.insert(i, key.time);
+        self.keys.insert(i, cam);
+        self.key_f.insert(i, f);
+        self.lens.insert(i, lens_of(key.vfov));
+        if let Some(e) = &mut self.euclidean {
+            e.insert_key(i, &cam, f, key.time);
+        }
+        let segments = match &mut self.spline {
+            Some(spline) => spline.insert_key(i, cam, key.time),
+            None => self.segments_using(i),
+        };
+        self.changed(segments)
+    }
+
+    /// Removes keyframe `i` (at least 3 keyframes).
+    pub fn remove_key(&mut self, i: usize) -> Change {
+        debug_assert!(self.user.len() >= 3);
+        self.user.remove(i);
+        self.knots.remove(i);
+        self.keys.remove(i);
+        self.key_f.remove(i);
+        self.lens.remove(i);
+        if let Some(e) = &mut self.euclidean {
+            e.remove_key(i);
+        }
+        let segments = match &mut self.spline {
+            Some(spline) => spline.remove_key(i),
+            None => i.saturating_sub(2)..=i.min(self.knots.len() - 2),
+        };
+        self.changed(segments)
+    }
+
+    fn camera_of(&self, key: &UserKey) -> (Camera, f64) {
+        let f = focal_from_vfov(key.vfov, self.aspect);
+        (Camera::from_offset(key.poi, key.offset, key.up, f), f)
+    }
+
+    /// Segments whose evaluation uses keyframe `i` (`i − 2 ..= i + 1`: the
+    /// splines' four; a superset of the piecewise methods' two).
+    fn segments_using(&self, i: usize) -> std::ops::RangeInclusive<usize> {
+        i.saturating_sub(2)..=(i + 1).min(self.knots.len() - 2)
+    }
+
+    /// The change after an edit of `segments`: everything when the FOV stopped
+    /// or started being constant (every sample's FOV is then computed another way).
+    fn changed(&mut self, segments: std::ops::RangeInclusive<usize>) -> Change {
+        let constant = constant_vfov(&self.user);
+        let everything = constant != self.constant_vfov;
+        self.constant_vfov = constant;
+        let last = self.knots.len() - 2;
+        let segments = if everything { 0..=last } else { segments };
+        Change { start: self.knots[*segments.start()], end: self.knots[(*segments.end()).min(last) + 1], segments, everything }
     }
 
     /// The keyframe cameras in the paper's form.
@@ -154,30 +247,41 @@ impl CameraPath {
     /// naming the keyframes; `out` then holds the samples before that time.
     pub fn sample_into(&self, times: &[f64], out: &mut Vec<f64>) -> Result<(), UserError> {
         out.reserve(times.len() * SAMPLE_STRIDE);
+        self.sample_points(times, |t, camera, f, vfov| {
+            let (eye, q) = (camera.eye(f), camera.three_quaternion());
+            out.extend_from_slice(&[t, eye.x, eye.y, eye.z, camera.m.x, camera.m.y, camera.m.z]);
+            out.extend_from_slice(&[q.x, q.y, q.z, q.w, camera.s, vfov]);
+        })
+    }
+
+    /// Evaluates the path at `times`, handing `(time, camera, f, vfov)` to
+    /// `emit` in order. Sorted times take the spline's incremental stepping.
+    ///
+    /// # Errors
+    /// At the first time where the path leaves the range of `f64` (its camera
+    /// or eye not finite): `emit` has then seen the samples before it.
+    pub fn sample_points(&self, times: &[f64], mut emit: impl FnMut(f64, Camera, f64, f64)) -> Result<(), UserError> {
         let mut failed_at = None;
-        let mut push = |t: f64, camera: Camera, f: f64, vfov: f64| {
-            let eye = camera.eye(f);
-            if !(camera.is_representable() && eye.is_finite()) {
-                failed_at.get_or_insert(t);
-                return;
-            }
+        let mut check = |t: f64, camera: Camera, f: f64, vfov: f64| {
             if failed_at.is_some() {
                 return;
             }
-            let q = camera.three_quaternion();
-            out.extend_from_slice(&[t, eye.x, eye.y, eye.z, camera.m.x, camera.m.y, camera.m.z]);
-            out.extend_from_slice(&[q.x, q.y, q.z, q.w, camera.s, vfov]);
+            if camera.is_representable() && camera.eye(f).is_finite() {
+                emit(t, camera, f, vfov);
+            } else {
+                failed_at = Some(t);
+            }
         };
         match (&self.spline, sorted(times)) {
             (Some(spline), true) => spline.sample_sorted(times, |t, camera| {
                 let vfov = self.vfov_at(t);
                 let f = if self.constant_vfov.is_some() { self.key_f[0] } else { focal_from_vfov(vfov, self.aspect) };
-                push(t, camera, f, vfov);
+                check(t, camera, f, vfov);
             }),
             _ => {
                 for &t in times {
                     let p = self.at(t);
-                    push(t, p.camera, p.f, p.vfov);
+                    check(t, p.camera, p.f, p.vfov);
                 }
             }
         }
@@ -209,6 +313,27 @@ impl CameraPath {
         };
         2.0 * lens.exp().atan()
     }
+}
+
+/// What an in-place edit changed: the path differs only on `[start, end]`
+/// (seconds; the knots around `segments`, the segments set up again, indices
+/// after the edit). `everything` when the whole path may differ.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Change {
+    pub start: f64,
+    pub end: f64,
+    pub segments: std::ops::RangeInclusive<usize>,
+    pub everything: bool,
+}
+
+/// The FOV when every keyframe has the same.
+fn constant_vfov(keys: &[UserKey]) -> Option<f64> {
+    keys.iter().all(|k| k.vfov == keys[0].vfov).then_some(keys[0].vfov)
+}
+
+/// `ln tan(vfov/2)`, the FOV as interpolated.
+fn lens_of(vfov: f64) -> f64 {
+    (0.5 * vfov).tan().ln()
 }
 
 fn sorted(times: &[f64]) -> bool {

@@ -81,6 +81,23 @@ impl RotationGeodesic {
     }
 }
 
+/// The rotation of `Geodesic::new(c0, c1, ρ).at(t)` for cameras with rotations
+/// `q0`, `q1`, without the `(m, s)` part: `q0` at `t = 0`, `q1` (sign made
+/// continuous) at `t = 1`, else [`RotationGeodesic::at`]. Gap detection reads
+/// only rotations, so it uses this.
+#[must_use]
+pub(crate) fn rotation_between(q0: DQuat, q1: DQuat, t: f64) -> DQuat {
+    if t == 0.0 {
+        return q0;
+    }
+    let g = RotationGeodesic::new(q0, q1);
+    if t == 1.0 {
+        q1 * g.end_sign()
+    } else {
+        g.at(t)
+    }
+}
+
 /// `(sin x, cos x)` with one trigonometric call for `|x| ≤ π`.
 ///
 /// The other value comes from `√(1 − v²)`, which is accurate where it is

@@ -30,36 +30,42 @@ pub fn speed_at(path: impl Fn(f64) -> Camera, t: f64, h: f64) -> f64 {
     step_length(&a, &b, path(t).s) / (2.0 * h)
 }
 
-/// Speed per sample of a [`SAMPLE_STRIDE`] sample array (central differences,
-/// one-sided at the ends). Samples at the same time share the speed measured
-/// between their distinct neighbours; fewer than two distinct times give zeros.
-/// Always finite (a step over a time difference below the `f64` range is
-/// reported as `f64::MAX`).
+/// Speed per sample of a [`SAMPLE_STRIDE`] sample array: central differences
+/// between the neighbouring samples, one-sided at the ends. Where both
+/// neighbours have the sample's own time (three or more samples at one time,
+/// or two at an end), the difference is taken between the nearest samples at
+/// other times; with fewer than two distinct times the speed is 0. Always
+/// finite (a step over a time difference below the `f64` range is reported as
+/// `f64::MAX`).
 #[must_use]
 pub fn speed_of_samples(samples: &[f64]) -> Vec<f64> {
     let n = samples.len() / SAMPLE_STRIDE;
+    let time = |i: usize| samples[i * SAMPLE_STRIDE];
     let cam = |i: usize| {
         let s = &samples[i * SAMPLE_STRIDE..(i + 1) * SAMPLE_STRIDE];
-        (s[0], Camera { m: DVec3::new(s[4], s[5], s[6]), s: s[11], q: DQuat::from_xyzw(s[7], s[8], s[9], s[10]) })
+        Camera { m: DVec3::new(s[4], s[5], s[6]), s: s[11], q: DQuat::from_xyzw(s[7], s[8], s[9], s[10]) }
     };
-    let time = |i: usize| samples[i * SAMPLE_STRIDE];
-    let mut speeds = vec![0.0; n];
-    let mut start = 0;
-    while start < n {
-        let t = time(start);
-        let end = (start + 1..n).find(|&j| time(j) != t).unwrap_or(n);
-        // The run [start, end) is one camera; differences to its distinct neighbours.
-        let (lo, hi) = (start.saturating_sub(1), if end < n { end } else { end - 1 });
-        let ((t0, c0), (t1, c1), (_, here)) = (cam(lo), cam(hi), cam(start));
-        if t1 != t0 {
+    // The run of equal times holding the current sample: [run_start, run_end), the end found when needed.
+    let (mut run_start, mut run_end) = (0, None);
+    (0..n)
+        .map(|i| {
+            if i > 0 && time(i) != time(i - 1) {
+                (run_start, run_end) = (i, None);
+            }
+            let (mut lo, mut hi) = (i.saturating_sub(1), (i + 1).min(n - 1));
+            if time(lo) == time(hi) {
+                let end = *run_end.get_or_insert_with(|| (i + 1..n).find(|&j| time(j) != time(i)).unwrap_or(n));
+                (lo, hi) = (run_start.saturating_sub(1), end.min(n - 1));
+            }
+            let dt = (time(hi) - time(lo)).abs();
+            if dt == 0.0 {
+                return 0.0;
+            }
             // The three.js quaternion differs from R's by a fixed local turn, which
             // leaves relative rotation angles unchanged.
-            let v = step_length(&c0, &c1, here.s) / (t1 - t0).abs();
-            speeds[start..end].fill(v.min(f64::MAX));
-        }
-        start = end;
-    }
-    speeds
+            (step_length(&cam(lo), &cam(hi), cam(i).s) / dt).min(f64::MAX)
+        })
+        .collect()
 }
 
 #[cfg(test)]
@@ -80,7 +86,7 @@ mod tests {
     }
 
     #[test]
-    fn repeated_times_share_their_neighbours_speed() {
+    fn repeated_times_use_the_nearest_other_times() {
         let g = Geodesic::new(
             Camera { m: DVec3::ZERO, s: 1.0, q: DQuat::IDENTITY },
             Camera { m: DVec3::X, s: 2.0, q: DQuat::from_axis_angle(DVec3::Y, 0.5) },
@@ -94,7 +100,10 @@ mod tests {
         }
         let v = speed_of_samples(&samples);
         assert!(v.iter().all(|x| x.is_finite() && *x > 0.0), "{v:?}");
-        assert_eq!((v[1], v[2]), (v[3], v[3]));
+        // The middle of the three samples at 0.5 s: from 0 s to 1 s.
+        let sample = |i: usize| &samples[i * SAMPLE_STRIDE..(i + 1) * SAMPLE_STRIDE];
+        let whole = speed_of_samples(&[sample(0), sample(2), sample(4)].concat());
+        assert_eq!(v[2], whole[1]);
         let still: Vec<f64> = samples[..SAMPLE_STRIDE].repeat(3);
         assert_eq!(speed_of_samples(&still), vec![0.0; 3]);
     }

@@ -20,6 +20,8 @@
 use crate::camera::Camera;
 use crate::geodesic::{Geodesic, GeodesicStepper, STEPPER_RESEED};
 use crate::log_geodesic::{LogCamera, LogGeodesic};
+use crate::rotation::rotation_between;
+use glam::DQuat;
 
 /// Whether two time steps are the same up to rounding of the sample times.
 fn same_step(dt: f64, step: f64) -> bool {
@@ -44,7 +46,11 @@ struct Segment {
 /// A geodesic Catmull-Rom spline through keyframe cameras at given knots.
 #[derive(Clone, Debug)]
 pub struct CatmullRom {
+    keys: Vec<Camera>,
     knots: Vec<f64>,
+    /// The level-1 geodesics between consecutive keyframes (`n − 1`); each is
+    /// set up once and copied into the (up to) three segments that use it.
+    edges: Vec<Geodesic>,
     segments: Vec<Segment>,
     rho: f64,
 }
@@ -58,24 +64,89 @@ impl CatmullRom {
         let n = keys.len();
         debug_assert!(n >= 2 && knots.len() == n);
         debug_assert!(knots.windows(2).all(|w| w[0] < w[1]));
-        let last = n - 1;
-        let segments = (0..last)
-            .map(|i| {
-                // Eqs. (38)/(39) at the ends.
-                let (p0, t0) = if i == 0 { (keys[0], 2.0 * knots[0] - knots[1]) } else { (keys[i - 1], knots[i - 1]) };
-                let (p3, t3) = if i + 1 == last {
-                    (keys[last], 2.0 * knots[last] - knots[last - 1])
-                } else {
-                    (keys[i + 2], knots[i + 2])
-                };
-                let (p1, p2) = (keys[i], keys[i + 1]);
-                Segment {
-                    t: [t0, knots[i], knots[i + 1], t3],
-                    level1: [Geodesic::new(p0, p1, rho), Geodesic::new(p1, p2, rho), Geodesic::new(p2, p3, rho)],
-                }
-            })
-            .collect();
-        Self { knots: knots.to_vec(), segments, rho }
+        let edges = keys.windows(2).map(|w| Geodesic::new(w[0], w[1], rho)).collect();
+        let mut spline = Self { keys: keys.to_vec(), knots: knots.to_vec(), edges, segments: Vec::with_capacity(n - 1), rho };
+        spline.segments = (0..n - 1).map(|i| spline.segment(i)).collect();
+        spline
+    }
+
+    /// Segment `i` from the keys, knots and edges, with the end conditions of Eqs. (38)/(39).
+    fn segment(&self, i: usize) -> Segment {
+        let (keys, knots, last) = (&self.keys, &self.knots, self.keys.len() - 1);
+        // c_−1 = c_0 and c_n+1 = c_n: the geodesic from a keyframe to itself.
+        let (g01, t0) = if i == 0 {
+            (Geodesic::new(keys[0], keys[0], self.rho), 2.0 * knots[0] - knots[1])
+        } else {
+            (self.edges[i - 1], knots[i - 1])
+        };
+        let (g23, t3) = if i + 1 == last {
+            (Geodesic::new(keys[last], keys[last], self.rho), 2.0 * knots[last] - knots[last - 1])
+        } else {
+            (self.edges[i + 1], knots[i + 2])
+        };
+        Segment { t: [t0, knots[i], knots[i + 1], t3], level1: [g01, self.edges[i], g23] }
+    }
+
+    /// Sets up `edges` and then `segments` again (both ranges clamped to what exists).
+    fn rebuild(&mut self, edges: std::ops::Range<usize>, segments: std::ops::RangeInclusive<usize>) {
+        let n = self.keys.len();
+        for j in edges.start..edges.end.min(n - 1) {
+            self.edges[j] = Geodesic::new(self.keys[j], self.keys[j + 1], self.rho);
+        }
+        for i in *segments.start()..=(*segments.end()).min(n - 2) {
+            self.segments[i] = self.segment(i);
+        }
+    }
+
+    /// Segments whose pyramid uses keyframe `i`: `i − 2 ..= i + 1` (clamped).
+    fn segments_using(&self, i: usize) -> std::ops::RangeInclusive<usize> {
+        i.saturating_sub(2)..=(i + 1).min(self.segments.len() - 1)
+    }
+
+    /// Replaces keyframe `i` (camera and knot; the knots must stay strictly
+    /// increasing). Only the four segments that use it are set up again; returns them.
+    pub fn replace_key(&mut self, i: usize, camera: Camera, knot: f64) -> std::ops::RangeInclusive<usize> {
+        self.keys[i] = camera;
+        self.knots[i] = knot;
+        debug_assert!(self.knots.windows(2).all(|w| w[0] < w[1]));
+        let changed = self.segments_using(i);
+        self.rebuild(i.saturating_sub(1)..i + 1, changed.clone());
+        changed
+    }
+
+    /// Inserts a keyframe as index `i` (the knots must stay strictly increasing).
+    /// Returns the segments (new indices) that differ from before.
+    pub fn insert_key(&mut self, i: usize, camera: Camera, knot: f64) -> std::ops::RangeInclusive<usize> {
+        self.keys.insert(i, camera);
+        self.knots.insert(i, knot);
+        debug_assert!(self.knots.windows(2).all(|w| w[0] < w[1]));
+        let placeholder = self.edges[i.min(self.edges.len() - 1)];
+        self.edges.insert(i.min(self.edges.len()), placeholder);
+        let seg = self.segments[i.min(self.segments.len() - 1)];
+        self.segments.insert(i.min(self.segments.len()), seg);
+        let changed = self.segments_using(i);
+        self.rebuild(i.saturating_sub(1)..i + 1, changed.clone());
+        changed
+    }
+
+    /// Removes keyframe `i` (at least 3 keyframes). Returns the segments (new
+    /// indices) that differ from before.
+    pub fn remove_key(&mut self, i: usize) -> std::ops::RangeInclusive<usize> {
+        debug_assert!(self.keys.len() >= 3);
+        self.keys.remove(i);
+        self.knots.remove(i);
+        self.edges.remove(i.min(self.edges.len() - 1));
+        self.segments.remove(i.min(self.segments.len() - 1));
+        // Segments that used the removed keyframe: old i − 2 ..= i + 1, now i − 2 ..= i.
+        let changed = i.saturating_sub(2)..=i.min(self.segments.len() - 1);
+        self.rebuild(i.saturating_sub(1)..i, changed.clone());
+        changed
+    }
+
+    /// The keyframe cameras.
+    #[must_use]
+    pub fn keys(&self) -> &[Camera] {
+        &self.keys
     }
 
     /// The knots (keyframe times).
@@ -110,6 +181,35 @@ impl CatmullRom {
     #[must_use]
     pub fn pyramid_in(&self, seg: usize, t: f64) -> Pyramid {
         self.upper_levels(seg, t, self.level1(seg, t))
+    }
+
+    /// The rotations of levels 1 and 2 of segment `seg` at time `t`: the same
+    /// quaternions as [`Self::pyramid_in`]'s `a` and `b`, without the `(m, s)`
+    /// parts (all that gap detection reads, and five times cheaper).
+    #[must_use]
+    pub(crate) fn rotations_in(&self, seg: usize, t: f64) -> ([DQuat; 3], [DQuat; 2]) {
+        let Segment { t: [t0, t1, t2, t3], level1: [g01, g12, g23] } = &self.segments[seg];
+        let a = [g01.rotation_at((t - t0) / (t1 - t0)), g12.rotation_at((t - t1) / (t2 - t1)), g23.rotation_at((t - t2) / (t3 - t2))];
+        let b = [rotation_between(a[0], a[1], (t - t0) / (t2 - t0)), rotation_between(a[1], a[2], (t - t1) / (t3 - t1))];
+        (a, b)
+    }
+
+    /// How far the level-1 rotations of segment `seg` turn across it, radians:
+    /// `Σ ξ_i·|Δu_i|` over its three geodesics, `Δu_i` the span of their
+    /// parameter over `[t1, t2]` (large where neighbouring intervals are much
+    /// shorter: the extrapolation). Bounds how fast the pyramid's relative
+    /// rotations can change, so gap search sizes its grid by it.
+    #[must_use]
+    pub fn level1_turn(&self, seg: usize) -> f64 {
+        let Segment { t: [t0, t1, t2, t3], level1 } = &self.segments[seg];
+        let spans = [(t2 - t1) / (t1 - t0), 1.0, (t2 - t1) / (t3 - t2)];
+        level1.iter().zip(spans).map(|(g, span)| g.rotation().angle() * span).sum()
+    }
+
+    /// The knots `t1`, `t2` of segment `seg`.
+    #[must_use]
+    pub fn segment_range(&self, seg: usize) -> (f64, f64) {
+        (self.knots[seg], self.knots[seg + 1])
     }
 
     /// The level-1 cameras `A_i` of segment `seg` at time `t`.

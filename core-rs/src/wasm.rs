@@ -85,11 +85,11 @@ pub fn validation_limits() -> Vec<f64> {
     VALIDATION_LIMITS.to_vec()
 }
 
-fn err(message: impl Into<String>) -> Failure {
+pub(crate) fn err(message: impl Into<String>) -> Failure {
     UserError::new(message).into()
 }
 
-fn path_from(keys: &[f64], method: u32, rho: f64, aspect: f64) -> Result<(Vec<UserKey>, CameraPath), Failure> {
+pub(crate) fn path_from(keys: &[f64], method: u32, rho: f64, aspect: f64) -> Result<(Vec<UserKey>, CameraPath), Failure> {
     check_settings(rho, aspect)?;
     let method = Method::from_code(method).ok_or_else(|| err(format!("unknown interpolation method code {method}")))?;
     let user = parse_keys(keys, 2)?;
@@ -103,16 +103,22 @@ fn path_from(keys: &[f64], method: u32, rho: f64, aspect: f64) -> Result<(Vec<Us
 /// Invalid keyframes or settings, non-finite times, too many samples.
 #[wasm_bindgen]
 pub fn sample_path(keys: &[f64], method: u32, rho: f64, aspect: f64, times: &[f64]) -> Result<Vec<f64>, Failure> {
+    check_times(times)?;
+    let (_, path) = path_from(keys, method, rho, aspect)?;
+    let mut out = Vec::new();
+    path.sample_into(times, &mut out)?;
+    Ok(out)
+}
+
+/// Sample times must be finite and at most [`MAX_SAMPLES`].
+pub(crate) fn check_times(times: &[f64]) -> Result<(), Failure> {
     if times.len() > MAX_SAMPLES {
         return Err(err(format!("too many samples requested: {} (at most {MAX_SAMPLES})", times.len())));
     }
     if times.iter().any(|t| !t.is_finite()) {
         return Err(err("sample times must be finite numbers"));
     }
-    let (_, path) = path_from(keys, method, rho, aspect)?;
-    let mut out = Vec::new();
-    path.sample_into(times, &mut out)?;
-    Ok(out)
+    Ok(())
 }
 
 /// `count` samples equally spaced from the first to the last keyframe time, both included.
@@ -125,13 +131,19 @@ pub fn sample_uniform(keys: &[f64], method: u32, rho: f64, aspect: f64, count: u
     if !(2..=MAX_SAMPLES).contains(&count) {
         return Err(err(format!("sample count must be between 2 and {MAX_SAMPLES}, got {count}")));
     }
-    let (user, path) = path_from(keys, method, rho, aspect)?;
-    let (first, last) = (user[0].time, user[user.len() - 1].time);
-    let step = (last - first) / (count - 1) as f64;
-    let times: Vec<f64> = (0..count).map(|i| if i + 1 == count { last } else { first + step * i as f64 }).collect();
+    let (_, path) = path_from(keys, method, rho, aspect)?;
     let mut out = Vec::with_capacity(count * SAMPLE_STRIDE);
-    path.sample_into(&times, &mut out)?;
+    path.sample_into(&uniform_times(&path, count, 0, count - 1), &mut out)?;
     Ok(out)
+}
+
+/// Times `first..=last` of `count` equally spaced from the first to the last
+/// keyframe time (both exact), as [`sample_uniform`] samples them.
+pub(crate) fn uniform_times(path: &CameraPath, count: usize, first: usize, last: usize) -> Vec<f64> {
+    let keys = path.user_keys();
+    let (start, end) = (keys[0].time, keys[keys.len() - 1].time);
+    let step = (end - start) / (count - 1) as f64;
+    (first..=last).map(|i| if i + 1 == count { end } else { start + step * i as f64 }).collect()
 }
 
 /// New keyframe times with spacing `∝ dist^alpha` (0 uniform, ½ centripetal,
@@ -141,15 +153,21 @@ pub fn sample_uniform(keys: &[f64], method: u32, rho: f64, aspect: f64, count: u
 /// Invalid keyframes, or neighbours at distance 0 with `alpha > 0`.
 #[wasm_bindgen]
 pub fn redistribute_times(keys: &[f64], rho: f64, aspect: f64, alpha: f64) -> Result<Vec<f64>, Failure> {
+    let (_, path) = path_from(keys, 0, rho, aspect)?;
+    redistributed(&path, alpha)
+}
+
+/// [`redistribute_times`] for `path`.
+pub(crate) fn redistributed(path: &CameraPath, alpha: f64) -> Result<Vec<f64>, Failure> {
     if !(alpha.is_finite() && (0.0..=1.0).contains(&alpha)) {
         return Err(err(format!("parametrization exponent must be in [0, 1], got {alpha}")));
     }
-    let (user, path) = path_from(keys, 0, rho, aspect)?;
-    let (first, last) = (user[0].time, user[user.len() - 1].time);
-    parametrized_knots(path.key_cameras(), alpha, first, last, rho).map_err(|e| UserError::from(&e).into())
+    let keys = path.user_keys();
+    let (first, last) = (keys[0].time, keys[keys.len() - 1].time);
+    parametrized_knots(path.key_cameras(), alpha, first, last, path.settings().1).map_err(|e| UserError::from(&e).into())
 }
 
-fn push_gap(out: &mut Vec<f64>, gap: &Gap, path: &CameraPath) {
+pub(crate) fn push_gap(out: &mut Vec<f64>, gap: &Gap, path: &CameraPath) {
     let f = path.at(gap.time).f;
     let eye_jump = (gap.before.eye(f) - gap.after.eye(f)).length();
     out.extend_from_slice(&[gap.time, gap.segment as f64, f64::from(gap.level.code()), eye_jump, gap.rotation_jump()]);
@@ -181,7 +199,13 @@ pub fn find_gaps(keys: &[f64], rho: f64, aspect: f64) -> Result<Vec<f64>, Failur
 #[wasm_bindgen]
 pub fn fix_gaps(keys: &[f64], rho: f64, aspect: f64) -> Result<Vec<f64>, Failure> {
     let (_, path) = path_from(keys, 0, rho, aspect)?;
-    let knots: Vec<f64> = keys.chunks_exact(KEY_STRIDE).map(|k| k[0]).collect();
+    repair_output(&path)
+}
+
+/// [`fix_gaps`]'s result for `path` (an OptFlowCam path).
+pub(crate) fn repair_output(path: &CameraPath) -> Result<Vec<f64>, Failure> {
+    let knots: Vec<f64> = path.user_keys().iter().map(|k| k.time).collect();
+    let rho = path.settings().1;
     let repair = repair_gaps(path.key_cameras(), &knots, rho)?;
     let mut out = vec![repair.passes as f64, repair.inserted.len() as f64, repair.remaining.len() as f64];
     for ins in &repair.inserted {
@@ -191,10 +215,10 @@ pub fn fix_gaps(keys: &[f64], rho: f64, aspect: f64) -> Result<Vec<f64>, Failure
         let offset = ins.camera.eye_offset(f);
         let (poi, up) = (ins.camera.m, ins.camera.up());
         out.extend_from_slice(&[ins.time, poi.x, poi.y, poi.z, offset.x, offset.y, offset.z, up.x, up.y, up.z, vfov]);
-        push_gap(&mut out, &ins.gap, &path);
+        push_gap(&mut out, &ins.gap, path);
     }
     for gap in &repair.remaining {
-        push_gap(&mut out, gap, &path);
+        push_gap(&mut out, gap, path);
     }
     Ok(out)
 }

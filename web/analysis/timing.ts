@@ -14,9 +14,10 @@
  * where e is the ease: the identity for `none`, smootherstep for `in-out`.
  * `keyframes` with `none` is the identity: pathTime(u) === u.
  */
+import type { Core, CorePath } from '../core/index';
 import { sampleOffset } from '../core/layout';
 import type { DocumentSettings, Keyframe, Timing } from '../model/document';
-import { arcLengthAt, measureArcLength, timeAtArcLength, type ArcLengthTable, type SpeedSampler } from './arcLength';
+import { arcLengthAt, measureArcLength, timeAtArcLength, type ArcLengthTable, type PathMeasurer } from './arcLength';
 import { inverseSmootherstep, smootherstep } from './ease';
 
 export interface TimeWarp {
@@ -40,17 +41,20 @@ export interface TimeWarp {
 
 /**
  * The warp for `settings.timing` on `keys` (sorted by time, as in a document).
- * `constant-speed` measures the path through the core (one to five
- * `samplePath` calls, a few milliseconds); rebuild the warp whenever the
- * keyframes or the settings change. A path that does not move in the metric
- * (length 0), or fewer than 2 keys, falls back to keyframe timing with the same ease.
- * Throws the core's CoreError on keyframes the core refuses.
+ * `constant-speed` measures the path's arc length in the core (one call; give
+ * the CorePath the caller holds for these keys, or a core that builds one;
+ * null will do for the other timings, which measure nothing);
+ * rebuild the warp whenever the keyframes or the settings change. A path that
+ * does not move in the metric (length 0), or fewer than 2 keys, falls back to
+ * keyframe timing with the same ease. Throws the core's CoreError on keyframes
+ * the core refuses.
  */
-export function buildTimeWarp(core: SpeedSampler, keys: readonly Keyframe[], settings: DocumentSettings): TimeWarp {
+export function buildTimeWarp(core: PathMeasurer | CorePath | null, keys: readonly Keyframe[], settings: DocumentSettings): TimeWarp {
   const { mode, ease } = settings.timing;
   const start = keys[0]?.time ?? 0;
   const end = keys[keys.length - 1]?.time ?? start;
-  const table = mode === 'constant-speed' && keys.length >= 2 ? measureArcLength(core, keys, settings) : undefined;
+  if (mode === 'constant-speed' && keys.length >= 2 && !core) throw new RangeError('constant-speed timing needs the core to measure the path');
+  const table = mode === 'constant-speed' && keys.length >= 2 && core ? measureArcLength(core, keys, settings) : undefined;
   if (table && table.total > 0) return arcLengthWarp(keys, table, ease);
   if (ease === 'none') return identityWarp(keys, start, end);
   return easedKeyframeWarp(keys, start, end);
@@ -70,8 +74,9 @@ export function evenTimes(start: number, end: number, count: number): Float64Arr
  * `core.imageFlowSpeed(result)` is the perceived speed per playback second, and
  * exporters that frame by `round(time · fps)` frame playback. Layout: web/core/layout.ts.
  */
-export function samplePlayback(core: Pick<SpeedSampler, 'samplePath'>, keys: readonly Keyframe[], settings: DocumentSettings, warp: TimeWarp, playbackTimes: Float64Array): Float64Array {
-  const samples = core.samplePath(keys, settings, warp.pathTimes(playbackTimes));
+export function samplePlayback(core: Pick<Core, 'samplePath'> | CorePath, keys: readonly Keyframe[], settings: DocumentSettings, warp: TimeWarp, playbackTimes: Float64Array): Float64Array {
+  const pathTimes = warp.pathTimes(playbackTimes);
+  const samples = 'sampleAt' in core ? core.sampleAt(pathTimes) : core.samplePath(keys, settings, pathTimes);
   for (let i = 0; i < playbackTimes.length; i++) samples[sampleOffset(i, 'time')] = playbackTimes[i]!;
   return samples;
 }

@@ -12,6 +12,7 @@
  */
 import type { CameraDocument, Keyframe, Settings } from '../model/document';
 import { buildTimeWarp, samplePlayback } from '../analysis/timing';
+import type { Core } from '../core/index';
 import { writeBakedCsv, writeBakedJson } from './baked';
 import { writeEmbeddedGltf, writeGlb } from './gltf';
 import { writeGsc, type GscOptions } from './gsc';
@@ -22,12 +23,12 @@ export const EXPORT_FORMATS: readonly ExportFormat[] = ['glb', 'gltf', 'csv', 'j
 
 /**
  * What exporting needs from the core facade (web/core `Core`): `samplePath`, and
- * `imageFlowSpeed` to measure the path for constant-speed timing (a sampler without it
- * can export keyframe timing only).
+ * `path` to measure the path (its arc length, by image-flow speed) for
+ * constant-speed timing (a sampler without it can export keyframe timing only).
  */
 export interface PathSampler {
   samplePath(keys: readonly Keyframe[], settings: Settings, times: Float64Array): Float64Array;
-  imageFlowSpeed?(samples: Float64Array): Float64Array;
+  path?: Core['path'];
 }
 
 export interface ExportOptions {
@@ -70,13 +71,19 @@ function sampleFrames(doc: CameraDocument, core: PathSampler, fps: number): Floa
   const times = frameTimes(doc, fps);
   const { mode, ease } = settings.timing;
   if (mode === 'keyframes' && ease === 'none') return core.samplePath(doc.keyframes, settings, times);
-  const { imageFlowSpeed } = core;
-  if (mode === 'constant-speed' && !imageFlowSpeed) {
-    throw new RangeError('settings.timing.mode "constant-speed" needs the core\'s imageFlowSpeed to measure the path; this sampler has none');
+  if (!core.path) {
+    if (mode === 'constant-speed') {
+      throw new RangeError('settings.timing.mode "constant-speed" needs the core to measure the path by its imageFlowSpeed (core.path); this sampler has none');
+    }
+    return samplePlayback(core, doc.keyframes, settings, buildTimeWarp(null, doc.keyframes, settings), times);
   }
-  const measurer = { samplePath: core.samplePath.bind(core), imageFlowSpeed: imageFlowSpeed ? imageFlowSpeed.bind(core) : () => new Float64Array(0) };
-  const warp = buildTimeWarp(measurer, doc.keyframes, settings);
-  return samplePlayback(measurer, doc.keyframes, settings, warp, times);
+  // One path in the core for the measurement and every frame.
+  const path = core.path(doc.keyframes, settings);
+  try {
+    return samplePlayback(path, doc.keyframes, settings, buildTimeWarp(path, doc.keyframes, settings), times);
+  } finally {
+    path.free();
+  }
 }
 
 /** Samples and writes. Throws (CoreError / RangeError) with a message on unusable input. */
