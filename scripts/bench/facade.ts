@@ -1,14 +1,19 @@
 /**
  * Benchmarks of the wasm core through the TypeScript facade in Node, against
- * three.js's CatmullRomCurve3 on the same keyframes. Bundled and run by
- * scripts/bench.mjs; prints one JSON object.
+ * three.js's CatmullRomCurve3 on the same keyframes, and of the path handle
+ * (core.path): what a drag's commit costs on a 1000-keyframe path, gap repair
+ * on 200 keyframes, and whole-path queries on 20 / 200 / 1000 keyframes
+ * (2000 / 20000 / 100000 samples; the tour generator, 2 s per keyframe).
+ * Bundled and run by scripts/bench.mjs; prints a table on stderr and one JSON
+ * object on stdout.
  */
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { CatmullRomCurve3, Vector3 } from 'three';
-import { loadCoreSync } from '../../web/core/index';
+import { loadCoreSync, type CorePath } from '../../web/core/index';
+import { buildTimeWarp, evenTimes, samplePlayback } from '../../web/analysis/timing';
 import { keyframesFromVectors, type VectorCamera } from '../../web/core/vectorKeys';
-import type { Keyframe, Settings } from '../../web/model/document';
+import type { DocumentSettings, Keyframe, Settings, Timing } from '../../web/model/document';
 // @ts-expect-error -- plain ESM helpers
 import { tour } from "./keys.mjs";
 // @ts-expect-error -- plain ESM helpers
@@ -61,11 +66,82 @@ const fix = core.fixGaps(gapKeys, gapSettings);
 if (fix.inserted.length === 0 || fix.remaining.length > 0) throw new Error('the gap benchmark case no longer has a repairable gap');
 const gapfix = medianMs(() => core.fixGaps(gapKeys, gapSettings));
 
+// ---- the path handle ----
+
+/** Keyframe `i` of `keys` with its eye moved by a small step that alternates, so every edit changes the path. */
+function nudged(keys: Keyframe[], i: number, round: number): Keyframe {
+  const k = keys[i]!;
+  const d = 0.05 * ((round % 7) - 3);
+  return { ...k, eye: [k.eye[0] + d, k.eye[1] + 0.5 * d, k.eye[2] - d] };
+}
+
+const SAMPLES_PER_KEY = 100;
+const results: Record<string, number> = {};
+
+/**
+ * A drag's commit on a 1000-keyframe path at 100000 samples, as the editor runs it
+ * (web/app/displayPath.ts): the in-place edit of the moved keyframe, the gaps (only
+ * its four segments are searched again), the warp, and the display samples of the
+ * changed range. With constant speed, the warp is measured again and every sample moves.
+ */
+function commitCost(timing: Timing): number {
+  const keys = tour(1000);
+  const s: DocumentSettings = { ...settings, timing };
+  const count = SAMPLES_PER_KEY * keys.length;
+  const path = core.path(keys, s);
+  path.gaps();
+  let round = 0;
+  const middle = 500;
+  const time = medianMs(() => {
+    const change = path.replaceKey(middle, nudged(keys, middle, round++));
+    path.gaps();
+    const warp = buildTimeWarp(path, keys, s);
+    if (warp.identity) {
+      const [t0, t1] = [keys[0]!.time, keys[keys.length - 1]!.time];
+      const first = Math.ceil(((change.start - t0) / (t1 - t0)) * (count - 1));
+      const last = Math.floor(((change.end - t0) / (t1 - t0)) * (count - 1));
+      path.sampleUniform(count, first, last);
+    } else {
+      samplePlayback(path, keys, s, warp, evenTimes(warp.start, warp.end, count));
+    }
+  }, { reps: 21 });
+  path.free();
+  return time;
+}
+results.wasm_commit_1000key = commitCost({ mode: 'keyframes', ease: 'none' });
+results.wasm_commit_1000key_constant_speed = commitCost({ mode: 'constant-speed', ease: 'none' });
+
+// Gap repair on 200 keyframes (one-shot: validation, path, search, insertion passes).
+const keys200: Keyframe[] = tour(200);
+results.wasm_fixgaps_200key = medianMs(() => core.fixGaps(keys200, settings), { reps: 21 });
+
+// Whole-path series: cost linear in keyframes and samples.
+const series: string[] = [];
+for (const n of [20, 200, 1000]) {
+  const keys = tour(n);
+  const count = SAMPLES_PER_KEY * n;
+  const path: CorePath = core.path(keys, settings);
+  const timed = {
+    build: medianMs(() => core.path(keys, settings).free(), { reps: 11 }),
+    sample: medianMs(() => core.sampleUniform(keys, settings, count), { reps: 11 }),
+    gaps: medianMs(() => core.findGaps(keys, settings), { reps: 11 }),
+    fixgaps: medianMs(() => core.fixGaps(keys, settings), { reps: 11 }),
+    arclength: medianMs(() => path.arcLengthTable(), { reps: 11 }),
+  };
+  path.free();
+  for (const [what, ms] of Object.entries(timed)) results[`wasm_${what}_${n}key`] = ms;
+  series.push(`  ${String(n).padStart(4)} keys, ${String(count).padStart(6)} samples: ` +
+    Object.entries(timed).map(([what, ms]) => `${what} ${ms.toFixed(2)} ms`).join(', ') +
+    ` (${((1e3 * timed.sample) / count).toFixed(2)} µs/sample, ${((1e3 * timed.gaps) / (n - 1)).toFixed(1)} µs/segment for gaps)`);
+}
+console.error(`whole-path series (median):\n${series.join('\n')}`);
+
 console.log(
   JSON.stringify({
     wasm_spline_6key_200: wasm6,
     wasm_spline_20key_2000: wasm20,
     threejs_catmullrom_eye_poi_6key_200: three6,
     wasm_gapfix_fig4: gapfix,
+    ...results,
   }),
 );

@@ -7,7 +7,10 @@
  * Every document change goes through `history`. After each change the path is
  * re-sampled synchronously (so a drag's pointer move updates the path in the
  * same task) and `sampled` listeners run at once; UI panels are refreshed once
- * per animation frame via `onRefresh`.
+ * per animation frame via `onRefresh`. The path lives in the core as one
+ * CorePath per document (displayPath.ts): moving one keyframe edits it in
+ * place and re-samples only the display samples around that keyframe
+ * (`samplesChange`), so a drag costs the same on 20 keyframes as on 1000.
  *
  * Timing: the playhead is *playback* time. One TimeWarp per document change
  * (web/analysis/timing.ts, from `settings.timing`) maps it to path time for
@@ -20,8 +23,9 @@ import { keyframeLabels, sortedByTime, type CameraDocument, type Keyframe } from
 import { History } from '../model/history';
 import { duration } from '../model/time';
 import type { Preferences } from '../model/preferences';
-import { CoreError, type Core, type Gap } from '../core/index';
-import { buildTimeWarp, evenTimes, samplePlayback, type TimeWarp } from '../analysis/timing';
+import { CoreError, type Core, type CorePath, type Gap } from '../core/index';
+import type { TimeWarp } from '../analysis/timing';
+import { DisplayPath, type SamplesChange } from './displayPath';
 import { errorMessage } from '../model/errors';
 import type { PathCollision } from './viewport/collisions';
 
@@ -59,25 +63,6 @@ export function sampleCountFor(seconds: number): number {
   return Math.min(MAX_SAMPLES, Math.max(MIN_SAMPLES, Math.ceil(SAMPLES_PER_SECOND * seconds)));
 }
 
-/** A time warp and the keyframe times it was built for. */
-interface BuiltWarp {
-  warp: TimeWarp;
-  keyTimes: readonly number[];
-}
-
-/**
- * A live drag (history `update`) keeps the previous constant-speed warp while it still
- * fits: same timing and the same keyframe times (a gizmo drag moves eye or POI only). The
- * arc-length table is re-measured when the drag commits. Other timings rebuild (cheap).
- */
-function canReuseWarp(built: BuiltWarp, doc: CameraDocument): boolean {
-  const { timing } = doc.settings;
-  const { warp, keyTimes } = built;
-  if (timing.mode !== 'constant-speed' || timing.mode !== warp.timing.mode || timing.ease !== warp.timing.ease) return false;
-  const keys = doc.keyframes;
-  return keys.length === keyTimes.length && keys.every((k, i) => k.time === keyTimes[i]);
-}
-
 export class Editor {
   readonly history: History;
   state: EphemeralState = {
@@ -89,16 +74,8 @@ export class Editor {
     helpOpen: false,
     insertionReview: {},
   };
-  /**
-   * Display samples (stride SAMPLE_STRIDE) at equal *playback* steps, time field =
-   * playback time, so their spacing shows perceived speed; null when there is no path.
-   */
-  samples: Float64Array | null = null;
-  /** Playback time → path time for the current document; null when there is no path. */
-  warp: TimeWarp | null = null;
   /** Why the last sampling failed (bad keyframe), or null. */
   sampleError: string | null = null;
-  gaps: Gap[] = [];
   /** Where the eye path passes through scene geometry (computed by the viewport after each committed change). */
   collisions: PathCollision[] = [];
   status: StatusMessage = { text: 'Ready.', tone: 'info' };
@@ -109,6 +86,9 @@ export class Editor {
   private readonly refreshListeners = new Set<() => void>();
   private refreshScheduled = false;
 
+  /** The path in the core, its warp, display samples and gaps (null without a core). */
+  private readonly display: DisplayPath | null;
+
   constructor(
     initial: CameraDocument,
     readonly core: Core | null,
@@ -116,6 +96,7 @@ export class Editor {
     public prefs: Preferences,
   ) {
     this.history = new History(initial, { limit: 500 });
+    this.display = core ? new DisplayPath(core) : null;
     this.resample('replace');
     this.history.subscribe((_doc, reason) => {
       this.resample(reason);
@@ -127,6 +108,40 @@ export class Editor {
 
   get doc(): CameraDocument {
     return this.history.document;
+  }
+
+  /**
+   * Display samples (stride SAMPLE_STRIDE) at equal *playback* steps, time field =
+   * playback time, so their spacing shows perceived speed; null when there is no path.
+   * A one-keyframe change rewrites part of the same array: see `samplesChange`, `samplesVersion`.
+   */
+  get samples(): Float64Array | null {
+    return this.display?.samples ?? null;
+  }
+
+  /** Which display samples the last change rewrote in place (inclusive indices), or null: all (possibly a new array). */
+  get samplesChange(): SamplesChange | null {
+    return this.display?.changed ?? null;
+  }
+
+  /** Increases with every change of `samples`, in place or not (cache keys). */
+  get samplesVersion(): number {
+    return this.display?.version ?? 0;
+  }
+
+  /** Playback time → path time for the current document; null when there is no path. */
+  get warp(): TimeWarp | null {
+    return this.display?.warp ?? null;
+  }
+
+  /** The gaps of the path (searched again after every change except a live drag's moves). */
+  get gaps(): Gap[] {
+    return this.display?.gaps ?? [];
+  }
+
+  /** The path held by the core for the current document (null without one); valid until the next change. */
+  get corePath(): CorePath | null {
+    return this.display?.corePath ?? null;
   }
 
   /** The selected keyframe, if any. */
@@ -178,34 +193,15 @@ export class Editor {
     });
   }
 
-  /** Re-samples the path from the current document (one core call), and the gaps unless mid-drag. */
+  /** Brings the path, warp, display samples and (unless mid-drag) gaps to the current document. */
   private resample(reason: HistoryReason): void {
     const doc = this.doc;
-    const previous = this.builtWarp;
-    this.builtWarp = null;
-    this.samples = null;
-    this.warp = null;
     this.sampleError = null;
-    if (!this.core || doc.keyframes.length < 2) {
-      this.gaps = [];
-      return;
-    }
+    if (!this.display) return;
     try {
-      const count = this.sampleCountOverride ?? sampleCountFor(duration(doc));
-      const built = reason === 'update' && previous && canReuseWarp(previous, doc)
-        ? previous
-        : { warp: buildTimeWarp(this.core, doc.keyframes, doc.settings), keyTimes: doc.keyframes.map((k) => k.time) };
-      const { warp } = built;
-      this.samples = warp.identity
-        ? this.core.sampleUniform(doc.keyframes, doc.settings, count)
-        : samplePlayback(this.core, doc.keyframes, doc.settings, warp, evenTimes(warp.start, warp.end, count));
-      this.warp = warp;
-      this.builtWarp = built;
-      // Gap search costs as much as sampling; during a live drag it waits for the commit.
-      if (reason !== 'update') this.gaps = this.core.findGaps(doc.keyframes, doc.settings);
+      this.display.update(doc, reason, this.sampleCountOverride ?? sampleCountFor(duration(doc)));
     } catch (error) {
       this.sampleError = this.describePathError(error);
-      this.gaps = [];
     }
   }
 
@@ -226,23 +222,21 @@ export class Editor {
    * path's range; null without a path.
    */
   sampleAt(t: number): Float64Array | null {
-    const warp = this.warp;
-    if (!this.core || !this.samples || !warp) return null;
-    const [t0, t1] = this.pathRange;
-    const time = Math.min(t1, Math.max(t0, t));
+    const { display, warp } = this;
+    if (!display || !this.samples || !warp) return null;
+    const time = Math.min(warp.end, Math.max(warp.start, t));
     const cache = this.sampleCache;
-    if (cache && cache.doc === this.doc && cache.warp === warp && cache.time === time) return cache.sample;
+    if (cache && cache.version === this.samplesVersion && cache.time === time) return cache.sample;
     try {
-      const sample = samplePlayback(this.core, this.doc.keyframes, this.doc.settings, warp, Float64Array.of(time));
-      this.sampleCache = { doc: this.doc, warp, time, sample };
+      const sample = display.sampleAt(this.doc, time);
+      if (sample) this.sampleCache = { version: this.samplesVersion, time, sample };
       return sample;
     } catch {
       return null;
     }
   }
 
-  private builtWarp: BuiltWarp | null = null;
-  private sampleCache: { doc: CameraDocument; warp: TimeWarp; time: number; sample: Float64Array } | null = null;
+  private sampleCache: { version: number; time: number; sample: Float64Array } | null = null;
 
   /** Playback time (s) at which the camera is at keyframe `id`; its keyframe time without a path. */
   playbackTimeOfKey(id: string): number | undefined {

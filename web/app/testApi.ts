@@ -48,12 +48,14 @@ export interface OptFlowCamTestApi {
   /** Navigation camera position and orbit target (scene units). */
   view(): { eye: [number, number, number]; target: [number, number, number] };
   /**
-   * Simulates `n` live edits of keyframe 10 of a 20-keyframe path sampled at
-   * 2000 samples, through the gizmo's code path (history.update → re-sample →
-   * path buffers), and returns the duration of each update in ms
-   * (performance.now). The editor's document and history are restored after.
+   * Simulates live edits of the middle keyframe of a benchmark path (default:
+   * 20 keyframes sampled at 2000 samples) through the gizmo's code path
+   * (history.update → path edit in the core → re-sampling → path buffers):
+   * `n` measurements of `batch` moves each, returning the mean ms per move of
+   * each measurement (performance.now; batches make the coarse browser timer
+   * fine enough). The editor's document and history are restored after.
    */
-  measureDragUpdate(n: number): number[];
+  measureDragUpdate(n: number, options?: DragBenchmark): number[];
   /** The summary lines shown next to the speed plot: the current path, and every method while Compare is on. */
   speedSummary(): SpeedSummaryEntry[];
   /** What the speed plot was last given: series, playhead (playback s), keyframe markers, time range. */
@@ -70,13 +72,20 @@ declare global {
   }
 }
 
-/** Keyframe count and sample count of the benchmark path. */
+/** Keyframe count and sample count of the default benchmark path. */
 export const BENCH_KEYFRAMES = 20;
 export const BENCH_SAMPLES = 2000;
 
-/** A deterministic 20-keyframe path: a rising helix around the origin, POIs near the centre. */
-export function benchmarkKeyframes(): Keyframe[] {
-  return Array.from({ length: BENCH_KEYFRAMES }, (_, i) => {
+/** The drag benchmark's path size and how many moves one measurement times. */
+export interface DragBenchmark {
+  keyframes?: number;
+  samples?: number;
+  batch?: number;
+}
+
+/** A deterministic path of `count` keyframes 1.5 s apart: a rising helix around the origin, POIs near the centre. */
+export function benchmarkKeyframes(count = BENCH_KEYFRAMES): Keyframe[] {
+  return Array.from({ length: count }, (_, i) => {
     const a = (i / BENCH_KEYFRAMES) * Math.PI * 3;
     const r = 6 + 2 * Math.sin(i * 0.7);
     return {
@@ -123,23 +132,27 @@ export function installTestApi(ready: Promise<void>, getEditor: () => TestTarget
     plotState: () => need().analysis.panel.plotState(),
     ghostMethods: () => need().analysis.ghosts.methods,
     displaySpeeds: () => Array.from(need().analysis.analysis.currentCurve()?.speeds ?? []),
-    measureDragUpdate: (n: number) => {
+    measureDragUpdate: (n: number, options: DragBenchmark = {}) => {
       const { editor, commands } = need();
       const count = Math.max(1, Math.min(10000, Math.floor(n)));
+      const batch = Math.max(1, Math.min(1000, Math.floor(options.batch ?? 1)));
       const previous = editor.doc;
       const previousSelection = editor.state.selectedId;
-      const keys = benchmarkKeyframes();
-      editor.sampleCountOverride = BENCH_SAMPLES;
+      const keys = benchmarkKeyframes(Math.max(3, Math.min(1000, Math.floor(options.keyframes ?? BENCH_KEYFRAMES))));
+      editor.sampleCountOverride = Math.max(2, Math.min(1_000_000, Math.floor(options.samples ?? BENCH_SAMPLES)));
       const times: number[] = [];
       try {
         editor.history.replace('Benchmark path', { ...previous, keyframes: keys });
-        const key = keys[10]!;
+        const key = keys[Math.floor(keys.length / 2)]!;
         editor.setState({ selectedId: key.id, gizmoHandle: 'eye' });
         commands.gizmoBegin('eye');
+        let move = 0;
         for (let i = 0; i < count; i++) {
           const start = performance.now();
-          commands.gizmoMove('eye', [key.eye[0] + 0.01 * (i + 1), key.eye[1], key.eye[2] - 0.005 * (i + 1)]);
-          times.push(performance.now() - start);
+          for (let j = 0; j < batch; j++, move++) {
+            commands.gizmoMove('eye', [key.eye[0] + 0.01 * ((move % 200) + 1), key.eye[1], key.eye[2] - 0.005 * ((move % 200) + 1)]);
+          }
+          times.push((performance.now() - start) / batch);
         }
         commands.gizmoCancel();
       } finally {

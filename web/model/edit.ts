@@ -20,7 +20,7 @@ import {
   type Keyframe,
   type Timing,
 } from './schema';
-import { validateDocumentV1 } from './validate';
+import { validateDocumentV1, validateKeyframe } from './validate';
 
 export type NewKeyframe = Omit<Keyframe, 'id'> & { id?: string };
 export interface AddResult {
@@ -54,8 +54,11 @@ export function updateKeyframe(doc: CameraDocument, id: string, patch: Partial<O
   if (index < 0) return doc;
   const old = doc.keyframes[index]!;
   const changed: Keyframe = { ...old, ...patch, id: old.id };
+  // The rest of the (valid) document is untouched: checking the one keyframe in its
+  // context is checking the whole, at the cost of one keyframe (a gizmo drag runs this per pointer move).
+  if (validateKeyframe(doc, changed).length > 0) return doc;
   const keys = doc.keyframes.map((k, i) => (i === index ? changed : k));
-  return checked(doc, withKeyframes(doc, changed.time === old.time ? keys : sortedByTime(keys)));
+  return withKeyframes(doc, changed.time === old.time ? keys : sortedByTime(keys));
 }
 
 /** Removes one keyframe. */

@@ -89,4 +89,33 @@ describe('CameraRelativePath', () => {
       if (material) expect(material.color.getHex()).toBe(0xff0000);
     });
   });
+
+  it('updates part of the points in place, uploading only that range', () => {
+    const samples = new Float64Array(13 * 50);
+    for (let i = 0; i < 50; i++) samples.set([i, 1e12 + i, 2 * i, -i], 13 * i);
+    const path = new CameraRelativePath();
+    path.setPositions(samples, 13, 1);
+    path.update(cameraAt(1e12, 0, 100));
+    const attribute = path.object.children[0] as THREE.Line;
+    const position = attribute.geometry.getAttribute('position') as THREE.BufferAttribute;
+    const version = position.version;
+    for (let i = 20; i <= 24; i++) samples.set([1e12 + i + 0.5, 2 * i + 7, -i], 13 * i + 1);
+    path.updatePositions(samples, 13, 1, 20, 24);
+    expect(position.version).toBe(version + 1);
+    expect(position.updateRanges).toEqual([{ start: 60, count: 15 }]);
+    // The vertices are exact relative to the anchor, the untouched ones unchanged.
+    const rel = path.relativeVertices();
+    const anchor = path.anchor;
+    for (let i = 0; i < 50; i++) {
+      expect(rel[3 * i]).toBe(Math.fround(samples[13 * i + 1]! - anchor.x));
+      expect(rel[3 * i + 1]).toBe(Math.fround(samples[13 * i + 2]! - anchor.y));
+    }
+    // The bounding sphere holds the moved points.
+    const sphere = attribute.geometry.boundingSphere!;
+    expect(sphere.containsPoint(new THREE.Vector3(rel[66]!, rel[67]!, rel[68]!))).toBe(true);
+    // A full re-anchor uploads everything, not only the earlier range.
+    path.reanchor(new THREE.Vector3(1e12 + 10, 0, 0));
+    expect(position.updateRanges).toEqual([]);
+    expect(() => path.updatePositions(samples, 13, 1, 45, 50)).toThrow(/not within/);
+  });
 });

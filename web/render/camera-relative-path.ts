@@ -81,6 +81,39 @@ export class CameraRelativePath {
     geometry.setAttribute('position', new THREE.BufferAttribute(new Float32Array(packed.length), 3));
   }
 
+  /**
+   * Replaces points `first..last` (inclusive; same layout as the last
+   * `setPositions`, same point count) and uploads only their vertices (a
+   * BufferAttribute update range), so an edit of part of a long path costs
+   * what it touches. The bounding sphere grows to hold the new points.
+   */
+  updatePositions(values: ArrayLike<number>, stride: number, offset: number, first: number, last: number): void {
+    const p = this.positions;
+    const attribute = this.line.geometry.getAttribute('position') as THREE.BufferAttribute | undefined;
+    if (!attribute || first < 0 || last >= this.count || last < first) {
+      throw new Error(`CameraRelativePath.updatePositions: points ${first}..${last} are not within the ${this.count} held`);
+    }
+    for (let i = first; i <= last; i++) {
+      const j = offset + i * stride;
+      p[3 * i] = values[j]!;
+      p[3 * i + 1] = values[j + 1]!;
+      p[3 * i + 2] = values[j + 2]!;
+    }
+    if (!this.anchored) return; // the next update() writes every vertex
+    const out = attribute.array as Float32Array;
+    const a = this.anchorPoint;
+    const sphere = this.line.geometry.boundingSphere;
+    const point = new THREE.Vector3();
+    for (let i = first; i <= last; i++) {
+      out[3 * i] = p[3 * i]! - a.x;
+      out[3 * i + 1] = p[3 * i + 1]! - a.y;
+      out[3 * i + 2] = p[3 * i + 2]! - a.z;
+      sphere?.expandByPoint(point.set(out[3 * i]!, out[3 * i + 1]!, out[3 * i + 2]!));
+    }
+    attribute.addUpdateRange(3 * first, 3 * (last - first + 1));
+    attribute.needsUpdate = true;
+  }
+
   setColor(color: THREE.ColorRepresentation): void {
     this.lineMaterial.color.set(color);
     this.dotMaterial.color.set(color);
@@ -116,6 +149,7 @@ export class CameraRelativePath {
       out[i + 1] = p[i + 1]! - anchor.y;
       out[i + 2] = p[i + 2]! - anchor.z;
     }
+    attribute.clearUpdateRanges(); // the whole buffer goes up, not only ranges of earlier partial updates
     attribute.needsUpdate = true;
     this.line.geometry.computeBoundingSphere();
     this.object.position.copy(anchor);

@@ -22,17 +22,17 @@ export class SpeedAnalysis {
   /** Increases whenever `curves` change (ghost paths and the plot redraw on change). */
   version = 0;
   private comparedDoc: CameraDocument | null = null;
-  private current: { samples: Float64Array; curve: SpeedCurve } | null = null;
+  private current: { samples: Float64Array; version: number; curve: SpeedCurve } | null = null;
 
   constructor(private readonly editor: Editor) {}
 
-  /** The current path's speed over the display samples; null without a path. Cached per sample array. */
+  /** The current path's speed over the display samples; null without a path. Cached per sample array and version (a drag rewrites samples in place). */
   currentCurve(): SpeedCurve | null {
-    const { core, samples } = this.editor;
+    const { core, samples, samplesVersion: version } = this.editor;
     if (!core || !samples || sampleCount(samples) < 2) return null;
-    if (this.current?.samples === samples) return this.current.curve;
+    if (this.current?.samples === samples && this.current.version === version) return this.current.curve;
     const curve = speedCurveOf(core, samples);
-    this.current = { samples, curve };
+    this.current = { samples, version, curve };
     return curve;
   }
 

@@ -95,12 +95,30 @@ export class PathOverlay {
     this.group.add(this.collisionMarkers);
   }
 
-  /** New samples (web/core/layout.ts) from the core, or null to hide the paths. */
-  setSamples(samples: Float64Array | null): void {
+  /**
+   * New samples (web/core/layout.ts) from the core, or null to hide the paths.
+   * With `changed`, only samples `first..last` differ from the last call (same
+   * array length): only those vertices are written and uploaded.
+   */
+  setSamples(samples: Float64Array | null, changed: { first: number; last: number } | null = null): void {
+    const wasShown = this.hasPath;
     this.hasPath = samples !== null && sampleCount(samples) >= 2;
     this.group.visible = this.hasPath;
     if (!samples || !this.hasPath) return;
     const count = sampleCount(samples);
+    if (changed && wasShown && count === this.eyeLine.count) {
+      if (changed.last < changed.first) return;
+      this.eyeLine.updatePositions(samples, SAMPLE_STRIDE, SAMPLE.eye, changed.first, changed.last);
+      this.poiLine.updatePositions(samples, SAMPLE_STRIDE, SAMPLE.poi, changed.first, changed.last);
+      // Dot j is sample j·dotEvery.
+      const every = this.dotEvery;
+      const [first, last] = [Math.ceil(changed.first / every), Math.floor(changed.last / every)];
+      if (first <= last) {
+        this.eyeDots.updatePositions(samples, SAMPLE_STRIDE * every, SAMPLE.eye, first, last);
+        this.poiDots.updatePositions(samples, SAMPLE_STRIDE * every, SAMPLE.poi, first, last);
+      }
+      return;
+    }
     // Colours for another sample count would not fit the new vertices.
     if (this.eyeColorCount !== count) this.setEyeColors(null);
     this.eyeLine.setPositions(samples, SAMPLE_STRIDE, SAMPLE.eye);

@@ -115,7 +115,8 @@ export class Viewport {
 
     new ResizeObserver(() => this.requestRender()).observe(this.element);
     editor.onSampled((reason) => {
-      this.paths.setSamples(editor.samples);
+      // A one-keyframe change rewrote only part of the samples: update only that part of the buffers.
+      this.paths.setSamples(editor.samples, editor.samplesChange);
       // Collision search waits for the end of a drag, and for the user to pause.
       if (reason !== 'update') this.scheduleCollisionSearch();
       this.requestRender();
