@@ -46,8 +46,18 @@ impl Camera {
     /// normal and finite. Extrapolation inside the spline pyramid can leave the
     /// `f64` range (see `crate::limits`); such a camera is never used further.
     #[must_use]
+    #[inline(always)]
     pub fn is_representable(&self) -> bool {
         self.m.is_finite() && self.q.is_finite() && self.s >= f64::MIN_POSITIVE && self.s.is_finite()
+    }
+
+    /// The part of [`Self::is_representable`] that can fail for a camera evaluated
+    /// on a geodesic between representable cameras: its scale (`m` and `R` are
+    /// finite there by construction). Two comparisons; NaN fails.
+    #[must_use]
+    #[inline(always)]
+    pub fn scale_in_range(&self) -> bool {
+        self.s >= f64::MIN_POSITIVE && self.s <= f64::MAX
     }
 
     /// A camera of NaNs: what an evaluation returns once it has left the `f64` range.

@@ -39,6 +39,7 @@ impl Geodesic {
     ///
     /// Preconditions: both cameras [`Camera::is_representable`]; unit quaternions.
     #[must_use]
+    #[inline(always)]
     pub fn new(c0: Camera, c1: Camera, rho: f64) -> Self {
         debug_assert!(c0.is_representable() && c1.is_representable() && rho > 0.0);
         let kappa = rho * rho;
@@ -58,6 +59,7 @@ impl Geodesic {
     /// `[0, 1]`, `s` is 0 or ∞ where the true scale is outside the `f64` range
     /// (`m` and `R` stay exact); see [`Camera::is_representable`].
     #[must_use]
+    #[inline(always)]
     pub fn at(&self, t: f64) -> Camera {
         if t == 0.0 {
             return self.c0;
@@ -164,6 +166,7 @@ impl GeodesicStepper {
     }
 
     /// The camera at the current parameter.
+    #[inline(always)]
     pub(crate) fn camera(&self) -> Camera {
         let x = self.x0 + self.steps * self.dx;
         let (m, s) = self.zoom_pan.from_exp(x, self.exp_x, self.exp_neg_x);
@@ -171,6 +174,7 @@ impl GeodesicStepper {
     }
 
     /// Moves on by `dt`.
+    #[inline(always)]
     pub(crate) fn advance(&mut self) {
         self.steps += 1.0;
         self.exp_x *= self.exp_step;

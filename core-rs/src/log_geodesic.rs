@@ -60,25 +60,21 @@ pub(crate) enum LogZoomPan {
     Pan(LogPan),
 }
 
-/// A zoom-and-pan half circle in the pair's unit `λ` (module docs).
+/// A zoom-and-pan half circle in the pair's unit `λ` (module docs). Only what
+/// cannot be derived cheaply is stored (it is evaluated rarely, but copied with
+/// every geodesic).
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct LogPan {
     pub(crate) m0: DVec3,
     pub(crate) dir: DVec3,
-    /// `ln λ` and `λ` (the latter possibly ∞ for scales beyond `f64`).
+    /// `ln λ`.
     pub(crate) ln_lambda: f64,
-    pub(crate) lambda: f64,
-    /// `σ0 = s0/λ` (possibly 0 when below the `f64` range) and `p0 = σ0·b0`.
-    pub(crate) sigma0: f64,
+    /// `ln σ0 = ln(s0/λ)` (σ0 itself may be below the `f64` range).
+    pub(crate) ln_sigma0: f64,
+    /// `p0 = σ0·b0`.
     pub(crate) p0: f64,
-    /// `S = σ0·cosh r0` and `ln 2S`.
-    pub(crate) top: f64,
-    pub(crate) ln_two_top: f64,
     pub(crate) r0: f64,
     pub(crate) dr: f64,
-    /// `e^{r0}`, `e^{−r0}` when `|r0| ≤ R_FACTORED` (else unused).
-    pub(crate) exp_r0: f64,
-    pub(crate) exp_neg_r0: f64,
     pub(crate) inv_kappa: f64,
 }
 
@@ -109,23 +105,7 @@ impl LogZoomPan {
             return zoom; // d negligible against both scales: Eqs. (33)–(34)
         }
         let (r0, r1) = (r_of(p0, sigma0, ln_sigma0, huge0), r_of(p1, sigma1, ln_sigma1, huge1));
-        let top = sigma0.hypot(p0);
-        let factored = r0.abs() <= R_FACTORED;
-        Self::Pan(LogPan {
-            m0,
-            dir: delta / d,
-            ln_lambda,
-            lambda: ln_lambda.exp(),
-            sigma0,
-            p0,
-            top,
-            ln_two_top: (2.0 * top).ln(),
-            r0,
-            dr: r1 - r0,
-            exp_r0: if factored { r0.exp() } else { f64::NAN },
-            exp_neg_r0: if factored { (-r0).exp() } else { f64::NAN },
-            inv_kappa: 1.0 / kappa,
-        })
+        Self::Pan(LogPan { m0, dir: delta / d, ln_lambda, ln_sigma0, p0, r0, dr: r1 - r0, inv_kappa: 1.0 / kappa })
     }
 
     /// `Δr` (Eq. 29; `ln(s1/s0)` for the zoom).
@@ -148,23 +128,26 @@ impl LogZoomPan {
 impl LogPan {
     /// `(m, ln s)` at `x = Δr·t`, Eqs. (30)–(32) in the form of the module docs.
     pub(crate) fn at_x(&self, x: f64) -> (DVec3, f64) {
+        let sigma0 = self.ln_sigma0.exp();
+        let top = sigma0.hypot(self.p0); // S = σ0·cosh r0
         let y = self.r0 + x;
         let e2y = (-2.0 * y.abs()).exp(); // ≤ 1
-        let ln_s = self.ln_lambda + self.ln_two_top - y.abs() - e2y.ln_1p();
-        let offset = if self.exp_r0.is_nan() {
+        let ln_s = self.ln_lambda + (2.0 * top).ln() - y.abs() - e2y.ln_1p();
+        let offset = if self.r0.abs() > R_FACTORED {
             let tanh_y = ((1.0 - e2y) / (1.0 + e2y)).copysign(y);
-            (self.top * tanh_y + self.p0) * self.inv_kappa
+            (top * tanh_y + self.p0) * self.inv_kappa
         } else {
             // sinh(x)/cosh(r0 + x) with both multiplied by 2·e^{−|x|}.
+            let (exp_r0, exp_neg_r0) = (self.r0.exp(), (-self.r0).exp());
             let e2x = (-2.0 * x.abs()).exp();
             let ratio = if x >= 0.0 {
-                -(-2.0 * x).exp_m1() / (self.exp_r0 + self.exp_neg_r0 * e2x)
+                -(-2.0 * x).exp_m1() / (exp_r0 + exp_neg_r0 * e2x)
             } else {
-                (2.0 * x).exp_m1() / (self.exp_r0 * e2x + self.exp_neg_r0)
+                (2.0 * x).exp_m1() / (exp_r0 * e2x + exp_neg_r0)
             };
-            self.sigma0 * self.inv_kappa * ratio
+            sigma0 * self.inv_kappa * ratio
         };
-        let m = if offset == 0.0 { self.m0 } else { self.m0 + (self.lambda * offset) * self.dir };
+        let m = if offset == 0.0 { self.m0 } else { self.m0 + (self.ln_lambda.exp() * offset) * self.dir };
         (m, ln_s)
     }
 }

@@ -247,41 +247,31 @@ impl CameraPath {
     /// naming the keyframes; `out` then holds the samples before that time.
     pub fn sample_into(&self, times: &[f64], out: &mut Vec<f64>) -> Result<(), UserError> {
         out.reserve(times.len() * SAMPLE_STRIDE);
-        self.sample_points(times, |t, camera, f, vfov| {
-            let (eye, q) = (camera.eye(f), camera.three_quaternion());
-            out.extend_from_slice(&[t, eye.x, eye.y, eye.z, camera.m.x, camera.m.y, camera.m.z]);
-            out.extend_from_slice(&[q.x, q.y, q.z, q.w, camera.s, vfov]);
+        self.sample_points(times, |t, camera, eye, vfov| {
+            let q = camera.three_quaternion();
+            let (m, s) = (camera.m, camera.s);
+            out.extend_from_slice(&[t, eye.x, eye.y, eye.z, m.x, m.y, m.z, q.x, q.y, q.z, q.w, s, vfov]);
         })
     }
 
-    /// Evaluates the path at `times`, handing `(time, camera, f, vfov)` to
+    /// Evaluates the path at `times`, handing `(time, camera, eye, vfov)` to
     /// `emit` in order. Sorted times take the spline's incremental stepping.
     ///
     /// # Errors
     /// At the first time where the path leaves the range of `f64` (its camera
     /// or eye not finite): `emit` has then seen the samples before it.
-    pub fn sample_points(&self, times: &[f64], mut emit: impl FnMut(f64, Camera, f64, f64)) -> Result<(), UserError> {
+    pub fn sample_points(&self, times: &[f64], mut emit: impl FnMut(f64, Camera, DVec3, f64)) -> Result<(), UserError> {
         let mut failed_at = None;
-        let mut check = |t: f64, camera: Camera, f: f64, vfov: f64| {
-            if failed_at.is_some() {
-                return;
-            }
-            if camera.is_representable() && camera.eye(f).is_finite() {
-                emit(t, camera, f, vfov);
-            } else {
-                failed_at = Some(t);
-            }
-        };
         match (&self.spline, sorted(times)) {
             (Some(spline), true) => spline.sample_sorted(times, |t, camera| {
                 let vfov = self.vfov_at(t);
                 let f = if self.constant_vfov.is_some() { self.key_f[0] } else { focal_from_vfov(vfov, self.aspect) };
-                check(t, camera, f, vfov);
+                deliver(&mut failed_at, &mut emit, t, camera, f, vfov);
             }),
             _ => {
                 for &t in times {
                     let p = self.at(t);
-                    check(t, p.camera, p.f, p.vfov);
+                    deliver(&mut failed_at, &mut emit, t, p.camera, p.f, p.vfov);
                 }
             }
         }
@@ -312,6 +302,21 @@ impl CameraPath {
             }
         };
         2.0 * lens.exp().atan()
+    }
+}
+
+/// Hands a sample to `emit`, or records the first time whose camera or eye is
+/// not finite (and hands nothing from then on).
+#[inline(always)]
+fn deliver(failed_at: &mut Option<f64>, emit: &mut impl FnMut(f64, Camera, DVec3, f64), t: f64, camera: Camera, f: f64, vfov: f64) {
+    if failed_at.is_some() {
+        return;
+    }
+    let eye = camera.eye(f);
+    if camera.is_representable() && eye.is_finite() {
+        emit(t, camera, eye, vfov);
+    } else {
+        *failed_at = Some(t);
     }
 }
 

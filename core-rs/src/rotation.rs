@@ -31,6 +31,7 @@ pub struct RotationGeodesic {
 impl RotationGeodesic {
     /// The shortest rotation geodesic from `q0` to `q1` (unit quaternions).
     #[must_use]
+    #[inline(always)]
     pub fn new(q0: DQuat, q1: DQuat) -> Self {
         let rel = relative(q0, q1);
         let (rel, flips_end_sign) = to_positive_hemisphere(rel);
@@ -67,6 +68,7 @@ impl RotationGeodesic {
 
     /// `R(t)` as a quaternion, for any real `t` (extrapolation included).
     #[must_use]
+    #[inline(always)]
     pub fn at(&self, t: f64) -> DQuat {
         self.turn(t) * self.q0
     }

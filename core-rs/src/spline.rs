@@ -174,7 +174,8 @@ impl CatmullRom {
     /// range (`crate::limits`).
     #[must_use]
     pub fn at(&self, t: f64) -> Camera {
-        self.pyramid_in(self.segment_of(t), t).c
+        let seg = self.segment_of(t);
+        self.path_at(seg, t, &self.level1(seg, t))
     }
 
     /// The whole pyramid of segment `seg` at time `t`.
@@ -224,20 +225,40 @@ impl CatmullRom {
     /// see `crate::limits`), the pyramid is evaluated again with `ln s`
     /// ([`Self::log_pyramid`]).
     fn upper_levels(&self, seg: usize, t: f64, a: [Camera; 3]) -> Pyramid {
-        let [t0, t1, t2, t3] = self.segments[seg].t;
-        if a.iter().all(Camera::is_representable) {
-            let b = [
-                Geodesic::new(a[0], a[1], self.rho).at((t - t0) / (t2 - t0)),
-                Geodesic::new(a[1], a[2], self.rho).at((t - t1) / (t3 - t1)),
-            ];
-            if b.iter().all(Camera::is_representable) {
-                let c = Geodesic::new(b[0], b[1], self.rho).at((t - t1) / (t2 - t1));
-                if c.is_representable() {
-                    return Pyramid { a, b, c };
-                }
-            }
+        match self.levels_2_3(seg, t, &a) {
+            Some((b, c)) => Pyramid { a, b, c },
+            None => self.log_pyramid(seg, t),
         }
-        self.log_pyramid(seg, t)
+    }
+
+    /// The path (level 3) of segment `seg` at `t` from its level-1 cameras: the
+    /// hot path of sampling, which needs none of the other levels.
+    #[inline]
+    fn path_at(&self, seg: usize, t: f64, a: &[Camera; 3]) -> Camera {
+        match self.levels_2_3(seg, t, a) {
+            Some((_, c)) => c,
+            None => self.log_pyramid(seg, t).c,
+        }
+    }
+
+    /// Levels 2 and 3 in the ordinary form, or `None` where a level leaves `f64`.
+    /// Level-1 and level-2 cameras come from geodesics between representable
+    /// cameras, so only their scale can leave the range ([`Camera::scale_in_range`]).
+    #[inline(always)]
+    fn levels_2_3(&self, seg: usize, t: f64, a: &[Camera; 3]) -> Option<([Camera; 2], Camera)> {
+        let [t0, t1, t2, t3] = self.segments[seg].t;
+        if !a.iter().all(Camera::scale_in_range) {
+            return None;
+        }
+        let b = [
+            Geodesic::new(a[0], a[1], self.rho).at((t - t0) / (t2 - t0)),
+            Geodesic::new(a[1], a[2], self.rho).at((t - t1) / (t3 - t1)),
+        ];
+        if !b.iter().all(Camera::scale_in_range) {
+            return None;
+        }
+        let c = Geodesic::new(b[0], b[1], self.rho).at((t - t1) / (t2 - t1));
+        c.is_representable().then_some((b, c))
     }
 
     /// The pyramid with every scale as `ln s` (`crate::log_geodesic`): exact where
@@ -245,6 +266,7 @@ impl CatmullRom {
     /// Cameras whose scale is out of range come back with `s` = 0 or ∞ (their `m`
     /// and rotation are exact, which is what gap detection reads).
     #[cold]
+    #[inline(never)]
     fn log_pyramid(&self, seg: usize, t: f64) -> Pyramid {
         let Segment { t: [t0, t1, t2, t3], level1: [g01, g12, g23] } = &self.segments[seg];
         let kappa = self.rho * self.rho;
@@ -281,7 +303,7 @@ impl CatmullRom {
                     steppers.iter_mut().for_each(GeodesicStepper::advance);
                     *last = t;
                     *count += 1;
-                    steppers.map(|st| st.camera())
+                    [steppers[0].camera(), steppers[1].camera(), steppers[2].camera()]
                 }
                 _ => {
                     let next = times.get(k + 1).copied();
@@ -289,7 +311,7 @@ impl CatmullRom {
                     self.level1(seg, t)
                 }
             };
-            emit(t, self.upper_levels(seg, t, a).c);
+            emit(t, self.path_at(seg, t, &a));
         }
     }
 

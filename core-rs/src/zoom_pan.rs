@@ -78,9 +78,6 @@ pub(crate) struct Pan {
     m0: DVec3,
     /// Unit direction from `m0` to `m1`.
     dir: DVec3,
-    s0: f64,
-    /// `b0` (Eq. 28), `|b0| ≤ B_LOG_FORM`.
-    b0: f64,
     /// `2·s0·cosh(r0)`.
     two_s0_c0: f64,
     /// `2·s0/κ`.
@@ -89,11 +86,11 @@ pub(crate) struct Pan {
     exp_r0: f64,
     exp_neg_r0: f64,
     dr: f64,
-    kappa: f64,
 }
 
 impl ZoomPan {
     /// The `(m, s)` path from `c0` to `c1`; preconditions: `s0, s1` positive, normal, finite; `κ > 0`.
+    #[inline(always)]
     pub(crate) fn new(c0: &Camera, c1: &Camera, kappa: f64) -> Self {
         let (s0, s1) = (c0.s, c1.s);
         debug_assert!(c0.is_representable() && c1.is_representable() && kappa > 0.0);
@@ -111,12 +108,7 @@ impl ZoomPan {
         let h = 0.5 * kappa * d;
         let (b0, b1) = ((g + h) * inv_s0, (g - h) * inv_s1);
         if !(b0.abs() <= B_LOG_FORM && b1.abs() <= B_LOG_FORM) {
-            // One scale negligible against d (a pan from near a foot of the half
-            // circle), or d negligible against both (the zoom limit): decided in log form.
-            return match LogZoomPan::new(c0.m, s0.ln(), c1.m, s1.ln(), kappa) {
-                LogZoomPan::Zoom { .. } => zoom(),
-                pan => Self::Log(pan),
-            };
+            return Self::extreme(c0, c1, kappa);
         }
         let c0h = cosh_from_sinh(b0); // cosh r0 = √(1+b0²)
         let (exp_r0, exp_neg_r0) = exp_pm_r(b0, c0h);
@@ -130,15 +122,23 @@ impl ZoomPan {
         Self::Pan(Pan {
             m0: c0.m,
             dir: delta * inv_d,
-            s0,
-            b0,
             two_s0_c0: 2.0 * s0 * c0h,
             two_s0_over_k: 2.0 * s0 / kappa,
             exp_r0,
             exp_neg_r0,
             dr,
-            kappa,
         })
+    }
+
+    /// One scale negligible against `d` (a pan from near a foot of the half
+    /// circle), or `d` negligible against both (the zoom limit): decided in log form.
+    #[cold]
+    #[inline(never)]
+    fn extreme(c0: &Camera, c1: &Camera, kappa: f64) -> Self {
+        match LogZoomPan::new(c0.m, c0.s.ln(), c1.m, c1.s.ln(), kappa) {
+            LogZoomPan::Zoom { .. } => Self::Zoom { m0: c0.m, s0: c0.s, dr: (c1.s / c0.s).ln() },
+            pan => Self::Log(pan),
+        }
     }
 
     /// `Δr = r1 − r0` (Eq. 29), or `ln(s1/s0)` when `d = 0` (Eq. 33).
@@ -152,6 +152,7 @@ impl ZoomPan {
 
     /// `(m, s)` at parameter `t` (any real `t`); `s` is 0 or ∞ only where the
     /// true value is outside the `f64` range.
+    #[inline(always)]
     pub(crate) fn at(&self, t: f64) -> (DVec3, f64) {
         let x = self.dr() * t;
         let (exp_x, exp_neg_x) = exp_pm(x);
@@ -172,6 +173,7 @@ impl ZoomPan {
     }
 
     /// `(m, s)` at `x = Δr·t` given `e^{x}` and `e^{−x}` (possibly out of range).
+    #[inline(always)]
     pub(crate) fn from_exp(&self, x: f64, exp_x: f64, exp_neg_x: f64) -> (DVec3, f64) {
         match self {
             Self::Zoom { m0, s0, .. } => {
@@ -179,24 +181,36 @@ impl ZoomPan {
                 if s >= f64::MIN_POSITIVE && s.is_finite() {
                     (*m0, s)
                 } else {
-                    (*m0, (s0.ln() + x).exp()) // s0·e^x with e^x out of range
+                    (*m0, zoom_out_of_range(*s0, x))
                 }
             }
-            Self::Pan(p) => p.fast((exp_x, exp_neg_x)).unwrap_or_else(|| {
-                let (m, ln_s) = p.to_log().at_x(x);
-                (m, ln_s.exp())
-            }),
-            Self::Log(l) => {
-                let (m, ln_s) = l.at_x(x);
-                (m, ln_s.exp())
-            }
+            Self::Pan(p) => match p.fast((exp_x, exp_neg_x)) {
+                Some(ms) => ms,
+                None => p.out_of_range(x),
+            },
+            Self::Log(l) => log_form(l, x),
         }
     }
 }
 
+/// `s0·e^x` with `e^x` out of range.
+#[cold]
+#[inline(never)]
+fn zoom_out_of_range(s0: f64, x: f64) -> f64 {
+    (s0.ln() + x).exp()
+}
+
+/// `(m, s)` of a log-form path at `x`.
+#[cold]
+#[inline(never)]
+fn log_form(l: &LogZoomPan, x: f64) -> (DVec3, f64) {
+    let (m, ln_s) = l.at_x(x);
+    (m, ln_s.exp())
+}
+
 impl Pan {
     /// The fast form from `(e^{x}, e^{−x})`, or `None` where it leaves the `f64` range.
-    #[inline]
+    #[inline(always)]
     fn fast(&self, (exp_x, exp_neg_x): (f64, f64)) -> Option<(DVec3, f64)> {
         // 2·cosh(r0 + x) = e^{r0}·e^{x} + e^{−r0}·e^{−x}.
         let inv_two_cosh = 1.0 / (self.exp_r0 * exp_x + self.exp_neg_r0 * exp_neg_x);
@@ -206,24 +220,30 @@ impl Pan {
         (s >= f64::MIN_POSITIVE && m.is_finite()).then(|| (self.m0 + m * self.dir, s)) // Eq. (32)
     }
 
+    /// `(m, s)` at `x` where the fast form leaves the `f64` range: the log form.
+    #[cold]
+    #[inline(never)]
+    fn out_of_range(&self, x: f64) -> (DVec3, f64) {
+        let (m, ln_s) = self.to_log().at_x(x);
+        (m, ln_s.exp())
+    }
+
     /// The same half circle in log form (unit `λ = 1`), for evaluations out of range.
+    /// The fast form's fields give the rest: `2·cosh r0 = e^{r0} + e^{−r0}`,
+    /// `2·b0 = e^{−r0} − e^{r0}`.
     #[cold]
     fn to_log(&self) -> LogPan {
-        let top = 0.5 * self.two_s0_c0;
+        let s0 = self.two_s0_c0 / (self.exp_r0 + self.exp_neg_r0);
+        let b0 = 0.5 * (self.exp_neg_r0 - self.exp_r0);
         LogPan {
             m0: self.m0,
             dir: self.dir,
             ln_lambda: 0.0,
-            lambda: 1.0,
-            sigma0: self.s0,
-            p0: self.s0 * self.b0,
-            top,
-            ln_two_top: self.two_s0_c0.ln(),
-            r0: -self.b0.asinh(),
+            ln_sigma0: s0.ln(),
+            p0: s0 * b0,
+            r0: -b0.asinh(),
             dr: self.dr,
-            exp_r0: self.exp_r0,
-            exp_neg_r0: self.exp_neg_r0,
-            inv_kappa: 1.0 / self.kappa,
+            inv_kappa: self.two_s0_over_k / (2.0 * s0),
         }
     }
 }
@@ -309,13 +329,14 @@ mod tests {
         let (a, b) = (cam([0.0, 0.0, 0.0], 1.0), cam([3.0, 1.0, 0.0], 0.2));
         let zp = ZoomPan::new(&a, &b, 2.0);
         let ZoomPan::Pan(p) = zp else { panic!("expected a pan") };
-        let centre = p.m0 + p.s0 * p.b0 / p.kappa * p.dir;
-        let radius = 0.5 * p.two_s0_c0 / p.kappa;
+        let log = p.to_log();
+        let centre = p.m0 + log.p0 * log.inv_kappa * p.dir;
+        let radius = 0.5 * p.two_s0_c0 * log.inv_kappa;
         let mut last_ln_s = f64::INFINITY;
         for t in [40.0, 300.0, 1e4, 1e5] {
             let (m, s) = zp.at(t);
             assert!(m.is_finite() && s.is_finite() && s >= 0.0, "t = {t}: {m:?}, {s}");
-            let on_circle = ((m - centre).length_squared() + (s / p.kappa).powi(2)).sqrt();
+            let on_circle = ((m - centre).length_squared() + (s * log.inv_kappa).powi(2)).sqrt();
             assert!((on_circle - radius).abs() < 1e-12 * radius, "t = {t}: off the half circle");
             let (_, ln_s) = zp.at_ln(t);
             assert!(ln_s < last_ln_s && ln_s.is_finite(), "ln s({t}) = {ln_s}");
