@@ -52,7 +52,14 @@ function eyeOffsetOf(k: Keyframe): Vec3 {
 
 /** One keyframe as its `KEY_STRIDE` record (time, POI, eye offset, up, FOV in radians) at `out[offset]`. */
 export function packKey(k: Keyframe, out: Float64Array = new Float64Array(KEY_STRIDE), offset = 0): Float64Array {
-  out.set([k.time, ...k.poi, ...eyeOffsetOf(k), ...k.up, k.fov * DEG], offset);
+  const o = eyeOffsetOf(k);
+  out[offset + KEY.time] = k.time;
+  for (let j = 0; j < 3; j++) {
+    out[offset + KEY.poi + j] = k.poi[j]!;
+    out[offset + KEY.eyeOffset + j] = o[j]!;
+    out[offset + KEY.up + j] = k.up[j]!;
+  }
+  out[offset + KEY.vfov] = k.fov * DEG;
   return out;
 }
 
