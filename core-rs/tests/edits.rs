@@ -3,17 +3,14 @@
 //! [`GapCache`] that searched only the changed segments, and samples outside
 //! the reported [`Change`] untouched.
 
-use glam::{DQuat, DVec3};
+mod common;
+
+use glam::DVec3;
 use optflowcam_core::{find_gaps, CameraPath, GapCache, Method, UserKey, PAPER_RHO};
+use common::unit_quat;
 use proptest::prelude::*;
 
 const ASPECT: f64 = 1.5;
-
-fn unit_quat() -> impl Strategy<Value = DQuat> {
-    (-1.0..1.0f64, -1.0..1.0f64, -1.0..1.0f64, -1.0..1.0f64)
-        .prop_filter("non-zero", |(x, y, z, w)| x * x + y * y + z * z + w * w > 1e-3)
-        .prop_map(|(x, y, z, w)| DQuat::from_xyzw(x, y, z, w).normalize())
-}
 
 /// A keyframe with a random view (offset along −a of a random rotation), FOV 30°–70°.
 fn key() -> impl Strategy<Value = UserKey> {

@@ -1,23 +1,14 @@
 //! Cross-module invariants of the geodesic and the spline, as property tests
 //! over random cameras at scales from 1e-15 to 1e15.
 
-use glam::{DQuat, DVec3};
+mod common;
+
+use glam::DVec3;
 use optflowcam_core::{
     distance, find_gaps, CameraPath, Camera, CatmullRom, Geodesic, Method, UserKey, PAPER_RHO,
 };
+use common::camera_at;
 use proptest::prelude::*;
-
-fn unit_quat() -> impl Strategy<Value = DQuat> {
-    (-1.0..1.0f64, -1.0..1.0f64, -1.0..1.0f64, -1.0..1.0f64)
-        .prop_filter("non-zero", |(x, y, z, w)| x * x + y * y + z * z + w * w > 1e-3)
-        .prop_map(|(x, y, z, w)| DQuat::from_xyzw(x, y, z, w).normalize())
-}
-
-/// A camera at `scale`: position within ±10·scale, s within [0.01, 100]·scale.
-fn camera_at(scale: f64) -> impl Strategy<Value = Camera> {
-    (prop::array::uniform3(-10.0..10.0f64), -2.0..2.0f64, unit_quat())
-        .prop_map(move |(m, log_s, q)| Camera { m: DVec3::from_array(m) * scale, s: 10f64.powf(log_s) * scale, q })
-}
 
 fn scaled_pair() -> impl Strategy<Value = (Camera, Camera, f64)> {
     (-15i32..=15).prop_flat_map(|e| {

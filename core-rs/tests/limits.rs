@@ -3,27 +3,18 @@
 //! [`KNOT_RATIO_LIMIT`]: every sample, gap and repair is finite; beyond it:
 //! finite, or a [`UserError`] naming keyframes — never a NaN.
 
-use glam::{DQuat, DVec3};
+mod common;
+
+use glam::DVec3;
 use optflowcam_core::{
     find_gaps, focal_from_vfov, knot_ratio, repair_gaps, speed_of_samples, Camera, CameraPath, CatmullRom, Method,
     UserError, UserKey, KNOT_RATIO_LIMIT, PAPER_RHO, SAMPLE_STRIDE,
 };
+use common::camera_at;
 use proptest::prelude::*;
 
 const ASPECT: f64 = 1.5;
 const VFOV: f64 = 0.8;
-
-fn unit_quat() -> impl Strategy<Value = DQuat> {
-    (-1.0..1.0f64, -1.0..1.0f64, -1.0..1.0f64, -1.0..1.0f64)
-        .prop_filter("non-zero", |(x, y, z, w)| x * x + y * y + z * z + w * w > 1e-3)
-        .prop_map(|(x, y, z, w)| DQuat::from_xyzw(x, y, z, w).normalize())
-}
-
-/// The tested range (`src/limits.rs`): position within ±10·scale, s within [0.01, 100]·scale.
-fn camera_at(scale: f64) -> impl Strategy<Value = Camera> {
-    (prop::array::uniform3(-10.0..10.0f64), -2.0..2.0f64, unit_quat())
-        .prop_map(move |(m, log_s, q)| Camera { m: DVec3::from_array(m) * scale, s: 10f64.powf(log_s) * scale, q })
-}
 
 /// 3–7 cameras at one scale in 1e-15…1e15, and interval lengths (log-uniform in
 /// `[1, max_ratio]`, with every other one pinned to an end so the ratio is reached).
