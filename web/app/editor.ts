@@ -26,7 +26,7 @@ import type { Preferences } from '../model/preferences';
 import { CoreError, type Core, type CorePath, type Gap } from '../core/index';
 import type { TimeWarp } from '../analysis/timing';
 import { DisplayPath, type SamplesChange } from './displayPath';
-import { errorMessage } from '../model/errors';
+import { asSentence, errorMessage } from '../model/errors';
 import type { PathCollision } from './viewport/collisions';
 
 export type GizmoHandle = 'eye' | 'poi';
@@ -167,8 +167,18 @@ export class Editor {
     this.requestRefresh();
   }
 
+  /**
+   * Shows a status line. While the path cannot be computed, a success or info
+   * message (e.g. "Imported …") says so too, so the reason is never hidden by
+   * the message of the change that caused it.
+   */
   setStatus(text: string, tone: StatusTone = 'info'): void {
-    this.status = { text, tone };
+    const problem = this.sampleError;
+    if (problem && (tone === 'success' || tone === 'info') && !text.includes(problem)) {
+      this.status = { text: `${asSentence(text)} The path cannot be computed: ${problem}`, tone: 'warning' };
+    } else {
+      this.status = { text, tone };
+    }
     this.requestRefresh();
   }
 
