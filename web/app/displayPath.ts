@@ -19,7 +19,7 @@
  * same CorePath). Keyframe timing's warps depend on the keyframe times only,
  * so they are kept whenever those are.
  */
-import type { CameraDocument, Keyframe } from '../model/document';
+import type { CameraDocument, Keyframe, Timing } from '../model/document';
 import type { Core, CorePath, Gap, PathChange } from '../core/index';
 import { sampleTime, SAMPLE_STRIDE } from '../core/layout';
 import { buildTimeWarp, evenTimes, samplePlayback, type TimeWarp } from '../analysis/timing';
@@ -30,9 +30,11 @@ export interface SamplesChange {
   last: number;
 }
 
-/** A time warp, the keyframe times it was built for, and its display samples' path times. */
+/** A time warp, the timing and keyframe times it was built for, and its display samples' path times. */
 interface BuiltWarp {
   warp: TimeWarp;
+  /** The document's timing it was built for (the warp itself may be a fallback, e.g. for a path of metric length 0). */
+  timing: Timing;
   keyTimes: readonly number[];
   count: number;
   /** Path time of each display sample (not kept for the identity, whose times are the core's uniform grid). */
@@ -143,7 +145,8 @@ export class DisplayPath {
   private warpFor(doc: CameraDocument, reason: Reason, count: number, change: PathChange | null | undefined): BuiltWarp {
     const built = this.built;
     const keyTimes = doc.keyframes.map((k) => k.time);
-    if (built && built.count === count && sameTiming(built.warp, doc) && sameTimes(built.keyTimes, keyTimes)) {
+    const timing = doc.settings.timing;
+    if (built && built.count === count && built.timing.mode === timing.mode && built.timing.ease === timing.ease && sameTimes(built.keyTimes, keyTimes)) {
       if (doc.settings.timing.mode !== 'constant-speed') return built;
       if (reason === 'update') {
         this.warpStale ||= change !== undefined;
@@ -156,7 +159,7 @@ export class DisplayPath {
     }
     const warp = buildTimeWarp(this.path!, doc.keyframes, doc.settings);
     const pathTimes = warp.identity ? null : warp.pathTimes(evenTimes(warp.start, warp.end, count));
-    this.built = { warp, keyTimes, count, pathTimes };
+    this.built = { warp, timing, keyTimes, count, pathTimes };
     this.warpStale = false;
     return this.built;
   }
@@ -198,12 +201,6 @@ export class DisplayPath {
 function sameSettings(a: CameraDocument, b: CameraDocument): boolean {
   const [x, y] = [a.settings, b.settings];
   return x.method === y.method && x.rho === y.rho && x.aspect === y.aspect;
-}
-
-function sameTiming(warp: TimeWarp, doc: CameraDocument): boolean {
-  const t = doc.settings.timing;
-  // A constant-speed document whose path did not move in the metric has a keyframe-timing warp.
-  return warp.timing.ease === t.ease && (warp.timing.mode === t.mode || (t.mode === 'constant-speed' && warp.metricLength === 0));
 }
 
 function sameTimes(a: readonly number[], b: readonly number[]): boolean {
