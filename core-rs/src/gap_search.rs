@@ -4,7 +4,7 @@
 //!
 //! # Method
 //!
-//! One scan per segment on a grid of [`SCAN_STEPS`] steps reads all three
+//! One scan per segment on a grid of [`scan_steps`] steps reads all three
 //! levels at once — `w_B0` and `w_B1` from the level-1 rotations, `w_C` from
 //! the level-2 rotations — and nothing else of the pyramid: no `(m, s)` part
 //! and no level-3 geodesic, which is five times cheaper than evaluating the
