@@ -30,25 +30,40 @@ pub fn speed_at(path: impl Fn(f64) -> Camera, t: f64, h: f64) -> f64 {
     step_length(&a, &b, path(t).s) / (2.0 * h)
 }
 
-/// Speed per sample of a [`SAMPLE_STRIDE`] sample array (central differences,
-/// one-sided at the ends). Fewer than two samples give zeros.
+/// Speed per sample of a [`SAMPLE_STRIDE`] sample array: central differences
+/// between the neighbouring samples, one-sided at the ends. Where both
+/// neighbours have the sample's own time (three or more samples at one time,
+/// or two at an end), the difference is taken between the nearest samples at
+/// other times; with fewer than two distinct times the speed is 0. Always
+/// finite (a step over a time difference below the `f64` range is reported as
+/// `f64::MAX`).
 #[must_use]
 pub fn speed_of_samples(samples: &[f64]) -> Vec<f64> {
     let n = samples.len() / SAMPLE_STRIDE;
+    let time = |i: usize| samples[i * SAMPLE_STRIDE];
     let cam = |i: usize| {
         let s = &samples[i * SAMPLE_STRIDE..(i + 1) * SAMPLE_STRIDE];
-        (s[0], Camera { m: DVec3::new(s[4], s[5], s[6]), s: s[11], q: DQuat::from_xyzw(s[7], s[8], s[9], s[10]) })
+        Camera { m: DVec3::new(s[4], s[5], s[6]), s: s[11], q: DQuat::from_xyzw(s[7], s[8], s[9], s[10]) }
     };
-    if n < 2 {
-        return vec![0.0; n];
-    }
+    // The run of equal times holding the current sample: [run_start, run_end), the end found when needed.
+    let (mut run_start, mut run_end) = (0, None);
     (0..n)
         .map(|i| {
-            let (lo, hi) = (i.saturating_sub(1), (i + 1).min(n - 1));
-            let ((t0, c0), (t1, c1), (_, here)) = (cam(lo), cam(hi), cam(i));
+            if i > 0 && time(i) != time(i - 1) {
+                (run_start, run_end) = (i, None);
+            }
+            let (mut lo, mut hi) = (i.saturating_sub(1), (i + 1).min(n - 1));
+            if time(lo) == time(hi) {
+                let end = *run_end.get_or_insert_with(|| (i + 1..n).find(|&j| time(j) != time(i)).unwrap_or(n));
+                (lo, hi) = (run_start.saturating_sub(1), end.min(n - 1));
+            }
+            let dt = (time(hi) - time(lo)).abs();
+            if dt == 0.0 {
+                return 0.0;
+            }
             // The three.js quaternion differs from R's by a fixed local turn, which
             // leaves relative rotation angles unchanged.
-            step_length(&c0, &c1, here.s) / (t1 - t0)
+            (step_length(&cam(lo), &cam(hi), cam(i).s) / dt).min(f64::MAX)
         })
         .collect()
 }
@@ -68,5 +83,28 @@ mod tests {
             let v = speed_at(|t| g.at(t), t, 1e-5);
             assert!((v - dist).abs() < 1e-7 * dist, "t={t}: speed {v} vs distance {dist}");
         }
+    }
+
+    #[test]
+    fn repeated_times_use_the_nearest_other_times() {
+        let g = Geodesic::new(
+            Camera { m: DVec3::ZERO, s: 1.0, q: DQuat::IDENTITY },
+            Camera { m: DVec3::X, s: 2.0, q: DQuat::from_axis_angle(DVec3::Y, 0.5) },
+            PAPER_RHO,
+        );
+        let mut samples = Vec::new();
+        for t in [0.0, 0.5, 0.5, 0.5, 1.0] {
+            let c = g.at(t);
+            let q = c.three_quaternion();
+            samples.extend_from_slice(&[t, 0.0, 0.0, 0.0, c.m.x, c.m.y, c.m.z, q.x, q.y, q.z, q.w, c.s, 0.8]);
+        }
+        let v = speed_of_samples(&samples);
+        assert!(v.iter().all(|x| x.is_finite() && *x > 0.0), "{v:?}");
+        // The middle of the three samples at 0.5 s: from 0 s to 1 s.
+        let sample = |i: usize| &samples[i * SAMPLE_STRIDE..(i + 1) * SAMPLE_STRIDE];
+        let whole = speed_of_samples(&[sample(0), sample(2), sample(4)].concat());
+        assert_eq!(v[2], whole[1]);
+        let still: Vec<f64> = samples[..SAMPLE_STRIDE].repeat(3);
+        assert_eq!(speed_of_samples(&still), vec![0.0; 3]);
     }
 }

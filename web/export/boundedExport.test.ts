@@ -7,6 +7,7 @@
 import { describe, expect, test } from 'vitest';
 import { createDocument, type CameraDocument, type Keyframe, type Settings } from '../model/document';
 import { testKey } from '../model/testing';
+import type { CorePath } from '../core/index';
 import { bakedPath, bakedCsvParts, bakedJsonParts, writeBakedCsv } from './baked';
 import { EXPORT_FORMATS, exportDocument, exportLimitProblem, MAX_EXPORT_FRAMES, previewExport, type PathSampler } from './exportDocument';
 import { lookAtSamples } from './testing/samples';
@@ -103,7 +104,15 @@ describe('never a non-finite camera in an export', () => {
 
   test('with constant-speed timing too', () => {
     const retimed = { ...uneven, settings: { ...uneven.settings, timing: { mode: 'constant-speed' as const, ease: 'in-out' as const } } };
-    const sampler = { ...nanSampler, imageFlowSpeed: (s: Float64Array) => new Float64Array(s.length / SAMPLE_STRIDE).fill(1) };
+    // A path whose arc length grows as its time (speed 1), sampled by nanSampler.
+    const keyTimes = Float64Array.from(retimed.keyframes.map((k) => k.time));
+    const ones = new Float64Array(keyTimes.length - 1).fill(1);
+    const path = {
+      sampleAt: (times: Float64Array) => nanSampler.samplePath(retimed.keyframes, retimed.settings, times),
+      arcLengthTable: () => ({ times: keyTimes, lengths: keyTimes, total: keyTimes[keyTimes.length - 1]!, chordSpeeds: ones, startSpeeds: ones, endSpeeds: ones }),
+      free: () => {},
+    } as unknown as CorePath;
+    const sampler: PathSampler = { ...nanSampler, path: () => path };
     expect(() => exportDocument(retimed, sampler, 'csv')).toThrow(/no valid camera/);
   });
 

@@ -17,6 +17,7 @@
  */
 import type { CameraDocument, Keyframe, Settings } from '../model/document';
 import { buildTimeWarp, samplePlayback } from '../analysis/timing';
+import type { Core } from '../core/index';
 import { checkFiniteSamples } from '../core/finiteSamples';
 import { errorMessage } from '../model/errors';
 import { bakedCsvParts, bakedJsonParts } from './baked';
@@ -29,12 +30,12 @@ export const EXPORT_FORMATS: readonly ExportFormat[] = ['glb', 'gltf', 'csv', 'j
 
 /**
  * What exporting needs from the core facade (web/core `Core`): `samplePath`, and
- * `imageFlowSpeed` to measure the path for constant-speed timing (a sampler without it
- * can export keyframe timing only).
+ * `path` to measure the path (its arc length, by image-flow speed) for
+ * constant-speed timing (a sampler without it can export keyframe timing only).
  */
 export interface PathSampler {
   samplePath(keys: readonly Keyframe[], settings: Settings, times: Float64Array): Float64Array;
-  imageFlowSpeed?(samples: Float64Array): Float64Array;
+  path?: Core['path'];
 }
 
 export interface ExportOptions {
@@ -114,15 +115,25 @@ function sampleFrames(doc: CameraDocument, core: PathSampler, fps: number): Floa
     checkFiniteSamples(samples, doc.keyframes);
     return samples;
   }
-  const { imageFlowSpeed } = core;
-  if (mode === 'constant-speed' && !imageFlowSpeed) {
-    throw new RangeError('settings.timing.mode "constant-speed" needs the core\'s imageFlowSpeed to measure the path; this sampler has none');
+  if (!core.path) {
+    if (mode === 'constant-speed') {
+      throw new RangeError('settings.timing.mode "constant-speed" needs the core to measure the path by its imageFlowSpeed (core.path); this sampler has none');
+    }
+    const warp = buildTimeWarp(null, doc.keyframes, settings);
+    const samples = samplePlayback(core, doc.keyframes, settings, warp, times);
+    checkFiniteSamples(samples, doc.keyframes, (u) => warp.pathTime(u));
+    return samples;
   }
-  const measurer = { samplePath: core.samplePath.bind(core), imageFlowSpeed: imageFlowSpeed ? imageFlowSpeed.bind(core) : () => new Float64Array(0) };
-  const warp = buildTimeWarp(measurer, doc.keyframes, settings);
-  const samples = samplePlayback(measurer, doc.keyframes, settings, warp, times);
-  checkFiniteSamples(samples, doc.keyframes, (u) => warp.pathTime(u));
-  return samples;
+  // One path in the core for the measurement and every frame.
+  const path = core.path(doc.keyframes, settings);
+  try {
+    const warp = buildTimeWarp(path, doc.keyframes, settings);
+    const samples = samplePlayback(path, doc.keyframes, settings, warp, times);
+    checkFiniteSamples(samples, doc.keyframes, (u) => warp.pathTime(u));
+    return samples;
+  } finally {
+    path.free();
+  }
 }
 
 /**

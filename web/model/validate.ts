@@ -19,6 +19,7 @@ import {
   LIMITS,
   METHODS,
   EYE_ROUNDING_SLACK,
+  MIN_VECTOR_LENGTH,
   PARAMETRIZATIONS,
   SAME_POINT_RELATIVE_TOLERANCE,
   SHA256_PATTERN,
@@ -216,7 +217,7 @@ function readKeyframe(raw: unknown, path: string, issues: Issue[]): Keyframe | u
     const eye: Vec3 = [poi[0] + eyeOffset[0], poi[1] + eyeOffset[1], poi[2] + eyeOffset[2]];
     if (eye.some((c) => Math.abs(c) > LIMITS.maxAbsCoordinate * (1 + EYE_ROUNDING_SLACK))) {
       issues.push({ path: `${path}.eyeOffset`, message: `The eye (poi + eyeOffset) lies beyond ±${LIMITS.maxAbsCoordinate}; every coordinate of the eye must be within it.` });
-    } else if (norm(eyeOffset) <= SAME_POINT_RELATIVE_TOLERANCE * Math.max(norm(poi), norm(eye))) {
+    } else if (norm(eyeOffset) < MIN_VECTOR_LENGTH || norm(eyeOffset) <= SAME_POINT_RELATIVE_TOLERANCE * Math.max(norm(poi), norm(eye))) {
       issues.push({
         path: `${path}.eyeOffset`,
         message: `The eye is at the point of interest (eyeOffset = eye − poi is zero, or at most ${SAME_POINT_RELATIVE_TOLERANCE} of their distance from the origin); it must be away from the POI so the camera has a view direction.`,
@@ -305,8 +306,9 @@ function unit(v: Vec3): Vec3 | undefined {
   return [v[0] / n, v[1] / n, v[2] / n];
 }
 
-/** True when `up` is zero or the sine of its angle to the view (`eyeOffset`) is at most UP_PARALLEL_SINE_TOLERANCE. */
+/** True when `up` is shorter than MIN_VECTOR_LENGTH or the sine of its angle to the view (`eyeOffset`) is at most UP_PARALLEL_SINE_TOLERANCE. */
 function upParallelToOffset(up: Vec3, eyeOffset: Vec3): boolean {
+  if (norm(up) < MIN_VECTOR_LENGTH) return true;
   const u = unit(up);
   const a = unit(eyeOffset);
   if (!u || !a) return true;
