@@ -10,9 +10,17 @@ export const EXIT_INVALID = 2;
 
 export class UsageError extends Error {}
 
-export function positiveNumber(flag: string, raw: string | undefined): number {
-  const n = Number(raw);
-  if (raw === undefined || raw.trim() === '' || !Number.isFinite(n) || n <= 0) throw new UsageError(`${flag} needs a positive number, got "${raw ?? ''}"`);
+/** A plain decimal number: digits, an optional fraction and exponent (no hex, no Infinity, no spaces). */
+const DECIMAL = /^\+?(\d+(\.\d*)?|\.\d+)([eE][+-]?\d+)?$/;
+
+/** A positive plain decimal (`0x10`, `1e`, `Infinity` are refused), within `[min, max]` when they are given. */
+export function positiveNumber(flag: string, raw: string | undefined, min?: number, max?: number): number {
+  const text = raw ?? '';
+  const n = DECIMAL.test(text) ? Number(text) : Number.NaN;
+  const ranged = min !== undefined && max !== undefined;
+  if (!(n > 0 && Number.isFinite(n) && (!ranged || (n >= min && n <= max)))) {
+    throw new UsageError(`${flag} needs a positive number${ranged ? ` from ${min} to ${max}` : ''} (a plain decimal), got "${text.slice(0, 40)}"`);
+  }
   return n;
 }
 

@@ -1,6 +1,7 @@
+import { normalize } from 'node:path';
 import { describe, expect, test } from 'vitest';
 import * as THREE from 'three';
-import type { Keyframe, Settings } from '../web/model/document';
+import { eyeOf, type Keyframe, type Settings } from '../web/model/document';
 import type { PathSampler } from '../web/export/exportDocument';
 import { parseBakedCsv } from '../web/export/baked';
 import { parseGsc } from '../web/export/gsc';
@@ -20,7 +21,7 @@ const lerpSampler: PathSampler = {
       const b = at(keys, (j < 0 ? keys.length - 2 : j) + 1, 'keyframe');
       const u = (t - a.time) / (b.time - a.time);
       const mix = (x: number[], y: number[]) => x.map((c, k) => c + u * (at(y, k) - c));
-      const eye = mix(a.eye, b.eye);
+      const eye = mix(eyeOf(a), eyeOf(b));
       const poi = mix(a.poi, b.poi);
       m.lookAt(new THREE.Vector3(...eye), new THREE.Vector3(...poi), new THREE.Vector3(...mix(a.up, b.up)));
       q.setFromRotationMatrix(m);
@@ -35,16 +36,22 @@ function fakeIo(files: Record<string, string>, core: () => PathSampler = () => l
   const written = new Map<string, string | Uint8Array>();
   const out: string[] = [];
   const err: string[] = [];
+  const read = (p: string) => {
+    const text = Object.hasOwn(files, p) ? files[p] : undefined;
+    if (text === undefined) throw new Error(`ENOENT: no such file '${p}'`);
+    return text;
+  };
   const io: CliIo = {
-    readText: (p) => {
-      const text = Object.hasOwn(files, p) ? files[p] : undefined;
-      if (text === undefined) throw new Error(`ENOENT: no such file '${p}'`);
-      return text;
-    },
-    writeFile: (p, c) => {
+    fileSize: (p) => new TextEncoder().encode(read(p)).length,
+    readText: read,
+    writeFile: (p, parts) => {
       if (p.startsWith('/readonly/')) throw new Error('EACCES');
-      written.set(p, c);
+      const list = [...parts];
+      const content = list.every((c) => typeof c === 'string') ? list.join('') : (list[0] as Uint8Array);
+      written.set(p, content);
+      return typeof content === 'string' ? new TextEncoder().encode(content).length : content.length;
     },
+    samePath: (a, b) => normalize(a) === normalize(b),
     loadCore: core,
     out: (l) => out.push(l),
     err: (l) => err.push(l),
@@ -73,7 +80,7 @@ describe('export CLI', () => {
     if (!parsed.ok) throw new Error(parsed.message);
     const doc = editorLikeDocument(4);
     expect(parsed.frames).toHaveLength(Math.floor((at(doc.keyframes, 3).time - at(doc.keyframes, 0).time) * 10) + 1);
-    expect(at(parsed.frames, 0).eye).toEqual(at(doc.keyframes, 0).eye);
+    expect(at(parsed.frames, 0).eye).toEqual(eyeOf(at(doc.keyframes, 0)));
     expect(at(parsed.frames, 1).time).toBeCloseTo(0.1, 12);
     const g = fakeIo({ 'p.json': project });
     expect(runExport(['p.json', '--format', 'gltf', '--origin-shift'], g.io)).toBe(EXIT_OK);
@@ -85,7 +92,7 @@ describe('export CLI', () => {
     const h = fakeIo({ 'p.json': project });
     expect(runExport(['p.json', '--format', 'gsc', '--unit-scale', '0.001'], h.io)).toBe(EXIT_OK);
     const gsc = parseGsc(h.written.get('p.gsc') as string);
-    expect(gsc.ok && at(gsc.rows, 0).position[0]).toBeCloseTo(at(doc.keyframes, 0).eye[0] * 1e-3, 12);
+    expect(gsc.ok && at(gsc.rows, 0).position[0]).toBeCloseTo(eyeOf(at(doc.keyframes, 0))[0] * 1e-3, 12);
   });
 
   test('bad arguments and invalid documents exit 2 with a message naming the problem', () => {
@@ -94,6 +101,16 @@ describe('export CLI', () => {
       [['p.json'], /missing --format/],
       [['p.json', '--format', 'fbx'], /--format must be one of/],
       [['p.json', '--format', 'glb', '--fps', '-3'], /--fps needs a positive number/],
+      [['p.json', '--format', 'glb', '--fps', '0x10'], /--fps needs a positive number from 1 to 240 \(a plain decimal\), got "0x10"/],
+      [['p.json', '--format', 'glb', '--fps', '241'], /--fps needs a positive number from 1 to 240/],
+      [['p.json', '--format', 'glb', '--fps', '0.5'], /--fps needs a positive number from 1 to 240/],
+      [['p.json', '--format', 'glb', '--fps', 'Infinity'], /--fps needs a positive number/],
+      [['p.json', '--format', 'glb', '--fps', '1e'], /--fps needs a positive number/],
+      [['p.json', '--format', 'glb', '--fps', ' 30'], /--fps needs a positive number/],
+      [['p.json', '--format', 'gsc', '--unit-scale', '1e31'], /--unit-scale needs a positive number from 1e-30 to 1e\+30/],
+      [['p.json', '--format', 'gsc', '--unit-scale', '0b1'], /--unit-scale needs a positive number/],
+      [['p.json', '--format', 'json', '--out', 'p.json'], /--out p\.json is the project file itself/],
+      [['p.json', '--format', 'json', '--out', './sub/../p.json'], /is the project file itself/],
       [['p.json', '--format', 'glb', '--fps'], /--fps needs a value/],
       [['p.json', '--format', 'glb', '--bogus'], /unknown option --bogus/],
       [['bad.json', '--format', 'glb'], /not JSON/],
@@ -121,5 +138,46 @@ describe('export CLI', () => {
     const noCore = fakeIo({ 'p.json': project }, () => { throw new Error('ENOENT optflowcam_core_bg.wasm'); });
     expect(runExport(['p.json', '--format', 'glb'], noCore.io)).toBe(EXIT_IO);
     expect(noCore.err[0]).toMatch(/build-core/);
+  });
+});
+
+describe('export CLI: bounded, strict, never a non-finite number', () => {
+  test('plain decimals within the document range are read as written', () => {
+    for (const [fps, frames] of [['29.97', 2], ['2.4e2', 2], ['+24', 2], ['1', 2]] as const) {
+      const f = fakeIo({ 'p.json': JSON.stringify({ ...editorLikeDocument(2), keyframes: editorLikeDocument(2).keyframes.map((k, i) => ({ ...k, time: i / Number(fps) })) }) });
+      expect(runExport(['p.json', '--format', 'csv', '--fps', fps], f.io), f.err.join('\n')).toBe(EXIT_OK);
+      expect(f.out[0]).toMatch(new RegExp(`${frames} frames at ${Number(fps)} fps`));
+    }
+  });
+
+  test('an invalid document with a thousand problems lists the first 20 and counts the rest', () => {
+    const doc = editorLikeDocument(1000);
+    for (const k of doc.keyframes) k.fov = 500;
+    const f = fakeIo({ 'p.json': JSON.stringify(doc) });
+    expect(runExport(['p.json', '--format', 'csv'], f.io)).toBe(EXIT_INVALID);
+    expect(f.err).toHaveLength(22);
+    expect(f.err.at(-1)).toBe('  … and 980 more problems');
+  });
+
+  test('a path without a valid camera somewhere exits 2 with the place and writes nothing', () => {
+    const nanCore: PathSampler = {
+      samplePath: (keys, settings, times) => {
+        const out = lerpSampler.samplePath(keys, settings, times);
+        out.fill(Number.NaN, 13 * 3 + 1, 13 * 4);
+        return out;
+      },
+    };
+    const f = fakeIo({ 'p.json': project }, () => nanCore);
+    expect(runExport(['p.json', '--format', 'gltf'], f.io)).toBe(EXIT_INVALID);
+    expect(f.err[0]).toMatch(/^error: cannot export p\.json: the interpolation gives no valid camera at 0\.100 s, between keyframes A and B/);
+    expect(f.written.size).toBe(0);
+  });
+
+  test('an export over the frame limit is refused before sampling', () => {
+    const doc = editorLikeDocument(2);
+    doc.keyframes[1]!.time = 1e6;
+    const f = fakeIo({ 'p.json': JSON.stringify(doc) }, () => ({ samplePath: () => { throw new Error('sampled'); } }));
+    expect(runExport(['p.json', '--format', 'csv', '--fps', '240'], f.io)).toBe(EXIT_INVALID);
+    expect(f.err[0]).toMatch(/240,000,001 frames .*at most 1,000,000 frames/);
   });
 });

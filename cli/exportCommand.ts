@@ -1,28 +1,42 @@
 /**
  * `npm run export -- <project.json> --format glb|gltf|csv|json|gsc [--out file] [--fps N]
- * [--origin-shift] [--unit-scale N]`: the headless exporter. I/O is injected so the command
- * is testable; cli/main.ts wires Node's file system and the wasm core.
+ * [--origin-shift] [--unit-scale N] [--force]`: the headless exporter. I/O is injected so the
+ * command is testable; cli/main.ts wires Node's file system and the wasm core.
+ *
+ * Input is checked before any work: numbers are plain decimals (`0x10`, `1e`, `Infinity`
+ * are refused) within the document's ranges (web/model LIMITS for --fps); `--out` naming the
+ * project file itself (after resolving paths and links) is refused unless `--force`; a project
+ * file over LIMITS.maxDocumentBytes is refused without reading it. The output is written part
+ * by part (never one giant string).
  *
  * Exit codes: 0 written; 1 I/O (cannot read the project, load the core or write the output);
- * 2 invalid input (bad arguments, invalid document, keyframes the core rejects).
+ * 2 invalid input (bad arguments, invalid or oversized document, keyframes the core rejects,
+ * a path with no valid camera somewhere, an export over MAX_EXPORT_FRAMES).
  */
 import { errorMessage } from '../web/model/errors';
+import { LIMITS } from '../web/model/schema';
 import { readProject } from './projectFile';
 import { EXIT_INVALID, EXIT_IO, EXIT_OK, coreOrExplained, parsedOrExplained, positiveNumber, UsageError } from './args';
 import { EXPORT_FORMATS, exportDocument, type ExportFormat, type PathSampler } from '../web/export/exportDocument';
+import { UNIT_SCALE_MAX, UNIT_SCALE_MIN } from '../web/export/gsc';
 
 export { EXIT_INVALID, EXIT_IO, EXIT_OK } from './args';
 
 export interface CliIo {
+  /** Size of the file in bytes (throws when it cannot be read). */
+  fileSize(path: string): number;
   readText(path: string): string;
-  writeFile(path: string, content: string | Uint8Array): void;
+  /** Writes the parts in order; an existing file is replaced only once every part is written. Returns the bytes written. */
+  writeFile(path: string, parts: Iterable<string | Uint8Array>): number;
+  /** True when both paths name the same file (resolved, links followed). */
+  samePath(a: string, b: string): boolean;
   loadCore(): PathSampler;
   out(line: string): void;
   err(line: string): void;
 }
 
 export const USAGE =
-  'usage: npm run export -- <project.json> --format glb|gltf|csv|json|gsc [--out file] [--fps N] [--origin-shift] [--unit-scale N]';
+  'usage: npm run export -- <project.json> --format glb|gltf|csv|json|gsc [--out file] [--fps N] [--origin-shift] [--unit-scale N] [--force]';
 
 interface Args {
   input: string;
@@ -31,6 +45,7 @@ interface Args {
   fps?: number;
   originShift: boolean;
   unitScale?: number;
+  force: boolean;
 }
 
 
@@ -41,6 +56,7 @@ export function parseArgs(argv: readonly string[]): Args {
   let fps: number | undefined;
   let unitScale: number | undefined;
   let originShift = false;
+  let force = false;
   for (let i = 0; i < argv.length; i++) {
     const a = argv[i]!;
     const value = () => {
@@ -53,16 +69,17 @@ export function parseArgs(argv: readonly string[]): Args {
       if (!(EXPORT_FORMATS as readonly string[]).includes(f)) throw new UsageError(`--format must be one of ${EXPORT_FORMATS.join(', ')}; got "${f}"`);
       format = f as ExportFormat;
     } else if (a === '--out') out = value();
-    else if (a === '--fps') fps = positiveNumber('--fps', value());
-    else if (a === '--unit-scale') unitScale = positiveNumber('--unit-scale', value());
+    else if (a === '--fps') fps = positiveNumber('--fps', value(), LIMITS.fpsMin, LIMITS.fpsMax);
+    else if (a === '--unit-scale') unitScale = positiveNumber('--unit-scale', value(), UNIT_SCALE_MIN, UNIT_SCALE_MAX);
     else if (a === '--origin-shift') originShift = true;
+    else if (a === '--force') force = true;
     else if (a.startsWith('--')) throw new UsageError(`unknown option ${a}`);
     else if (input === undefined) input = a;
     else throw new UsageError(`unexpected argument "${a}" (one project file only)`);
   }
   if (input === undefined) throw new UsageError('missing <project.json>');
   if (format === undefined) throw new UsageError('missing --format');
-  return { input, format, out, fps, originShift, unitScale };
+  return { input, format, out, fps, originShift, unitScale, force };
 }
 
 function defaultOutput(input: string, format: ExportFormat): string {
@@ -72,7 +89,12 @@ function defaultOutput(input: string, format: ExportFormat): string {
 export function runExport(argv: readonly string[], io: CliIo): number {
   const args = parsedOrExplained(() => parseArgs(argv), USAGE, io.err);
   if (!args) return EXIT_INVALID;
-  const project = readProject(args.input, io.readText);
+  const out = args.out ?? defaultOutput(args.input, args.format);
+  if (!args.force && io.samePath(args.input, out)) {
+    io.err(`error: --out ${out} is the project file itself; the export would replace it. Choose another --out (or add --force to overwrite the project).`);
+    return EXIT_INVALID;
+  }
+  const project = readProject(args.input, io);
   if (!project.ok) {
     for (const line of project.lines) io.err(line);
     return project.unreadable ? EXIT_IO : EXIT_INVALID;
@@ -89,14 +111,13 @@ export function runExport(argv: readonly string[], io: CliIo): number {
     return EXIT_INVALID;
   }
   for (const w of result.warnings) io.err(`warning: ${w}`);
-  const out = args.out ?? defaultOutput(args.input, args.format);
+  let bytes: number;
   try {
-    io.writeFile(out, result.content);
+    bytes = io.writeFile(out, result.parts());
   } catch (e) {
     io.err(`error: cannot write ${out}: ${errorMessage(e)}`);
     return EXIT_IO;
   }
-  const bytes = typeof result.content === 'string' ? new TextEncoder().encode(result.content).length : result.content.length;
   const seconds = (result.frames - 1) / result.fps;
   io.out(`wrote ${out}: ${args.format}, ${result.frames} frames at ${result.fps} fps (${seconds.toFixed(3)} s), ${bytes} bytes${result.warnings.length ? `, ${result.warnings.length} warning(s)` : ''}`);
   return EXIT_OK;

@@ -1,7 +1,7 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, test } from 'vitest';
 import { loadCoreSync } from '../web/core/index';
-import { exportDocument } from '../web/export/exportDocument';
+import { exportBytes, exportDocument } from '../web/export/exportDocument';
 import { parseDocumentText } from '../web/model/parseText';
 import { editorLikeDocument } from '../web/export/testing/documents';
 import { EXIT_INVALID, EXIT_IO, EXIT_OK } from './args';
@@ -11,8 +11,8 @@ const core = loadCoreSync(readFileSync(new URL('../web/core/pkg/optflowcam_core_
 // Keyframes on frames (a recording can return keyframes only where it has samples).
 const source = editorLikeDocument(4);
 const doc = { ...source, keyframes: source.keyframes.map((k) => ({ ...k, time: Math.round(k.time * 30) / 30 })) };
-const glb = exportDocument(doc, core, 'glb').content as Uint8Array;
-const csv = new TextEncoder().encode(exportDocument(doc, core, 'csv').content as string);
+const glb = exportBytes(exportDocument(doc, core, 'glb'));
+const csv = exportBytes(exportDocument(doc, core, 'csv'));
 
 function fakeIo(files: Record<string, Uint8Array>) {
   const written = new Map<string, string>();
@@ -62,7 +62,7 @@ describe('import CLI', () => {
     expect(exact.document.keyframes.map((k) => k.time)).toEqual(doc.keyframes.map((k) => k.time));
     exact.document.keyframes.forEach((k, i) => {
       const want = doc.keyframes[i]!;
-      for (const field of ['eye', 'poi'] as const) {
+      for (const field of ['eyeOffset', 'poi'] as const) {
         const error = Math.hypot(...k[field].map((c, j) => c - want[field][j]!));
         expect(error, `keyframe ${i + 1} ${field}`).toBeLessThan(1e-12);
       }
@@ -84,7 +84,7 @@ describe('import CLI', () => {
     const files = {
       'shot.glb': glb,
       'project.json': new TextEncoder().encode(JSON.stringify(doc)),
-      'empty.glb': exportDocument(doc, core, 'glb').content as Uint8Array,
+      'empty.glb': exportBytes(exportDocument(doc, core, 'glb')),
       'broken.csv': new TextEncoder().encode('a,b\n1,2\n'),
     };
     files['empty.glb'] = files['empty.glb'].slice(0, 16);

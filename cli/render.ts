@@ -3,7 +3,7 @@
  * started by cli/render.mjs): wires the file system, the wasm core (to check the path
  * before a browser starts) and the headless-Chromium driver into runRender.
  */
-import { accessSync, closeSync, constants, existsSync, openSync, readFileSync } from 'node:fs';
+import { accessSync, closeSync, constants, existsSync, openSync, readFileSync, statSync } from 'node:fs';
 import { dirname, resolve } from 'node:path';
 import { loadCoreSync } from '../web/core/index';
 import { openSession, renderInBrowser, ROOT, type RenderSession } from './renderBrowser';
@@ -35,6 +35,7 @@ export async function main(argv: readonly string[]): Promise<number> {
   process.once('SIGTERM', interrupted);
   try {
     return await runRender(argv, {
+      fileSize: (path) => statSync(path).size,
       readText: (path) => readFileSync(path, 'utf8'),
       checkReadable: (path) => closeSync(openSync(path, 'r')),
       checkWritable,

@@ -16,6 +16,10 @@ function fakeIo(files: Record<string, string>, options: { render?: (job: Browser
   const jobs: BrowserJob[] = [];
   const progress: string[] = [];
   const io: RenderIo = {
+    fileSize: (p) => {
+      if (!Object.hasOwn(files, p)) throw new Error(`ENOENT: no such file, open '${p}'`);
+      return new TextEncoder().encode(files[p]!).length;
+    },
     readText: (p) => {
       if (!Object.hasOwn(files, p)) throw new Error(`ENOENT: no such file, open '${p}'`);
       return files[p]!;

@@ -30,6 +30,8 @@ export interface BrowserJob extends Omit<PageRenderInput, 'scene'> {
 }
 
 export interface RenderIo {
+  /** Size of a file in bytes, without reading it (the project's is checked first). */
+  fileSize(path: string): number;
   readText(path: string): string;
   /** Throws when `path` cannot be read (a scene file). */
   checkReadable(path: string): void;
@@ -58,7 +60,7 @@ export async function runRender(argv: readonly string[], io: RenderIo): Promise<
     if (e instanceof RenderUsageError) return usage(io, e.message);
     throw e;
   }
-  const project = readProject(args.input, io.readText);
+  const project = readProject(args.input, io);
   if (!project.ok) {
     for (const line of project.lines) io.err(line);
     return project.unreadable ? EXIT_FAILURE : EXIT_INVALID;

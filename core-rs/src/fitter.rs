@@ -59,7 +59,7 @@ pub(crate) fn fit(recorded: &[RecordedCamera], options: FitOptions) -> Fit {
         f.insert_until_within(&mut keys, &mut dev);
     }
     if gaps > 0 {
-        gaps = find_gaps(&f.spline(&keys)).len();
+        gaps = find_gaps(&f.spline(&keys)).map_or(0, |g| g.len());
     }
     Fit { keys, deviations: dev, gaps }
 }
@@ -237,7 +237,9 @@ impl Fitter<'_> {
 
     /// Makes the samples around every gap keyframes; returns how many gaps there were.
     fn insert_at_gaps(&self, keys: &mut Vec<Key>, dev: &mut [f64]) -> usize {
-        let gaps = find_gaps(&self.spline(keys));
+        // A spline that leaves the range of f64 beside a gap has infinite deviations
+        // there, which the insertion pass repairs; there is no gap to place keys at.
+        let Ok(gaps) = find_gaps(&self.spline(keys)) else { return 0 };
         for gap in &gaps {
             let after = self.times.partition_point(|&t| t <= gap.time).min(self.times.len() - 1);
             for sample in [after.saturating_sub(1), after] {

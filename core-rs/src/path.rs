@@ -1,8 +1,9 @@
 //! A user's camera path: look-at keyframes at times, an interpolation method,
 //! and the flat sample layout of the wasm boundary.
 //!
-//! Keyframes carry eye, POI, up and a vertical FOV; the document's output
-//! aspect turns the FOV into `f` (see [`crate::camera`]). The FOV itself is
+//! Keyframes carry the POI, the eye's offset from it (`eye − POI`, so that
+//! extreme zooms keep their precision), up and a vertical FOV; the document's
+//! output aspect turns the FOV into `f` (see [`crate::camera`]). The FOV itself is
 //! interpolated as `ln tan(vfov/2)` (zoom lenses change it multiplicatively):
 //! with a scalar Barry–Goldman Catmull-Rom on the same knots for the spline
 //! methods, piecewise linearly for the piecewise methods.
@@ -15,6 +16,8 @@
 
 use crate::baselines::{linear_eye_poi, locate, transformation, EuclideanCatmullRom};
 use crate::camera::{focal_from_vfov, Camera};
+use crate::limits::out_of_range;
+use crate::user_error::UserError;
 use crate::spline::CatmullRom;
 use glam::DVec3;
 
@@ -53,12 +56,28 @@ impl Method {
 pub struct UserKey {
     /// Seconds.
     pub time: f64,
-    pub eye: DVec3,
+    /// Point of interest (`m`), world units.
     pub poi: DVec3,
+    /// `eye − poi`, world units (never zero).
+    pub offset: DVec3,
     /// Any vector not parallel to the view; sets the roll.
     pub up: DVec3,
     /// Vertical field of view, radians, in `(0, π)`.
     pub vfov: f64,
+}
+
+impl UserKey {
+    /// A keyframe looking from `eye` at `poi` (the offset `eye − poi` is formed here).
+    #[must_use]
+    pub fn look_at(time: f64, eye: DVec3, poi: DVec3, up: DVec3, vfov: f64) -> Self {
+        Self { time, poi, offset: eye - poi, up, vfov }
+    }
+
+    /// The eye point, `poi + offset`.
+    #[must_use]
+    pub fn eye(&self) -> DVec3 {
+        self.poi + self.offset
+    }
 }
 
 /// A sampled camera in user terms.
@@ -69,11 +88,15 @@ pub struct PathPoint {
     pub vfov: f64,
 }
 
-/// A camera path ready to be sampled.
+/// A camera path ready to be sampled, and edited in place: replacing,
+/// inserting or removing one keyframe sets up again only the segments whose
+/// pyramid uses it (four for the splines) and says which ([`Change`]).
 #[derive(Clone, Debug)]
 pub struct CameraPath {
     method: Method,
     aspect: f64,
+    rho: f64,
+    user: Vec<UserKey>,
     knots: Vec<f64>,
     keys: Vec<Camera>,
     key_f: Vec<f64>,
@@ -93,13 +116,102 @@ impl CameraPath {
         let knots: Vec<f64> = keys.iter().map(|k| k.time).collect();
         let key_f: Vec<f64> = keys.iter().map(|k| focal_from_vfov(k.vfov, aspect)).collect();
         let cams: Vec<Camera> =
-            keys.iter().zip(&key_f).map(|(k, &f)| Camera::from_look_at(k.eye, k.poi, k.up, f)).collect();
-        let lens = keys.iter().map(|k| (0.5 * k.vfov).tan().ln()).collect();
+            keys.iter().zip(&key_f).map(|(k, &f)| Camera::from_offset(k.poi, k.offset, k.up, f)).collect();
+        let lens = keys.iter().map(|k| lens_of(k.vfov)).collect();
         let spline = (method == Method::OptFlowCam).then(|| CatmullRom::new(&cams, &knots, rho));
         let euclidean =
             (method == Method::EuclideanCatmullRom).then(|| EuclideanCatmullRom::new(&cams, &key_f, &knots));
-        let constant_vfov = keys.iter().all(|k| k.vfov == keys[0].vfov).then_some(keys[0].vfov);
-        Self { method, aspect, knots, keys: cams, key_f, lens, spline, euclidean, constant_vfov }
+        let constant_vfov = constant_vfov(keys);
+        Self { method, aspect, rho, user: keys.to_vec(), knots, keys: cams, key_f, lens, spline, euclidean, constant_vfov }
+    }
+
+    /// The keyframes as given.
+    #[must_use]
+    pub fn user_keys(&self) -> &[UserKey] {
+        &self.user
+    }
+
+    /// The interpolation method, zoom-out amount ρ and output aspect the path was built for.
+    #[must_use]
+    pub fn settings(&self) -> (Method, f64, f64) {
+        (self.method, self.rho, self.aspect)
+    }
+
+    /// Replaces keyframe `i`; its time must stay strictly between its
+    /// neighbours' (checked where user data enters).
+    pub fn replace_key(&mut self, i: usize, key: UserKey) -> Change {
+        let (cam, f) = self.camera_of(&key);
+        self.user[i] = key;
+        self.knots[i] = key.time;
+        self.keys[i] = cam;
+        self.key_f[i] = f;
+        self.lens[i] = lens_of(key.vfov);
+        if let Some(e) = &mut self.euclidean {
+            e.replace_key(i, &cam, f, key.time);
+        }
+        let segments = match &mut self.spline {
+            Some(spline) => spline.replace_key(i, cam, key.time),
+            None => self.segments_using(i),
+        };
+        self.changed(segments)
+    }
+
+    /// Inserts `key` as keyframe `i` (times must stay strictly increasing).
+    pub fn insert_key(&mut self, i: usize, key: UserKey) -> Change {
+        let (cam, f) = self.camera_of(&key);
+        self.user.insert(i, key);
+        self.knots.insert(i, key.time);
+        self.keys.insert(i, cam);
+        self.key_f.insert(i, f);
+        self.lens.insert(i, lens_of(key.vfov));
+        if let Some(e) = &mut self.euclidean {
+            e.insert_key(i, &cam, f, key.time);
+        }
+        let segments = match &mut self.spline {
+            Some(spline) => spline.insert_key(i, cam, key.time),
+            None => self.segments_using(i),
+        };
+        self.changed(segments)
+    }
+
+    /// Removes keyframe `i` (at least 3 keyframes).
+    pub fn remove_key(&mut self, i: usize) -> Change {
+        debug_assert!(self.user.len() >= 3);
+        self.user.remove(i);
+        self.knots.remove(i);
+        self.keys.remove(i);
+        self.key_f.remove(i);
+        self.lens.remove(i);
+        if let Some(e) = &mut self.euclidean {
+            e.remove_key(i);
+        }
+        let segments = match &mut self.spline {
+            Some(spline) => spline.remove_key(i),
+            None => i.saturating_sub(2)..=i.min(self.knots.len() - 2),
+        };
+        self.changed(segments)
+    }
+
+    fn camera_of(&self, key: &UserKey) -> (Camera, f64) {
+        let f = focal_from_vfov(key.vfov, self.aspect);
+        (Camera::from_offset(key.poi, key.offset, key.up, f), f)
+    }
+
+    /// Segments whose evaluation uses keyframe `i` (`i − 2 ..= i + 1`: the
+    /// splines' four; a superset of the piecewise methods' two).
+    fn segments_using(&self, i: usize) -> std::ops::RangeInclusive<usize> {
+        i.saturating_sub(2)..=(i + 1).min(self.knots.len() - 2)
+    }
+
+    /// The change after an edit of `segments`: everything when the FOV stopped
+    /// or started being constant (every sample's FOV is then computed another way).
+    fn changed(&mut self, segments: std::ops::RangeInclusive<usize>) -> Change {
+        let constant = constant_vfov(&self.user);
+        let everything = constant != self.constant_vfov;
+        self.constant_vfov = constant;
+        let last = self.knots.len() - 2;
+        let segments = if everything { 0..=last } else { segments };
+        Change { start: self.knots[*segments.start()], end: self.knots[(*segments.end()).min(last) + 1], segments, everything }
     }
 
     /// The keyframe cameras in the paper's form.
@@ -129,27 +241,51 @@ impl CameraPath {
     }
 
     /// Appends one sample per time to `out` in the [`SAMPLE_STRIDE`] layout.
-    pub fn sample_into(&self, times: &[f64], out: &mut Vec<f64>) {
+    ///
+    /// # Errors
+    /// Where the path leaves the range of `f64` (`crate::limits`): a message
+    /// naming the keyframes; `out` then holds the samples before that time.
+    pub fn sample_into(&self, times: &[f64], out: &mut Vec<f64>) -> Result<(), UserError> {
         out.reserve(times.len() * SAMPLE_STRIDE);
-        let mut push = |t: f64, camera: Camera, f: f64, vfov: f64| {
-            let eye = camera.eye(f);
+        self.sample_points(times, |t, camera, eye, vfov| {
             let q = camera.three_quaternion();
-            out.extend_from_slice(&[t, eye.x, eye.y, eye.z, camera.m.x, camera.m.y, camera.m.z]);
-            out.extend_from_slice(&[q.x, q.y, q.z, q.w, camera.s, vfov]);
-        };
+            let (m, s) = (camera.m, camera.s);
+            out.extend_from_slice(&[t, eye.x, eye.y, eye.z, m.x, m.y, m.z, q.x, q.y, q.z, q.w, s, vfov]);
+        })
+    }
+
+    /// Evaluates the path at `times`, handing `(time, camera, eye, vfov)` to
+    /// `emit` in order. Sorted times take the spline's incremental stepping.
+    ///
+    /// # Errors
+    /// At the first time where the path leaves the range of `f64` (its camera
+    /// or eye not finite): `emit` has then seen the samples before it.
+    pub fn sample_points(&self, times: &[f64], mut emit: impl FnMut(f64, Camera, DVec3, f64)) -> Result<(), UserError> {
+        let mut failed_at = None;
         match (&self.spline, sorted(times)) {
             (Some(spline), true) => spline.sample_sorted(times, |t, camera| {
                 let vfov = self.vfov_at(t);
                 let f = if self.constant_vfov.is_some() { self.key_f[0] } else { focal_from_vfov(vfov, self.aspect) };
-                push(t, camera, f, vfov);
+                deliver(&mut failed_at, &mut emit, t, camera, f, vfov);
             }),
             _ => {
                 for &t in times {
                     let p = self.at(t);
-                    push(t, p.camera, p.f, p.vfov);
+                    deliver(&mut failed_at, &mut emit, t, p.camera, p.f, p.vfov);
                 }
             }
         }
+        match failed_at {
+            None => Ok(()),
+            Some(t) => Err(self.out_of_range_at(t)),
+        }
+    }
+
+    /// The error for a sample at `t` that left the `f64` range.
+    #[must_use]
+    pub fn out_of_range_at(&self, t: f64) -> UserError {
+        let segment = locate(&self.knots, t).0;
+        out_of_range(&self.knots, segment)
     }
 
     /// Vertical FOV at `t`, from `ln tan(vfov/2)`.
@@ -167,6 +303,42 @@ impl CameraPath {
         };
         2.0 * lens.exp().atan()
     }
+}
+
+/// Hands a sample to `emit`, or records the first time whose camera or eye is
+/// not finite (and hands nothing from then on).
+#[inline(always)]
+fn deliver(failed_at: &mut Option<f64>, emit: &mut impl FnMut(f64, Camera, DVec3, f64), t: f64, camera: Camera, f: f64, vfov: f64) {
+    if failed_at.is_some() {
+        return;
+    }
+    let eye = camera.eye(f);
+    if camera.is_representable() && eye.is_finite() {
+        emit(t, camera, eye, vfov);
+    } else {
+        *failed_at = Some(t);
+    }
+}
+
+/// What an in-place edit changed: the path differs only on `[start, end]`
+/// (seconds; the knots around `segments`, the segments set up again, indices
+/// after the edit). `everything` when the whole path may differ.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Change {
+    pub start: f64,
+    pub end: f64,
+    pub segments: std::ops::RangeInclusive<usize>,
+    pub everything: bool,
+}
+
+/// The FOV when every keyframe has the same.
+fn constant_vfov(keys: &[UserKey]) -> Option<f64> {
+    keys.iter().all(|k| k.vfov == keys[0].vfov).then_some(keys[0].vfov)
+}
+
+/// `ln tan(vfov/2)`, the FOV as interpolated.
+fn lens_of(vfov: f64) -> f64 {
+    (0.5 * vfov).tan().ln()
 }
 
 fn sorted(times: &[f64]) -> bool {
@@ -194,12 +366,8 @@ mod tests {
     use crate::geodesic::PAPER_RHO;
 
     fn keys() -> Vec<UserKey> {
-        let k = |time: f64, eye: [f64; 3], poi: [f64; 3], fov: f64| UserKey {
-            time,
-            eye: DVec3::from_array(eye),
-            poi: DVec3::from_array(poi),
-            up: DVec3::Y,
-            vfov: fov.to_radians(),
+        let k = |time: f64, eye: [f64; 3], poi: [f64; 3], fov: f64| {
+            UserKey::look_at(time, DVec3::from_array(eye), DVec3::from_array(poi), DVec3::Y, fov.to_radians())
         };
         vec![k(0.0, [0.0, 1.0, 5.0], [0.0, 0.0, 0.0], 50.0), k(2.0, [4.0, 2.0, 1.0], [3.0, 0.0, 0.0], 30.0), k(5.0, [1.0, 8.0, 9.0], [0.0, 0.0, 0.0], 60.0)]
     }
@@ -210,12 +378,12 @@ mod tests {
             let method = Method::from_code(code).unwrap();
             let path = CameraPath::new(&keys(), method, PAPER_RHO, 16.0 / 9.0);
             let mut out = Vec::new();
-            path.sample_into(&[0.0, 2.0, 5.0], &mut out);
+            path.sample_into(&[0.0, 2.0, 5.0], &mut out).unwrap();
             for (i, k) in keys().iter().enumerate() {
                 let s = &out[i * SAMPLE_STRIDE..(i + 1) * SAMPLE_STRIDE];
                 let eye = DVec3::new(s[1], s[2], s[3]);
                 let poi = DVec3::new(s[4], s[5], s[6]);
-                assert!((eye - k.eye).length() < 1e-12, "{method:?} key {i}: eye {eye:?}");
+                assert!((eye - k.eye()).length() < 1e-12, "{method:?} key {i}: eye {eye:?}");
                 assert!((poi - k.poi).length() < 1e-12, "{method:?} key {i}: poi {poi:?}");
                 assert!((s[12] - k.vfov).abs() < 1e-14, "{method:?} key {i}: fov");
             }
@@ -238,7 +406,7 @@ mod tests {
     fn samples_look_from_the_eye_to_the_poi() {
         let path = CameraPath::new(&keys(), Method::OptFlowCam, PAPER_RHO, 16.0 / 9.0);
         let mut out = Vec::new();
-        path.sample_into(&[0.7, 3.3], &mut out);
+        path.sample_into(&[0.7, 3.3], &mut out).unwrap();
         for s in out.chunks(SAMPLE_STRIDE) {
             let eye = DVec3::new(s[1], s[2], s[3]);
             let poi = DVec3::new(s[4], s[5], s[6]);

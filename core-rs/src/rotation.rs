@@ -31,6 +31,7 @@ pub struct RotationGeodesic {
 impl RotationGeodesic {
     /// The shortest rotation geodesic from `q0` to `q1` (unit quaternions).
     #[must_use]
+    #[inline(always)]
     pub fn new(q0: DQuat, q1: DQuat) -> Self {
         let rel = relative(q0, q1);
         let (rel, flips_end_sign) = to_positive_hemisphere(rel);
@@ -67,6 +68,7 @@ impl RotationGeodesic {
 
     /// `R(t)` as a quaternion, for any real `t` (extrapolation included).
     #[must_use]
+    #[inline(always)]
     pub fn at(&self, t: f64) -> DQuat {
         self.turn(t) * self.q0
     }
@@ -78,6 +80,23 @@ impl RotationGeodesic {
         // sin(t·ξ/2)·k = v · sin(t·ξ/2)/sin(ξ/2); for ξ → 0 the ratio tends to t.
         let ratio = if self.v_len > 0.0 { sin_half / self.v_len } else { t };
         DQuat::from_xyzw(self.v.x * ratio, self.v.y * ratio, self.v.z * ratio, cos_half)
+    }
+}
+
+/// The rotation of `Geodesic::new(c0, c1, ρ).at(t)` for cameras with rotations
+/// `q0`, `q1`, without the `(m, s)` part: `q0` at `t = 0`, `q1` (sign made
+/// continuous) at `t = 1`, else [`RotationGeodesic::at`]. Gap detection reads
+/// only rotations, so it uses this.
+#[must_use]
+pub(crate) fn rotation_between(q0: DQuat, q1: DQuat, t: f64) -> DQuat {
+    if t == 0.0 {
+        return q0;
+    }
+    let g = RotationGeodesic::new(q0, q1);
+    if t == 1.0 {
+        q1 * g.end_sign()
+    } else {
+        g.at(t)
     }
 }
 

@@ -76,8 +76,8 @@ pub fn parse_recorded(flat: &[f64], aspect: f64) -> Result<Vec<RecordedCamera>, 
     Ok(out)
 }
 
-fn err(message: impl AsRef<str>) -> JsError {
-    JsError::new(message.as_ref())
+fn err(message: impl std::fmt::Display) -> JsError {
+    JsError::new(&message.to_string())
 }
 
 /// Fits keyframes to a recording (see `crate::fit` and the module docs for the layouts).

@@ -11,7 +11,7 @@
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { DEFAULT_FIT_TOLERANCE, loadCoreSync } from '../../web/core/index';
-import { exportDocument } from '../../web/export/exportDocument';
+import { exportBytes, exportDocument } from '../../web/export/exportDocument';
 import { parseDocument } from '../../web/model/document';
 import { packRecording } from '../../web/import/fitRecording';
 import { openRecording } from '../../web/import/openRecording';
@@ -46,7 +46,7 @@ function tabletopAsGltf(): Recording {
   if (!parsed.ok) throw new Error('the tabletop manifest is not a valid document');
   const doc = parsed.document;
   const fps = (FRAMES - 1) / doc.keyframes[doc.keyframes.length - 1]!.time;
-  return openRecording('tabletop.glb', exportDocument(doc, core, 'glb', { fps }).content as Uint8Array).record(0);
+  return openRecording('tabletop.glb', exportBytes(exportDocument(doc, core, 'glb', { fps }))).record(0);
 }
 
 const results: Record<string, number> = {};

@@ -7,7 +7,6 @@ import { keyframeLabels, validateSettings, type Parametrization, type Timing } f
 import { addKeyframe, scaleDuration, setKeyframeTimes, updateSettings, deleteKeyframe, type SettingsPatch } from '../model/edit';
 import type { CameraDocument, Issue } from '../model/document';
 import type { Editor } from './editor';
-import { errorMessage } from '../model/errors';
 import { formatSeconds } from './dom';
 
 const SETTING_NAMES: Record<keyof SettingsPatch, string> = {
@@ -65,7 +64,7 @@ export class PathCommands {
       editor.history.apply(`Redistribute times (${parametrization})`, () => next);
       editor.setStatus(`Keyframe times redistributed (${parametrization}). Undo restores the previous times.`, 'success');
     } catch (error) {
-      editor.setStatus(`Redistribute times failed: ${errorMessage(error)}`, 'error');
+      editor.setStatus(`Redistribute times failed: ${editor.describePathError(error)}`, 'error');
     }
   }
 
@@ -80,7 +79,7 @@ export class PathCommands {
       let next: CameraDocument = doc;
       const ids: string[] = [];
       for (const k of fix.inserted) {
-        const result = addKeyframe(next, { time: k.time, eye: k.eye, poi: k.poi, up: k.up, fov: k.fov, origin: 'inserted' });
+        const result = addKeyframe(next, { time: k.time, poi: k.poi, eyeOffset: k.eyeOffset, up: k.up, fov: k.fov, origin: 'inserted' });
         if (result.issues.length > 0) throw new Error(result.issues.map((i) => i.message).join(' '));
         next = result.document;
         ids.push(result.id);
@@ -95,7 +94,7 @@ export class PathCommands {
       const remaining = fix.remaining.length > 0 ? ` ${fix.remaining.length} gap(s) remain.` : '';
       editor.setStatus(`Fix gaps inserted ${count} keyframe${count === 1 ? '' : 's'}: ${where}.${remaining} Undo removes ${count === 1 ? 'it' : 'them'}.`, 'success');
     } catch (error) {
-      editor.setStatus(`Fix gaps failed: ${errorMessage(error)}`, 'error');
+      editor.setStatus(`Fix gaps failed: ${editor.describePathError(error)}`, 'error');
     }
   }
 

@@ -9,7 +9,7 @@
 
 import type * as THREE from 'three';
 import { createDocument, type CameraDocument } from '../model/document';
-import { loadAutosave, saveAutosave } from '../model/autosave';
+import { Autosave } from '../model/autosave';
 import { loadPreferences, type Preferences } from '../model/preferences';
 import type { Core } from '../core/index';
 import { createRenderer } from '../render/index';
@@ -31,12 +31,14 @@ import { createInspector } from './panels/inspector';
 import { createInterpolationPanel } from './panels/interpolationPanel';
 import { createTimeline } from './panels/timeline';
 import { createStatusLine } from './panels/statusLine';
+import { createAutosaveBanner } from './panels/autosaveBanner';
 import { createHelpOverlay } from './dialogs/helpOverlay';
 import { createPathPanel } from './panels/pathPanel';
 import { installTestApi, type TestTargets } from './testApi';
 import { installAnalysis } from './speed/installAnalysis';
 import { EditorIo } from './io/editorIo';
 import { CameraPathImport } from './importPath/cameraPathImport';
+import { AutosaveUi } from './io/autosaveUi';
 import { EditorShots } from './renderVideo/editorShots';
 import { openRenderDialog } from './renderVideo/renderDialog';
 
@@ -71,17 +73,18 @@ interface InitialDocument {
   restored?: boolean;
 }
 
-async function initialDocument(storage: Storage): Promise<InitialDocument> {
-  const saved = loadAutosave(storage);
+async function initialDocument(autosave: Autosave): Promise<InitialDocument> {
+  const saved = autosave.load();
   if (saved.kind === 'restored') {
     const scene = saved.document.scene;
     const manifest = scene.kind === 'sample' ? await loadSceneManifest(scene.id).catch(() => null) : null;
     return { document: saved.document, manifest, message: { text: `Restored your autosaved document (${saved.document.keyframes.length} keyframes).`, tone: 'info' }, restored: true };
   }
-  const setAside = saved.kind === 'set-aside' ? `The autosaved document could not be used (${saved.reason}). It was kept aside under "${saved.backupKey}" and not overwritten; starting from the default scene.` : null;
+  const setAside = saved.kind === 'set-aside' || saved.kind === 'held' ? `The autosaved document could not be used: ${saved.reason} Starting from the default scene.` : null;
   try {
     const manifest = await loadSceneManifest(DEFAULT_SAMPLE_SCENE_ID);
-    return { document: { ...manifest.document, scene: { kind: 'sample', id: manifest.id } }, manifest, message: setAside ? { text: setAside, tone: 'warning' } : null };
+    const tone = saved.kind === 'held' ? 'error' : 'warning';
+    return { document: { ...manifest.document, scene: { kind: 'sample', id: manifest.id } }, manifest, message: setAside ? { text: setAside, tone } : null };
   } catch (error) {
     const text = `The default scene could not be loaded: ${errorMessage(error)}`;
     return { document: createDocument({ kind: 'none' }), manifest: null, message: { text: setAside ? `${setAside} ${text}` : text, tone: 'error' } };
@@ -106,11 +109,12 @@ export async function startEditor(host: HTMLElement): Promise<void> {
 
 async function build(host: HTMLElement): Promise<TestTargets> {
   const storage = window.localStorage;
+  const autosave = new Autosave(storage);
   const renderer = makeRenderer();
   const [{ core, error: coreError }, listings, initial] = await Promise.all([
     loadCoreOrExplain(),
     loadSceneIndex().catch((): SceneListing[] => SAMPLE_SCENE_IDS.map((id) => ({ id, name: id, description: '' }))),
-    initialDocument(storage),
+    initialDocument(autosave),
   ]);
   const prefs: Preferences = loadPreferences(storage);
   const editor = new Editor(initial.document, core, coreError, prefs);
@@ -181,8 +185,12 @@ async function build(host: HTMLElement): Promise<TestTargets> {
   bottom.append(timeline, analysis.panel.element, createStatusLine(editor));
   app.append(createHelpOverlay(editor, actions));
 
+  const banners = el('div', { className: 'viewport-banners' });
+  const autosaveBanner = createAutosaveBanner();
+  banners.append(autosaveBanner.element);
+  center.appendChild(banners);
   if (coreError) {
-    center.appendChild(
+    banners.prepend(
       el(
         'div',
         { className: 'viewport-banner', role: 'alert' },
@@ -198,14 +206,9 @@ async function build(host: HTMLElement): Promise<TestTargets> {
     editor.setStatus('The WebGL context was lost (GPU reset). Your work is saved; reload the page to continue.', 'error');
   });
 
-  // Autosave every committed change; report failures (quota) without throwing.
-  let lastSaveFailed = false;
-  const save = () => {
-    const outcome = saveAutosave(storage, editor.doc);
-    if (!outcome.ok) editor.setStatus(`Autosave failed: ${outcome.message}`, 'error');
-    else if (lastSaveFailed) editor.setStatus('Autosave works again.', 'success');
-    lastSaveFailed = !outcome.ok;
-  };
+  // Autosave every committed change; while it fails, a banner says so with what the user can do.
+  const autosaveUi = new AutosaveUi(autosave, editor, autosaveBanner, () => io.files.exportJson(), app);
+  const save = () => autosaveUi.save();
   let previousGapCount = editor.gaps.length;
   let previousSampleError: string | null = null;
   editor.onSampled((reason) => {
@@ -226,7 +229,8 @@ async function build(host: HTMLElement): Promise<TestTargets> {
   await scenes.showDocumentScene(initial.manifest?.initialView ?? null);
   save();
   installShortcuts(actions);
-  if (initial.message) editor.setStatus(initial.message.text, initial.message.tone);
+  // The startup message keeps the buttons of a failed first save (e.g. an unreadable autosave that could not be backed up).
+  if (initial.message) editor.setStatus(initial.message.text, initial.message.tone, autosaveUi.actions());
   else if (editor.gaps.length > 0) editor.setStatus(gapMessage(editor), 'warning');
   else if (!prefs.helpSeen) {
     editor.setStatus('Orbit with drag, pan with right-drag, zoom with the wheel. Press ? for all keyboard shortcuts.');

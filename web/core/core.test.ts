@@ -1,32 +1,14 @@
 import { execFileSync } from 'node:child_process';
-import { readdirSync, readFileSync } from 'node:fs';
+import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { beforeAll, describe, expect, it } from 'vitest';
-import type { Keyframe, Settings } from '../model/document';
-import { DEFAULT_SETTINGS } from '../model/document';
+import type { Keyframe, Settings, Vec3 } from '../model/document';
+import { DEFAULT_SETTINGS, keyframeFromView } from '../model/document';
 import { keyframesFromVectors } from './vectorKeys';
 import { CoreError, loadCoreSync, MSR_STRIDE, SAMPLE, SAMPLE_STRIDE, type Core } from './index';
+import { loadCases, strictMisses, VECTORS, type VCamera, type VCase } from './testing';
 
 const ROOT = join(__dirname, '..', '..');
-const VECTORS = process.env.OPTFLOWCAM_VECTORS ?? join(ROOT, 'core-rs', 'tests', 'vectors');
-
-interface VCamera { m: number[]; s: number; R: number[][]; eye?: number[] }
-interface VSample extends VCamera { t: number }
-interface VCase {
-  id: string; kind?: string; f?: number;
-  c0?: VCamera; c1?: VCamera; keys?: VCamera[]; knots?: number[];
-  expected: { distance?: number; samples?: VSample[]; sensitive_samples?: number[] };
-  tolerance: { strict: { s_rel: number; pos_rel: number; R_abs: number; dist_rel: number; dist_abs: number } };
-}
-
-function loadCases(): VCase[] {
-  return readdirSync(VECTORS)
-    .filter((f) => f.endsWith('.json'))
-    .flatMap((f) => {
-      const doc = JSON.parse(readFileSync(join(VECTORS, f), 'utf8')) as { kind: string; cases: VCase[] };
-      return doc.cases.map((c) => ({ ...c, kind: c.kind ?? doc.kind }));
-    });
-}
 
 function msr(cams: VCamera[]): Float64Array {
   return Float64Array.from(cams.flatMap((c) => [...c.m, c.s, ...c.R.flat()]));
@@ -50,20 +32,12 @@ describe('reference vectors through the wasm build (strict tier)', () => {
     it(c.id, () => {
       const tol = c.tolerance.strict;
       const got = wasmSamples(c);
-      const inputs = c.kind === 'geodesic' ? [c.c0!, c.c1!] : c.keys!;
-      const pInputs = Math.max(...inputs.map((k) => Math.hypot(...k.m)));
-      (c.expected.samples ?? []).forEach((e, i) => {
-        if (c.expected.sensitive_samples?.includes(i)) return;
+      const misses = (c.expected.samples ?? []).flatMap((e, i) => {
+        if (c.expected.sensitive_samples?.includes(i)) return [];
         const o = i * MSR_STRIDE;
-        const m = [got[o]!, got[o + 1]!, got[o + 2]!];
-        const s = got[o + 3]!;
-        const p = Math.max(pInputs, Math.hypot(...e.m), e.eye ? Math.hypot(...e.eye) : 0, e.s);
-        const dm = Math.hypot(m[0]! - e.m[0]!, m[1]! - e.m[1]!, m[2]! - e.m[2]!);
-        expect(Math.abs(s - e.s), `${c.id} t=${e.t} s ${s} vs ${e.s}`).toBeLessThanOrEqual(tol.s_rel * e.s);
-        expect(dm, `${c.id} t=${e.t} m`).toBeLessThanOrEqual(tol.pos_rel * p);
-        const dR = Math.max(...e.R.flat().map((v, j) => Math.abs(v - got[o + 4 + j]!)));
-        expect(dR, `${c.id} t=${e.t} R`).toBeLessThanOrEqual(tol.R_abs);
+        return strictMisses(c, e, { m: Array.from(got.subarray(o, o + 3)), s: got[o + 3]!, R: Array.from(got.subarray(o + 4, o + 13)) });
       });
+      expect(misses).toEqual([]);
       if (c.kind === 'geodesic' && c.expected.distance !== undefined) {
         const ts = new Float64Array(0);
         const d = core.geodesicMsr(msr([c.c0!]), msr([c.c1!]), ts, Math.SQRT2).distance;
@@ -98,10 +72,21 @@ describe('wasm equals native', () => {
 });
 
 function key(id: string, time: number, eye: [number, number, number], poi: [number, number, number], fov = 40): Keyframe {
-  return { id, time, eye, poi, up: [0, 1, 0], fov, origin: 'user' };
+  return { id, time, ...keyframeFromView({ eye, poi, up: [0, 1, 0], fov }), origin: 'user' };
 }
 
 const settings: Settings = { ...DEFAULT_SETTINGS };
+
+/** The CoreError `f` throws (fails the test when it throws nothing or something else). */
+function thrownCoreError(f: () => unknown): CoreError {
+  try {
+    f();
+  } catch (e) {
+    expect(e).toBeInstanceOf(CoreError);
+    return e as CoreError;
+  }
+  throw new Error('expected a CoreError, but nothing was thrown');
+}
 const keys = [key('a', 0, [0, 2, 8], [0, 0, 0]), key('b', 2, [6, 1, 2], [5, 0, 0], 30), key('c', 5, [1, 30, 40], [0, 0, 0], 55)];
 
 describe('facade', () => {
@@ -120,7 +105,7 @@ describe('facade', () => {
   });
 
   it('reports bad input as CoreError and stays usable', () => {
-    const bad = [keys[0]!, { ...keys[1]!, poi: keys[1]!.eye }];
+    const bad = [keys[0]!, { ...keys[1]!, eyeOffset: [0, 0, 0] as Vec3 }];
     expect(() => core.sampleUniform(bad, settings, 10)).toThrow(CoreError);
     expect(() => core.sampleUniform(bad, settings, 10)).toThrow(/keyframe 2: the POI is at the eye/);
     expect(() => core.sampleUniform([keys[1]!, keys[0]!], settings, 10)).toThrow(/strictly increase/);
@@ -128,6 +113,22 @@ describe('facade', () => {
     expect(() => core.sampleUniform([keys[0]!], settings, 10)).toThrow(/at least 2 keyframes/);
     expect(() => core.sampleUniform(keys, { ...settings, rho: -1 }, 10)).toThrow(/ρ/);
     expect(core.sampleUniform(keys, settings, 10).length).toBe(10 * SAMPLE_STRIDE);
+  });
+
+  it('refuses a path that leaves the range of numbers, naming the keyframes (issue 10)', () => {
+    // Keyframes at 0 s, 1e-5 s and 1 s: the knot ratio 1e5 makes the spline overshoot beyond f64.
+    const uneven = [keys[0]!, { ...keys[1]!, time: 1e-5 }, { ...keys[2]!, time: 1 }];
+    const e = thrownCoreError(() => core.sampleUniform(uneven, settings, 1000));
+    expect(e.keyframes).toEqual([0, 1]);
+    expect(e.message).toMatch(/^Sampling the path: keyframes 1 and 2 are 1e-5 s apart but their neighbours 1 s: the spline overshoots/);
+    expect(e.labelled((i) => 'ABC'[i]!)).toMatch(/^Sampling the path: keyframes A and B are 1e-5 s apart/);
+    // Input errors name their keyframe the same way.
+    const input = thrownCoreError(() => core.sampleUniform([keys[0]!, { ...keys[1]!, eyeOffset: [0, 0, 0] }], settings, 10));
+    expect(input.keyframes).toEqual([1]);
+    expect(input.labelled(() => 'B')).toBe('Sampling the path: keyframe B: the POI is at the eye; move it in front of the camera');
+    // The other methods, and 1e-2 s spacing, are finite.
+    expect(core.sampleUniform(uneven, { ...settings, method: 'linear' }, 1000).every(Number.isFinite)).toBe(true);
+    expect(core.sampleUniform([keys[0]!, { ...keys[1]!, time: 1e-2 }, { ...keys[2]!, time: 1 }], settings, 1000).every(Number.isFinite)).toBe(true);
   });
 
   it('redistributes times keeping the ends', () => {
@@ -163,7 +164,7 @@ describe('gaps through the facade', () => {
     const fix = core.fixGaps(gapKeys, s1);
     expect(fix.remaining).toEqual([]);
     expect(fix.inserted.length).toBe(2);
-    const repaired = [...gapKeys, ...fix.inserted.map((k, i) => ({ ...k, id: `n${i}`, origin: 'inserted' as const }))].sort((a, b) => a.time - b.time);
+    const repaired = [...gapKeys, ...fix.inserted.map((k, i) => ({ id: `n${i}`, time: k.time, ...keyframeFromView(k), origin: 'inserted' as const }))].sort((a, b) => a.time - b.time);
     expect(core.findGaps(repaired, s1)).toEqual([]);
     // The new path passes through the inserted keyframes.
     for (const k of fix.inserted) {
@@ -171,5 +172,13 @@ describe('gaps through the facade', () => {
       expect(Math.hypot(out[1]! - k.eye[0], out[2]! - k.eye[1], out[3]! - k.eye[2])).toBeLessThan(1e-9);
     }
     expect(fix.inserted[0]!.reason).toMatch(/gap at 1\.209 s/);
+  });
+
+  it('returns inserted keyframes with the eye offset from the POI (full precision) and the absolute eye', () => {
+    for (const k of core.fixGaps(gapKeys, s1).inserted) {
+      expect(k.eyeOffset.every(Number.isFinite)).toBe(true);
+      expect(Math.hypot(...k.eyeOffset)).toBeGreaterThan(0);
+      k.eye.forEach((e, j) => expect(e).toBe(k.poi[j]! + k.eyeOffset[j]!));
+    }
   });
 });

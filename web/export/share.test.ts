@@ -7,6 +7,7 @@ import {
 } from './share';
 import { at } from './testing/access';
 import { editorLikeDocument } from './testing/documents';
+import { versionOneDocument } from '../model/testing';
 
 const BASE = 'https://example.org/optflowcam/';
 const fragmentOf = (bytes: Uint8Array) => `#doc=v1.${bytesToBase64Url(bytes)}`;
@@ -105,5 +106,18 @@ describe('share links', () => {
     const withFile = editorLikeDocument(3, { kind: 'file', name, sha256: 'b'.repeat(64) });
     const back = decodeShareFragment(encodeShareFragment(withFile));
     expect(back).toMatchObject({ ok: true, sceneFileRequired: { name } });
+  });
+});
+
+describe('links from the version-1 editor', () => {
+  test('still open: the absolute eyes migrate to eye offsets', () => {
+    const v1 = versionOneDocument([
+      { time: 0, eye: [0, 2, 8], poi: [0, 0, 0] },
+      { time: 3, eye: [6, 1, 2], poi: [5, 0, 0], fov: 30, origin: 'inserted' },
+    ]);
+    const r = decodeShareFragment(fragmentOf(deflateText(JSON.stringify(v1))));
+    if (!r.ok) throw new Error(r.message);
+    expect(r.document.version).toBe(2);
+    expect(r.document.keyframes.map((k) => [k.id, k.poi, k.eyeOffset])).toEqual([['k1', [0, 0, 0], [0, 2, 8]], ['k2', [5, 0, 0], [1, 1, 2]]]);
   });
 });

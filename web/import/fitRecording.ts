@@ -52,9 +52,11 @@ export function fitRecording(core: KeyframeFitter, rec: Recording, poi: PoiChoic
   const keyframes: Keyframe[] = fit.keys.map((index, k) => {
     const f = rec.frames[index]!;
     const offset = poi.offsets[index]!;
-    const eye = add(poi.pois[index]!, offset);
-    // The fit may slide the POI along the view ray: `depth` times the chosen distance.
-    return { id: `k${k + 1}`, time: f.time, eye, poi: sub(eye, scale(offset, fit.depths[k]!)), up: f.up, fov: f.vfov * DEG, origin: 'user' };
+    // The fit may slide the POI along the view ray: `depth` times the chosen distance. The
+    // eye stays at POI + offset; the new POI is reached from the old one without forming the
+    // absolute eye, so the offset keeps its precision at any zoom.
+    const depth = fit.depths[k]!;
+    return { id: `k${k + 1}`, time: f.time, poi: add(poi.pois[index]!, scale(offset, 1 - depth)), eyeOffset: scale(offset, depth), up: f.up, fov: f.vfov * DEG, origin: 'user' };
   });
   return { document: { ...base, settings, keyframes }, fit };
 }

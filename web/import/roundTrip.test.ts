@@ -20,7 +20,7 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, test } from 'vitest';
 import { loadCoreSync, DEFAULT_FIT_TOLERANCE } from '../core/index';
-import { exportDocument, frameTimes } from '../export/exportDocument';
+import { exportBytes, exportDocument, frameTimes } from '../export/exportDocument';
 import { addKeyframe } from '../model/edit';
 import { parseDocument, type CameraDocument } from '../model/document';
 import { fitRecording, packRecording } from './fitRecording';
@@ -45,7 +45,7 @@ function sampleDocument(id: string): CameraDocument {
 function gapsFixed(doc: CameraDocument): CameraDocument {
   let next = doc;
   for (const k of core.fixGaps(doc.keyframes, doc.settings).inserted) {
-    next = addKeyframe(next, { time: k.time, eye: k.eye, poi: k.poi, up: k.up, fov: k.fov, origin: 'inserted' }).document;
+    next = addKeyframe(next, { time: k.time, poi: k.poi, eyeOffset: k.eyeOffset, up: k.up, fov: k.fov, origin: 'inserted' }).document;
   }
   return next;
 }
@@ -75,7 +75,7 @@ function roundTrip(source: CameraDocument, format: 'glb' | 'gsc' | 'csv'): Round
   const plain = exportDocument(doc, core, format);
   const lossy = plain.warnings.length > 0;
   const exported = lossy ? exportDocument(doc, core, format, { originShift: true }) : plain;
-  const bytes = typeof exported.content === 'string' ? new TextEncoder().encode(exported.content) : exported.content;
+  const bytes = exportBytes(exported);
   const rec = openRecording(`shot.${format}`, bytes).record(0, { gscFovDeg: doc.keyframes[0]!.fov });
   const id = doc.scene.kind === 'sample' ? doc.scene.id : '';
   const poi = choosePoi(rec, { surface: surfaceOf(id, rec) });

@@ -171,12 +171,12 @@ describe('limits and bad input get a clear 4xx', () => {
   test('an invalid document is refused with the editor’s issue list', async () => {
     const s = await server();
     const doc = testDocument();
-    const bad = { ...doc, keyframes: [{ ...doc.keyframes[0], fov: 500 }, { ...doc.keyframes[1], eye: [0, 'x', 0] }] };
+    const bad = { ...doc, keyframes: [{ ...doc.keyframes[0], fov: 500 }, { ...doc.keyframes[1], eyeOffset: [0, 'x', 0] }] };
     const response = await publish(s, bad);
     expect(response.status).toBe(422);
     const error = response.json().error;
     expect(error.code).toBe('invalid-document');
-    expect(error.issues.map((i: { path: string }) => i.path)).toEqual(expect.arrayContaining(['keyframes[0].fov', 'keyframes[1].eye[1]']));
+    expect(error.issues.map((i: { path: string }) => i.path)).toEqual(expect.arrayContaining(['keyframes[0].fov', 'keyframes[1].eyeOffset[1]']));
     expect(error.message).toContain('keyframes[0].fov');
     expect((await publish(s, '{"format":')).status).toBe(400);
     expect((await publish(s, JSON.stringify(doc), { 'Content-Type': 'text/plain' })).status).toBe(415);

@@ -9,6 +9,7 @@
  */
 import { createHash } from 'node:crypto';
 import { parseDocument, type CameraDocument } from '../model/document';
+import { MAX_LISTED_ISSUES, summarizeIssues } from '../model/parseText';
 import { newDeleteToken, newShotId, tokenDigest, tokenMatches } from './ids';
 import { KeyedLock } from './keyedLock';
 import { Problem, formatBytes } from './problem';
@@ -27,8 +28,6 @@ export interface PublishedShot {
   scene: { sha256: string; format: SceneFormat; bytes: number } | null;
 }
 
-/** Issues listed in a refusal of an invalid document (the rest are counted). */
-const MAX_LISTED_ISSUES = 20;
 /** Attempts at a fresh random id before giving up (a clash of 96-bit ids does not happen in practice). */
 const ID_ATTEMPTS = 4;
 
@@ -112,10 +111,9 @@ export class ShotService {
     }
     const parsed = parseDocument(json);
     if (!parsed.ok) {
+      // The editor's own presentation: the first MAX_LISTED_ISSUES named, the rest counted.
       const shown = parsed.issues.slice(0, MAX_LISTED_ISSUES);
-      const list = shown.map((i) => (i.path ? `${i.path}: ${i.message}` : i.message)).join('; ');
-      const more = parsed.issues.length > shown.length ? ` (and ${parsed.issues.length - shown.length} more)` : '';
-      throw new Problem(422, 'invalid-document', `The camera document is not valid: ${list}${more}`, { issues: shown });
+      throw new Problem(422, 'invalid-document', `The camera document is not valid: ${summarizeIssues(parsed.issues, MAX_LISTED_ISSUES)}`, { issues: shown });
     }
     const document = parsed.document;
     const sceneSha256 = document.scene.kind === 'file' ? document.scene.sha256 : null;

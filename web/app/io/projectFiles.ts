@@ -5,7 +5,7 @@
  * offers to switch to that scene (in-page confirm).
  */
 
-import type { CameraDocument } from '../../model/document';
+import { LIMITS, type CameraDocument } from '../../model/document';
 import { chooseFile, el } from '../dom';
 import { errorMessage } from '../../model/errors';
 import { confirmDialog } from '../dialogs/confirmDialog';
@@ -45,6 +45,12 @@ export class ProjectFiles {
 
   /** Reads, validates and loads a project JSON file; the current document stays on any problem. */
   async importFile(file: File): Promise<void> {
+    if (file.size > LIMITS.maxDocumentBytes) {
+      // Refused before reading: parsing and checking 30 MB would keep the page busy for seconds.
+      const mib = (n: number) => (n / 1024 / 1024).toFixed(1);
+      this.editor.setStatus(`"${file.name}" is ${mib(file.size)} MiB; a camera document is at most ${mib(LIMITS.maxDocumentBytes)} MiB. The current document is unchanged.`, 'error');
+      return;
+    }
     let text: string;
     try {
       text = await file.text();
@@ -80,7 +86,7 @@ export class ProjectFiles {
     const current = editor.doc.scene;
     const label = `Import ${fileName}`;
     const done = (where: string) =>
-      editor.setStatus(`Imported "${fileName}"${migrated}: ${plural(imported.keyframes.length, 'keyframe')}${where}. Undo restores the previous document.`, 'success');
+      loader.report(`Imported "${fileName}"${migrated}: ${plural(imported.keyframes.length, 'keyframe')}${where}. Undo restores the previous document.`, 'success');
 
     if (sameScene(imported.scene, current)) {
       await loader.replace(label, imported, false);
@@ -93,13 +99,13 @@ export class ProjectFiles {
     }
     if (imported.scene.kind === 'file') {
       await loader.replace(label, imported, true);
-      editor.setStatus(`Imported "${fileName}"${migrated}: ${plural(imported.keyframes.length, 'keyframe')} made for the scene file ${loader.sceneName(imported.scene)}. Open that file with Open scene… to see the scene; Undo restores the previous document.`, 'warning');
+      loader.report(`Imported "${fileName}"${migrated}: ${plural(imported.keyframes.length, 'keyframe')} made for the scene file ${loader.sceneName(imported.scene)}. Open that file with Open scene… to see the scene; Undo restores the previous document.`, 'warning');
       return;
     }
     const target = loader.sceneName(imported.scene);
     if (!loader.isKnownSample(imported.scene)) {
       await loader.replace(label, { ...imported, scene: current }, false);
-      editor.setStatus(`Imported "${fileName}"${migrated}: ${plural(imported.keyframes.length, 'keyframe')} made for a sample scene this editor does not have (${target}); they were loaded into ${loader.sceneName(current)}. Undo restores the previous document.`, 'warning');
+      loader.report(`Imported "${fileName}"${migrated}: ${plural(imported.keyframes.length, 'keyframe')} made for a sample scene this editor does not have (${target}); they were loaded into ${loader.sceneName(current)}. Undo restores the previous document.`, 'warning');
       return;
     }
     const switchScene = await confirmDialog(this.dialogHost, {

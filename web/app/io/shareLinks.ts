@@ -122,11 +122,11 @@ export class ShareLinks {
     await loader.replace(source === 'link' ? 'Open shared link' : 'Open published shot', shared, true);
     const opened = `Opened the ${what}`;
     if (shared.scene.kind === 'file' && source === 'link') {
-      editor.setStatus(`${opened} (${plural(shared.keyframes.length, 'keyframe')}). It was made for the scene file "${shared.scene.name}", which links cannot carry: open that file with Open scene… to see it.`, 'warning');
+      loader.report(`${opened} (${plural(shared.keyframes.length, 'keyframe')}). It was made for the scene file "${shared.scene.name}", which links cannot carry: open that file with Open scene… to see it.`, 'warning');
     } else if (shared.scene.kind === 'sample' && !loader.isKnownSample(shared.scene)) {
-      editor.setStatus(`${opened} (${plural(shared.keyframes.length, 'keyframe')}); its sample scene (${sceneName}) is not available in this editor.`, 'warning');
+      loader.report(`${opened} (${plural(shared.keyframes.length, 'keyframe')}); its sample scene (${sceneName}) is not available in this editor.`, 'warning');
     } else {
-      editor.setStatus(`${opened}: ${plural(shared.keyframes.length, 'keyframe')} in ${sceneName}. Undo restores the previous document.`, 'success');
+      loader.report(`${opened}: ${plural(shared.keyframes.length, 'keyframe')} in ${sceneName}. Undo restores the previous document.`, 'success');
     }
     return true;
   }

@@ -11,7 +11,7 @@
  */
 import * as THREE from 'three';
 import type { Keyframe } from '../../model/document';
-import { keyframeLabels } from '../../model/document';
+import { eyeOf, keyframeLabels } from '../../model/document';
 import type { ShotOverlay } from '../../render/frame-renderer';
 import { disposeObjectTree } from '../../render/scenes/scene-content';
 import { GLYPH_COLORS, KeyframeGlyphs } from '../viewport/keyframeGlyphs';
@@ -62,7 +62,7 @@ export class MakingOfOverlay implements ShotOverlay {
     const names = keyframeLabels(keys);
     this.labels = keys.map((k) => {
       const sprite = labelSprite(names.get(k.id) ?? '?', k.origin === 'inserted' ? GLYPH_COLORS.inserted : GLYPH_COLORS.user);
-      sprite.position.set(...k.eye);
+      sprite.position.set(...eyeOf(k));
       return sprite;
     });
     this.object.add(this.paths.group, this.glyphs.group, ...this.labels);

@@ -13,6 +13,7 @@ import type { Editor } from '../editor';
 import type { Viewport } from '../viewport/viewport';
 import { el } from '../dom';
 import { asSentence, errorMessage } from '../../model/errors';
+import { sanitizeSceneFileName } from '../../model/sceneFileName';
 import { confirmDialog } from '../dialogs/confirmDialog';
 import { buildEmptyStage, realScene } from './emptyStage';
 import type { SceneContent } from '../../render/scenes/scene-content';
@@ -171,20 +172,23 @@ export class SceneController {
 
   /**
    * Opens the glTF/GLB scene among the chosen files (a .gltf with the files it names);
-   * on failure the current scene stays and the status says why.
+   * on failure the current scene stays and the status says why. The scene's file name is
+   * cleaned before the document stores it (control characters removed, at most 255
+   * characters), so every document the editor writes reads back.
    */
   async openFiles(files: readonly ChosenFile[]): Promise<void> {
     const token = ++this.loadToken;
-    this.editor.setStatus(files.length === 1 ? `Opening "${files[0]!.file.name}"…` : `Opening the scene among ${files.length} files…`);
+    this.editor.setStatus(files.length === 1 ? `Opening "${sanitizeSceneFileName(files[0]!.file.name)}"…` : `Opening the scene among ${files.length} files…`);
     try {
       const opened = await openGltfFiles(files, this.viewport.renderer);
       if (token !== this.loadToken) return opened.content.dispose();
+      const name = sanitizeSceneFileName(opened.name);
       this.viewport.setContent(opened.content, true);
       this.sceneFile = { file: opened.file, sha256: opened.sha256 };
-      this.setSceneRef({ kind: 'file', name: opened.name, sha256: opened.sha256 }, `Open scene ${opened.name}`);
+      this.setSceneRef({ kind: 'file', name, sha256: opened.sha256 }, `Open scene ${name}`);
       const r = opened.content.bounds.radius;
       const withFiles = opened.resources.length > 0 ? ` with ${listNames(opened.resources)}` : '';
-      this.editor.setStatus(`Opened "${opened.name}"${withFiles} (radius ${r.toPrecision(3)} units). Your keyframes were kept.`, 'success');
+      this.editor.setStatus(`Opened "${name}"${withFiles} (radius ${r.toPrecision(3)} units). Your keyframes were kept.`, 'success');
     } catch (error) {
       const name = error instanceof SceneOpenError && error.fileName ? ` "${error.fileName}"` : '';
       this.editor.setStatus(`Could not open the scene${name}: ${asSentence(errorMessage(error))} The current scene is unchanged.`, 'error');
