@@ -10,6 +10,21 @@ export const EXIT_INVALID = 2;
 
 export class UsageError extends Error {}
 
+/**
+ * Calls `visit` for each argument of `argv` in order; `value()` takes the argument after it
+ * (the flag's value), a UsageError when there is none.
+ */
+export function eachArg(argv: readonly string[], visit: (arg: string, value: () => string) => void): void {
+  for (let i = 0; i < argv.length; i++) {
+    const arg = argv[i]!;
+    visit(arg, () => {
+      const v = argv[++i];
+      if (v === undefined) throw new UsageError(`${arg} needs a value`);
+      return v;
+    });
+  }
+}
+
 /** A plain decimal number: digits, an optional fraction and exponent (no hex, no Infinity, no spaces). */
 const DECIMAL = /^\+?(\d+(\.\d*)?|\.\d+)([eE][+-]?\d+)?$/;
 

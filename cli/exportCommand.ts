@@ -16,7 +16,7 @@
 import { errorMessage } from '../web/model/errors';
 import { LIMITS } from '../web/model/schema';
 import { readProject } from './projectFile';
-import { EXIT_INVALID, EXIT_IO, EXIT_OK, coreOrExplained, parsedOrExplained, positiveNumber, UsageError } from './args';
+import { EXIT_INVALID, EXIT_IO, EXIT_OK, coreOrExplained, eachArg, parsedOrExplained, positiveNumber, UsageError } from './args';
 import { EXPORT_FORMATS, exportDocument, type ExportFormat, type PathSampler } from '../web/export/exportDocument';
 import { UNIT_SCALE_MAX, UNIT_SCALE_MIN } from '../web/export/gsc';
 
@@ -57,13 +57,7 @@ export function parseArgs(argv: readonly string[]): Args {
   let unitScale: number | undefined;
   let originShift = false;
   let force = false;
-  for (let i = 0; i < argv.length; i++) {
-    const a = argv[i]!;
-    const value = () => {
-      const v = argv[++i];
-      if (v === undefined) throw new UsageError(`${a} needs a value`);
-      return v;
-    };
+  eachArg(argv, (a, value) => {
     if (a === '--format') {
       const f = value();
       if (!(EXPORT_FORMATS as readonly string[]).includes(f)) throw new UsageError(`--format must be one of ${EXPORT_FORMATS.join(', ')}; got "${f}"`);
@@ -76,7 +70,7 @@ export function parseArgs(argv: readonly string[]): Args {
     else if (a.startsWith('--')) throw new UsageError(`unknown option ${a}`);
     else if (input === undefined) input = a;
     else throw new UsageError(`unexpected argument "${a}" (one project file only)`);
-  }
+  });
   if (input === undefined) throw new UsageError('missing <project.json>');
   if (format === undefined) throw new UsageError('missing --format');
   return { input, format, out, fps, originShift, unitScale, force };

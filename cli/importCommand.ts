@@ -16,7 +16,7 @@ import { documentFileText } from '../web/model/parseText';
 import { fitRecording, type KeyframeFitter } from '../web/import/fitRecording';
 import { openRecording } from '../web/import/openRecording';
 import { choosePoi } from '../web/import/poi';
-import { EXIT_INVALID, EXIT_IO, EXIT_OK, coreOrExplained, parsedOrExplained, positiveNumber, readOrExplained, UsageError, wholeNumber } from './args';
+import { EXIT_INVALID, EXIT_IO, EXIT_OK, coreOrExplained, eachArg, parsedOrExplained, positiveNumber, readOrExplained, UsageError, wholeNumber } from './args';
 
 export interface ImportIo {
   readBytes(path: string): Uint8Array;
@@ -45,28 +45,20 @@ const DEFAULT_ASPECT = 16 / 9;
 
 export function parseImportArgs(argv: readonly string[]): ImportArgs {
   const args: Partial<ImportArgs> = {};
-  for (let i = 0; i < argv.length; i++) {
-    const a = argv[i]!;
-    const value = () => {
-      const v = argv[++i];
-      if (v === undefined) throw new UsageError(`${a} needs a value`);
-      return v;
-    };
+  eachArg(argv, (a, value) => {
     if (a === '--out') args.out = value();
     else if (a === '--tolerance') args.tolerance = positiveNumber(a, value());
     else if (a === '--max-keys') args.maxKeys = wholeNumber(a, value(), 2);
     else if (a === '--camera') args.camera = wholeNumber(a, value(), 1);
-    else if (a === '--fov') args.fovDeg = positiveNumber(a, value());
+    else if (a === '--fov') args.fovDeg = positiveNumber(a, value(), LIMITS.fovMin, LIMITS.fovMax);
     else if (a === '--unit-scale') args.unitScale = positiveNumber(a, value());
-    else if (a === '--aspect') args.aspect = positiveNumber(a, value());
+    else if (a === '--aspect') args.aspect = positiveNumber(a, value(), LIMITS.aspectMin, LIMITS.aspectMax);
     else if (a.startsWith('--')) throw new UsageError(`unknown option ${a}`);
     else if (args.input === undefined) args.input = a;
     else throw new UsageError(`unexpected argument "${a}" (one recording only)`);
-  }
+  });
   if (args.input === undefined) throw new UsageError('missing <recording>');
   if (args.maxKeys !== undefined && args.maxKeys > LIMITS.maxKeyframes) throw new UsageError(`--max-keys is at most ${LIMITS.maxKeyframes} (the document's limit)`);
-  if (args.fovDeg !== undefined && !(args.fovDeg >= LIMITS.fovMin && args.fovDeg <= LIMITS.fovMax)) throw new UsageError(`--fov must be between ${LIMITS.fovMin} and ${LIMITS.fovMax} degrees`);
-  if (args.aspect !== undefined && !(args.aspect >= LIMITS.aspectMin && args.aspect <= LIMITS.aspectMax)) throw new UsageError(`--aspect must be between ${LIMITS.aspectMin} and ${LIMITS.aspectMax}`);
   return { tolerance: DEFAULT_FIT_TOLERANCE, maxKeys: LIMITS.maxKeyframes, aspect: DEFAULT_ASPECT, ...args, input: args.input };
 }
 

@@ -153,7 +153,7 @@ async function build(host: HTMLElement): Promise<TestTargets> {
 
   toolbar.append(
     el('div', { className: 'brand' }, el('span', { className: 'brand-mark', 'aria-hidden': 'true' }), el('span', { text: 'OptFlowCam' })),
-    el('label', { className: 'toolbar-field', for: 'scene-select' }, el('span', { text: 'Scene' }), scenes.select),
+    el('label', { className: 'toolbar-field', for: 'scene-select' }, el('span', { className: 'toolbar-field-name', text: 'Scene' }), scenes.select),
     button('open-scene', true),
     scenes.fileInput,
     el('span', { className: 'toolbar-sep', 'aria-hidden': 'true' }),
@@ -171,9 +171,9 @@ async function build(host: HTMLElement): Promise<TestTargets> {
     button('render-video'),
     button('copy-share-link'),
     button('copy-player-link'),
-    button('publish', true),
+    button('publish', true, 'btn-compact'),
     el('span', { className: 'toolbar-sep', 'aria-hidden': 'true' }),
-    button('camera-view', true),
+    button('camera-view', true, 'btn-compact'),
     button('frame-scene'),
     button('frame-path'),
     button('help'),
