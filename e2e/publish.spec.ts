@@ -12,6 +12,7 @@ import { fileURLToPath } from 'node:url';
 import { EditorPage } from './fixtures';
 import { startE2eShareServer, type E2eShareServer } from './shareServer';
 import { makeGlb } from '../web/server/testing';
+import { l1, screenshotImage, type Image } from './pixels';
 
 const FIXTURES = fileURLToPath(new URL('fixtures', import.meta.url));
 const CUBE = readFileSync(join(FIXTURES, 'orange-cube.glb'));
@@ -19,6 +20,14 @@ const CUBE = readFileSync(join(FIXTURES, 'orange-cube.glb'));
 const CUBE_ORANGE: [number, number, number] = [202, 133, 50];
 
 let server: E2eShareServer;
+
+/** Pixels of `image` within a summed channel distance of 60 from the cube's orange. */
+function orangePixels(image: Image): number {
+  let n = 0;
+  const { rgba } = image;
+  for (let i = 0; i < rgba.length; i += 4) if (l1([rgba[i]!, rgba[i + 1]!, rgba[i + 2]!], CUBE_ORANGE) < 60) n++;
+  return n;
+}
 
 const test = base.extend<{ pageErrors: string[] }>({
   pageErrors: async ({ page }, use) => {
@@ -103,6 +112,20 @@ test('own glTF + keyframes → Publish → a fresh browser opens the link with t
     await other.page.screenshot({ path: testInfo.outputPath('opened-shot.png') });
     const orange = await viewer.countPixels(CUBE_ORANGE, 60);
     expect(orange, 'the orange cube is not rendered in the opened shot').toBeGreaterThan(2000);
+
+    // The same short link with ?player: the player, with the uploaded scene, plays the shot.
+    await other.page.goto(`${url}?player`);
+    await other.page.waitForFunction(() => (window as { __optflowcamPlayer?: unknown }).__optflowcamPlayer !== undefined);
+    const playerCanvas = other.page.getByTestId('player-canvas');
+    await expect(playerCanvas).toBeVisible();
+    await expect(other.page.getByRole('button', { name: 'Add keyframe' })).toHaveCount(0);
+    const time = other.page.getByRole('slider', { name: 'Time' });
+    await other.page.getByRole('button', { name: 'Play' }).click();
+    await expect.poll(async () => Number(await time.inputValue())).toBeGreaterThan(0.3);
+    await other.page.getByRole('button', { name: 'Pause' }).click();
+    const { image } = await screenshotImage(playerCanvas, testInfo.outputPath('published-player.png'));
+    expect(orangePixels(image), 'the orange cube is not rendered in the player').toBeGreaterThan(2000);
+    await expect(other.page.getByRole('link', { name: 'Open in editor' })).toHaveAttribute('href', url);
   } finally {
     await other.close();
   }
