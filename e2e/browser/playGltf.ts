@@ -4,6 +4,7 @@
  */
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
+import { playOnce } from '../../web/export/testing/playClips';
 
 export interface PlayedCamera {
   meshes: number;
@@ -16,13 +17,7 @@ export async function playCamera(bytes: number[], times: number[]): Promise<Play
   const gltf = await new GLTFLoader().parseAsync(new Uint8Array(bytes).buffer, '');
   let meshes = 0;
   gltf.scene.traverse((o) => (meshes += (o as THREE.Mesh).isMesh ? 1 : 0));
-  const mixer = new THREE.AnimationMixer(gltf.scene);
-  for (const clip of gltf.animations) {
-    const action = mixer.clipAction(clip);
-    action.setLoop(THREE.LoopOnce, 1);
-    action.clampWhenFinished = true;
-    action.play();
-  }
+  const mixer = playOnce(gltf.scene, gltf.animations);
   const camera = gltf.cameras[0];
   const eyes = times.map((t): [number, number, number] => {
     mixer.setTime(t);

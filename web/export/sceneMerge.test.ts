@@ -6,6 +6,7 @@ import { GLTFLoader, type GLTF } from 'three/examples/jsm/loaders/GLTFLoader.js'
 import { writeGlb, YFOV_POINTER } from './gltf';
 import { poseAt, sampleCount } from './pose';
 import { lookAtSamples } from './testing/samples';
+import { playOnce } from './testing/playClips';
 
 const cube = new Uint8Array(readFileSync(new URL('../../e2e/fixtures/orange-cube.glb', import.meta.url)));
 const ASPECT = 16 / 9;
@@ -26,13 +27,7 @@ async function expectValid(bytes: Uint8Array): Promise<void> {
 
 /** Plays the file's camera animation at sample `i`'s time; world eye and quaternion. */
 function playedPose(gltf: GLTF, cameraIndex: number, time: number): { eye: number[]; q: number[] } {
-  const mixer = new THREE.AnimationMixer(gltf.scene);
-  for (const clip of gltf.animations) {
-    const action = mixer.clipAction(clip);
-    action.setLoop(THREE.LoopOnce, 1);
-    action.clampWhenFinished = true;
-    action.play();
-  }
+  const mixer = playOnce(gltf.scene, gltf.animations);
   mixer.setTime(time);
   gltf.scene.updateMatrixWorld(true);
   const camera = gltf.cameras[cameraIndex] as THREE.PerspectiveCamera;
