@@ -16,6 +16,10 @@ test('keyframes 1e-5 s apart next to 1 s: a clear message naming them, no path d
   await expect(editor.status).toContainText(message);
   await expect(editor.page.getByText(/Cannot be computed:/)).toContainText(message);
   expect(await editor.samples()).toEqual([]);
+  // The keyframe list tells the two close times apart.
+  await expect(editor.options().nth(0)).toHaveAccessibleName('Keyframe A at 0.00000 s');
+  await expect(editor.options().nth(1)).toHaveAccessibleName('Keyframe B at 0.00001 s');
+  await expect(editor.options().nth(2)).toHaveAccessibleName('Keyframe C at 1.00 s');
   await editor.nextFrame();
   await editor.page.screenshot({ path: testInfo.outputPath('uneven-refused.png') });
   // Spaced by distance, the same keyframes give a finite path.

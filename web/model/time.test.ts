@@ -1,6 +1,6 @@
 import { describe, it, expect } from 'vitest';
 import { createDocument } from './document';
-import { clampTime, duration, frameCount, frameToTime, sampleTimes, stepFrame, timeRange, timeToFrame } from './time';
+import { clampTime, distinctTimeLabels, duration, frameCount, frameToTime, sampleTimes, stepFrame, timeRange, timeToFrame } from './time';
 import { testDocument, testKey } from './testing';
 
 describe('duration and frames', () => {
@@ -78,5 +78,20 @@ describe('sampleTimes', () => {
   it('refuses a bad count', () => {
     expect(() => sampleTimes(testDocument(), -1)).toThrow(RangeError);
     expect(() => sampleTimes(testDocument(), 2.5)).toThrow(/whole number/);
+  });
+});
+
+describe('distinctTimeLabels', () => {
+  it('two decimals when they tell the keyframes apart', () => {
+    expect(distinctTimeLabels([0, 4, 8, 11.5])).toEqual(['0.00 s', '4.00 s', '8.00 s', '11.50 s']);
+  });
+  it('keyframes closer than 0.01 s get the decimals that separate them, both alike', () => {
+    expect(distinctTimeLabels([0, 1e-5, 1])).toEqual(['0.00000 s', '0.00001 s', '1.00 s']);
+    expect(distinctTimeLabels([2, 2.004, 2.5])).toEqual(['2.000 s', '2.004 s', '2.50 s']);
+  });
+  it('at most nine decimals, and equal times stay equal', () => {
+    expect(distinctTimeLabels([1, 1 + 1e-12])).toEqual(['1.000000000 s', '1.000000000 s']);
+    expect(distinctTimeLabels([3, 3])).toEqual(['3.00 s', '3.00 s']);
+    expect(distinctTimeLabels([])).toEqual([]);
   });
 });

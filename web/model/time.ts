@@ -80,3 +80,21 @@ export function sampleTimes(doc: CameraDocument, count: number): Float64Array {
   out[count - 1] = last;
   return out;
 }
+
+/** Decimals a keyframe time is shown with by default, and at most. */
+const TIME_DECIMALS = 2;
+const MAX_TIME_DECIMALS = 9;
+
+/**
+ * Labels for sorted keyframe times ("4.00 s"), each with as many decimals (2 to 9) as
+ * it needs to differ from its neighbours' labels: keyframes 1e-5 s apart read "0.00000 s"
+ * and "0.00001 s", not twice "0.00 s".
+ */
+export function distinctTimeLabels(times: readonly number[]): string[] {
+  return times.map((t, i) => {
+    const neighbours = [times[i - 1], times[i + 1]].filter((o): o is number => o !== undefined && o !== t);
+    let d = TIME_DECIMALS;
+    while (d < MAX_TIME_DECIMALS && neighbours.some((o) => o.toFixed(d) === t.toFixed(d))) d++;
+    return `${t.toFixed(d)} s`;
+  });
+}

@@ -6,7 +6,8 @@
 import type { Action, ActionId } from '../actions';
 import type { Commands } from '../commands';
 import { keyframeLabels } from '../../model/document';
-import { el, formatSeconds, replaceChildren } from '../dom';
+import { distinctTimeLabels } from '../../model/time';
+import { el, replaceChildren } from '../dom';
 import { actionButton } from './actionButton';
 
 const KEY_ACTIONS: ActionId[] = ['go-to-keyframe', 'set-to-view', 'pick-poi', 'duplicate-keyframe', 'delete-keyframe'];
@@ -41,9 +42,10 @@ export function createKeyframePanel(commands: Commands, actions: readonly Action
     if (rendered[0] === keys && rendered[1] === selectedId) return;
     rendered = [keys, selectedId];
     const labels = keyframeLabels(keys);
+    const times = distinctTimeLabels(keys.map((k) => k.time));
     replaceChildren(
       list,
-      ...keys.map((k) => {
+      ...keys.map((k, i) => {
         const label = labels.get(k.id) ?? '?';
         const selected = k.id === selectedId;
         const item = el(
@@ -52,7 +54,7 @@ export function createKeyframePanel(commands: Commands, actions: readonly Action
             role: 'option',
             id: `keyframe-option-${k.id}`,
             'aria-selected': String(selected),
-            'aria-label': `Keyframe ${label} at ${formatSeconds(k.time)}${k.origin === 'inserted' ? ' (inserted)' : ''}`,
+            'aria-label': `Keyframe ${label} at ${times[i]}${k.origin === 'inserted' ? ' (inserted)' : ''}`,
             className: `keyframe-item${selected ? ' selected' : ''}`,
             onclick: () => commands.select(k.id),
             ondblclick: () => {
@@ -61,7 +63,7 @@ export function createKeyframePanel(commands: Commands, actions: readonly Action
             },
           },
           el('span', { className: `key-badge${k.origin === 'inserted' ? ' inserted' : ''}`, text: label }),
-          el('span', { className: 'key-time', text: formatSeconds(k.time) }),
+          el('span', { className: 'key-time', text: times[i] }),
           el('span', { className: 'key-origin', text: k.origin === 'inserted' ? 'inserted' : `${k.fov.toFixed(0)}° fov` }),
         );
         return item;
