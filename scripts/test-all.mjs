@@ -6,6 +6,7 @@
 //   4. vitest (web/ and cli/ unit tests, the core through wasm)
 //   5. Playwright e2e in headless Chromium
 import { spawnSync } from 'node:child_process';
+import { existsSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
@@ -21,6 +22,21 @@ const stages = [
   ['e2e tests (Playwright)', 'npx', ['playwright', 'test']],
 ];
 
+// The real clients some tests use (README "Two commands"). Without one, those tests skip
+// with a message — except in CI, where they fail; say so once, up front and at the end.
+const runs = (cmd, flag = '-version') => spawnSync(cmd, [flag], { stdio: 'ignore', timeout: 60_000 }).status === 0;
+const bpyPythons = [process.env.OPTFLOWCAM_BPY_PYTHON, '/opt/optflowcam-bpy/bin/python', join(root, '.venv-bpy/bin/python')].filter(Boolean);
+const missing = [
+  !(runs('ffprobe') && runs('ffmpeg')) && 'ffmpeg (apt-get install ffmpeg): the rendered-video decoder checks',
+  !runs('blender', '--version') && 'Blender 3.4+ (apt-get install blender python3-numpy): the Blender import of our glTF export',
+  !bpyPythons.some((p) => existsSync(p)) && 'Blender 5 as bpy (python3.11 -m venv /opt/optflowcam-bpy && /opt/optflowcam-bpy/bin/pip install bpy): the Blender camera import test',
+].filter(Boolean);
+const inCi = process.env.CI === 'true' || process.env.CI === '1';
+const missingNote = missing.map((m) => `    - ${m}`).join('\n');
+if (missing.length > 0) {
+  console.log(`\n=== ${inCi ? 'missing in CI (these tests will fail)' : 'these tests will be skipped'}; install:\n${missingNote}`);
+}
+
 const started = Date.now();
 for (const [name, cmd, args] of stages) {
   console.log(`\n=== ${name}: ${cmd} ${args.join(' ')}`);
@@ -34,3 +50,4 @@ for (const [name, cmd, args] of stages) {
   console.log(`=== ok: ${name} (${secs} s)`);
 }
 console.log(`\n=== all tests passed in ${((Date.now() - started) / 1000).toFixed(0)} s`);
+if (missing.length > 0 && !inCi) console.log(`=== skipped for lack of a real client (install to run them):\n${missingNote}`);
