@@ -24,9 +24,9 @@ function has(cmd, args = ['--version']) {
   return r.status === 0 ? r.stdout.trim() : null;
 }
 
-function run(cmd, args) {
+function run(cmd, args, env = process.env) {
   // In --quiet mode (the export CLI) build chatter goes to stderr, keeping stdout for the tool.
-  const r = spawnSync(cmd, args, { cwd: root, stdio: ['ignore', quiet ? process.stderr : 'inherit', 'inherit'] });
+  const r = spawnSync(cmd, args, { cwd: root, env, stdio: ['ignore', quiet ? process.stderr : 'inherit', 'inherit'] });
   if (r.status !== 0) fail(`\`${cmd} ${args.join(' ')}\` failed (exit ${r.status ?? r.signal})`);
 }
 
@@ -55,7 +55,13 @@ if (!cli || !cli.includes(pinned)) {
   run('cargo', ['install', 'wasm-bindgen-cli', '--version', pinned]);
 }
 
-run('cargo', ['build', '-p', 'optflowcam-core', '--target', TARGET, '--release', '--quiet']);
+// WebAssembly SIMD (every current browser; Node 16.4+): the spline evaluates two
+// samples per instruction (core-rs/src/lanes.rs). Only the wasm target gets the flag.
+const SIMD = '-C target-feature=+simd128';
+run('cargo', ['build', '-p', 'optflowcam-core', '--target', TARGET, '--release', '--quiet'], {
+  ...process.env,
+  CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUSTFLAGS: SIMD,
+});
 
 const js = join(pkgDir, 'optflowcam_core.js');
 const stale = !existsSync(js) || statSync(js).mtimeMs < statSync(wasmFile).mtimeMs;
@@ -66,7 +72,7 @@ if (stale) {
   const wasmOpt = join(root, 'node_modules', '.bin', 'wasm-opt');
   if (existsSync(wasmOpt)) {
     const out = join(pkgDir, 'optflowcam_core_bg.wasm');
-    run(wasmOpt, ['-O3', out, '-o', out]);
+    run(wasmOpt, ['-O3', '--enable-simd', out, '-o', out]);
   } else {
     console.log('build-core: wasm-opt not installed (npm install), keeping the unoptimised module');
   }

@@ -19,13 +19,22 @@
 
 use crate::camera::Camera;
 use crate::geodesic::{Geodesic, GeodesicStepper, STEPPER_RESEED};
+use crate::lanes::F2;
 use crate::log_geodesic::{LogCamera, LogGeodesic};
+use crate::pair_pyramid::{path_pair, CameraPair};
 use crate::rotation::rotation_between;
 use glam::DQuat;
 
 /// Whether two time steps are the same up to rounding of the sample times.
 fn same_step(dt: f64, step: f64) -> bool {
     (dt - step).abs() <= 1e-9 * step
+}
+
+/// A sample time in segment `seg` with its level-1 cameras `A_i`.
+struct Level1 {
+    seg: usize,
+    t: f64,
+    a: [Camera; 3],
 }
 
 /// The three levels of the pyramid at one time, for inspection (gap detection).
@@ -280,6 +289,9 @@ impl CatmullRom {
     /// Evaluates at sorted `times`, handing each camera to `emit`; no allocation
     /// per sample, and the segment search only moves forward.
     ///
+    /// Samples go through the pyramid two at a time (`crate::pair_pyramid`),
+    /// knots one at a time.
+    ///
     /// Runs of equally spaced times (the common case: frames, uniform samples)
     /// advance the level-1 geodesics with [`GeodesicStepper`]s instead of
     /// evaluating their closed form, re-seeded at each segment, at knots and
@@ -290,6 +302,8 @@ impl CatmullRom {
         let mut seg = 0;
         // (segment, last time, step, steps since seeding, the three level-1 steppers)
         let mut run: Option<(usize, f64, f64, usize, [GeodesicStepper; 3])> = None;
+        // A sample with its level-1 cameras, waiting for a second one to share the pair pyramid.
+        let mut waiting: Option<Level1> = None;
         for (k, &t) in times.iter().enumerate() {
             // The same segment as `segment_of`: a knot belongs to the segment on its right.
             while seg + 1 < self.segments.len() && t >= self.knots[seg + 1] {
@@ -311,7 +325,45 @@ impl CatmullRom {
                     self.level1(seg, t)
                 }
             };
-            emit(t, self.path_at(seg, t, &a));
+            let sample = Level1 { seg, t, a };
+            // Knots take the scalar pyramid, whose geodesics return their endpoints exactly.
+            if on_knot {
+                if let Some(w) = waiting.take() {
+                    self.emit_one(&w, &mut emit);
+                }
+                self.emit_one(&sample, &mut emit);
+            } else if let Some(first) = waiting.take() {
+                self.emit_two(&first, &sample, &mut emit);
+            } else {
+                waiting = Some(sample);
+            }
+        }
+        if let Some(w) = waiting {
+            self.emit_one(&w, &mut emit);
+        }
+    }
+
+    /// The path at one sample from its level-1 cameras.
+    fn emit_one(&self, s: &Level1, emit: &mut impl FnMut(f64, Camera)) {
+        emit(s.t, self.path_at(s.seg, s.t, &s.a));
+    }
+
+    /// The path at two samples through the pair pyramid (`crate::pair_pyramid`),
+    /// or one by one where a lane needs the scalar pyramid.
+    fn emit_two(&self, first: &Level1, second: &Level1, emit: &mut impl FnMut(f64, Camera)) {
+        let a = [0, 1, 2].map(|i| CameraPair::new(&first.a[i], &second.a[i]));
+        let (k0, k1) = (self.segments[first.seg].t, self.segments[second.seg].t);
+        let knots = [0, 1, 2, 3].map(|j| F2::new(k0[j], k1[j]));
+        match path_pair(&a, F2::new(first.t, second.t), knots, self.rho * self.rho) {
+            Some(c) => {
+                let [c0, c1] = c.split();
+                emit(first.t, c0);
+                emit(second.t, c1);
+            }
+            None => {
+                self.emit_one(first, emit);
+                self.emit_one(second, emit);
+            }
         }
     }
 
