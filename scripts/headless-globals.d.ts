@@ -13,3 +13,7 @@ declare class TextDecoder {
   decode(input?: ArrayBufferView | ArrayBuffer): string;
 }
 type BufferSource = ArrayBufferView | ArrayBuffer;
+/** Only the feature check of web/core/index.ts (coreLoadFailure). */
+declare namespace WebAssembly {
+  function validate(bytes: BufferSource): boolean;
+}

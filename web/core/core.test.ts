@@ -5,7 +5,7 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import type { Keyframe, Settings, Vec3 } from '../model/document';
 import { DEFAULT_SETTINGS, keyframeFromView } from '../model/document';
 import { keyframesFromVectors } from './vectorKeys';
-import { CoreError, loadCoreSync, MSR_STRIDE, SAMPLE, SAMPLE_STRIDE, type Core } from './index';
+import { CoreError, coreLoadFailure, loadCoreSync, MSR_STRIDE, SAMPLE, SAMPLE_STRIDE, type Core } from './index';
 import { loadCases, strictMisses, VECTORS, type VCamera, type VCase } from './testing';
 
 const ROOT = join(__dirname, '..', '..');
@@ -180,5 +180,24 @@ describe('gaps through the facade', () => {
       expect(Math.hypot(...k.eyeOffset)).toBeGreaterThan(0);
       k.eye.forEach((e, j) => expect(e).toBe(k.poi[j]! + k.eyeOffset[j]!));
     }
+  });
+});
+
+describe('loading', () => {
+  it('names missing WebAssembly SIMD, which the core is built with, instead of a compile error', () => {
+    expect(coreLoadFailure(new Error('boom'))).toBe('The WebAssembly core could not be loaded: boom');
+    const withoutSimd = coreLoadFailure(new WebAssembly.CompileError('invalid opcode 0xfd'), () => false);
+    expect(withoutSimd).toContain('lacks WebAssembly SIMD');
+    expect(withoutSimd).toContain('Safari 16.4+');
+  });
+
+  it('probes with a module that needs SIMD and nothing else', () => {
+    let probe: Uint8Array<ArrayBuffer> | undefined;
+    coreLoadFailure(undefined, (bytes) => ((probe = bytes), true));
+    expect(WebAssembly.validate(probe!)).toBe(true);
+    // The same module with its SIMD prefix byte (0xfd) replaced is invalid: the probe tests that instruction.
+    const broken = probe!.slice();
+    broken[broken.indexOf(0xfd)] = 0xff;
+    expect(WebAssembly.validate(broken)).toBe(false);
   });
 });

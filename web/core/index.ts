@@ -98,13 +98,28 @@ function makeCore(): Core {
   };
 }
 
+/**
+ * The smallest module with a SIMD instruction, `(func (result v128) i32.const 0
+ * i8x16.splat i8x16.popcnt)`: the core is built with WebAssembly SIMD
+ * (scripts/build-core.mjs), which a browser must support to compile it.
+ */
+const SIMD_PROBE = new Uint8Array([0, 97, 115, 109, 1, 0, 0, 0, 1, 5, 1, 96, 0, 1, 123, 3, 2, 1, 0, 10, 10, 1, 8, 0, 65, 0, 253, 15, 253, 98, 11]);
+
+/** What to tell the user when the core failed to load: the missing SIMD support by name, else the error. */
+export function coreLoadFailure(error: unknown, validate: (bytes: Uint8Array<ArrayBuffer>) => boolean = (b) => WebAssembly.validate(b)): string {
+  if (!validate(SIMD_PROBE)) {
+    return 'This browser cannot run the WebAssembly core: it lacks WebAssembly SIMD (supported by Chrome and Edge 91+, Firefox 89+, Safari 16.4+). Update the browser or open the editor in another one.';
+  }
+  return `The WebAssembly core could not be loaded: ${errorMessage(error)}`;
+}
+
 let loaded: Promise<Core> | undefined;
 
 /** Loads the core in the browser (fetches the .wasm next to the bindings). */
 export function loadCore(): Promise<Core> {
   loaded ??= init().then(makeCore, (e: unknown) => {
     loaded = undefined;
-    throw new CoreError(`The WebAssembly core could not be loaded: ${errorMessage(e)}`);
+    throw new CoreError(coreLoadFailure(e));
   });
   return loaded;
 }
