@@ -295,8 +295,11 @@ impl CatmullRom {
     /// Runs of equally spaced times (the common case: frames, uniform samples)
     /// advance the level-1 geodesics with [`GeodesicStepper`]s instead of
     /// evaluating their closed form, re-seeded at each segment, at knots and
-    /// every [`STEPPER_RESEED`] steps; the result agrees with [`Self::at`] to
-    /// about `1e-14` relative.
+    /// every [`STEPPER_RESEED`] steps. The result agrees with [`Self::at`] to
+    /// about `1e-14` relative on ordinary paths, and within `1e-12` for random
+    /// keyframes at scales from 1e-15 to 1e15 with knot ratios up to 16
+    /// (`tests/invariants.rs`); far outside the keyframes, extrapolation
+    /// amplifies the roundings of both.
     pub fn sample_sorted(&self, times: &[f64], mut emit: impl FnMut(f64, Camera)) {
         debug_assert!(times.windows(2).all(|w| w[0] <= w[1]));
         let mut seg = 0;

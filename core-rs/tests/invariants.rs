@@ -5,7 +5,7 @@ mod common;
 
 use glam::DVec3;
 use optflowcam_core::{
-    distance, find_gaps, CameraPath, Camera, CatmullRom, Geodesic, Method, UserKey, PAPER_RHO,
+    angle_between, distance, find_gaps, CameraPath, Camera, CatmullRom, Geodesic, Method, UserKey, PAPER_RHO,
 };
 use common::camera_at;
 use proptest::prelude::*;
@@ -77,6 +77,49 @@ proptest! {
         for i in 0..=50 {
             let c = spline.at(last * f64::from(i) / 50.0);
             prop_assert!(finite(&c), "sample {}: {:?}", i, c);
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(200))]
+
+    /// Sorted sampling (level-1 steppers, two samples per pair pyramid, knots
+    /// one at a time) gives the cameras of pointwise evaluation, at scales from
+    /// 1e-15 to 1e15, from the first to the last keyframe. Knot ratios stay
+    /// within 16 and times within the keyframes: beyond, the pyramid's
+    /// extrapolation amplifies roundings (a stepper's ulps as much as the closed
+    /// form's) past 1e-10, and `tests/limits.rs` checks what holds there (finite output).
+    #[test]
+    fn sorted_sampling_is_pointwise_evaluation(
+        keys in (-15i32..=15).prop_flat_map(|e| prop::collection::vec(camera_at(10f64.powi(e)), 2..7)),
+        steps in prop::collection::vec(0.25..4.0f64, 6),
+        count in 2usize..300,
+    ) {
+        let mut knots = vec![0.0];
+        for s in steps.iter().take(keys.len() - 1) {
+            knots.push(knots.last().unwrap() + s);
+        }
+        let spline = CatmullRom::new(&keys, &knots, PAPER_RHO);
+        let last = *knots.last().unwrap();
+        let mut times: Vec<f64> = (0..count).map(|i| last * i as f64 / (count - 1) as f64).collect();
+        times.extend_from_slice(&knots);
+        times.sort_by(f64::total_cmp);
+        let mut sampled = Vec::with_capacity(times.len());
+        spline.sample_sorted(&times, |t, c| sampled.push((t, c)));
+        prop_assert_eq!(sampled.len(), times.len());
+        for (t, c) in sampled {
+            let want = spline.at(t);
+            if !finite(&want) {
+                continue; // beyond the f64 range of the path (crate::limits); not what this compares
+            }
+            prop_assert!(finite(&c), "t = {}: {:?}, pointwise {:?}", t, c, want);
+            // Relative to the camera's own size: far outside the keyframes `s` can
+            // be 1e-40 of |m|, where a rounding of `m` is a large metric distance.
+            let scale = want.s.max(want.m.length());
+            let (dm, ds, angle) = ((c.m - want.m).length() / scale, (c.s - want.s).abs() / want.s, angle_between(c.q, want.q));
+            prop_assert!(dm < 1e-10 && ds < 1e-10 && angle < 1e-10,
+                "t = {}: sorted {:?} vs pointwise {:?} (m {:e}, s {:e}, angle {:e})", t, c, want, dm, ds, angle);
         }
     }
 }
