@@ -69,6 +69,19 @@ test('scrubs, plays and pauses', async ({ editor }) => {
   await expect.poll(() => editor.playhead()).toBeGreaterThan(paused);
 });
 
+test('the timeline track stays put while the playhead moves past 10 s', async ({ editor }) => {
+  const track = editor.page.getByTestId('timeline-track');
+  await editor.timeSlider.press('Home');
+  await expect(editor.timeSlider).toHaveAttribute('aria-valuenow', '0.0000');
+  const atStart = (await track.boundingBox())!;
+  await editor.timeSlider.press('End');
+  // aria-valuenow is written in the same refresh as the readout beside the track.
+  await expect(editor.timeSlider).toHaveAttribute('aria-valuenow', '15.0000');
+  const atEnd = (await track.boundingBox())!;
+  expect(atEnd.x, 'track left edge at the end vs at 0 s').toBe(atStart.x);
+  expect(atEnd.width, 'track width at the end vs at 0 s').toBe(atStart.width);
+});
+
 test('undo and redo every change, by button and keyboard', async ({ editor }) => {
   const initial = await editor.keyframeCount();
   await editor.button('Add keyframe').click();

@@ -39,7 +39,11 @@ function rulerStep(span: number, target: number): number {
 export function createTimeline(commands: Commands, playback: Playback, actions: readonly Action[]): HTMLElement {
   const { editor } = commands;
   const byId = (id: ActionId) => actions.find((a) => a.id === id)!;
-  const readout = el('span', { className: 'time-readout' });
+  // The readout is as wide as its text at the path's end (hidden sizer in the same grid cell),
+  // so the track and the speed plot aligned with it do not shift while the playhead moves.
+  const readoutText = el('span', { className: 'time-readout-text' });
+  const readoutSizer = el('span', { className: 'time-readout-sizer', 'aria-hidden': 'true' });
+  const readout = el('span', { className: 'time-readout' }, readoutText, readoutSizer);
   const ruler = el('div', { className: 'ruler' });
   const markers = el('div', { className: 'markers' });
   const gapTicks = el('div', { className: 'gap-ticks' });
@@ -153,7 +157,9 @@ export function createTimeline(commands: Commands, playback: Playback, actions: 
     playhead.setAttribute('aria-valuemax', String(Math.max(t1, 0)));
     playhead.setAttribute('aria-valuenow', t.toFixed(4));
     playhead.setAttribute('aria-valuetext', `${formatSeconds(t)}, frame ${timeToFrame(t, fps)}`);
-    readout.textContent = `${t.toFixed(2)} s  ·  frame ${timeToFrame(t, fps)}${keys.length >= 2 ? ` / ${timeToFrame(t1 - t0, fps)}` : ''}`;
+    const readoutAt = (time: number) => `${time.toFixed(2)} s  ·  frame ${timeToFrame(time, fps)}${keys.length >= 2 ? ` / ${timeToFrame(t1 - t0, fps)}` : ''}`;
+    readoutText.textContent = readoutAt(t);
+    readoutSizer.textContent = readoutAt(Math.max(t, t1));
     playButton.replaceChildren();
     playButton.appendChild(icon(playing ? 'pause' : 'play', 'fill'));
     span.hidden = keys.length < 2;
