@@ -69,6 +69,16 @@ test('scrubs, plays and pauses', async ({ editor }) => {
   await expect.poll(() => editor.playhead()).toBeGreaterThan(paused);
 });
 
+test('Space plays while the Time slider has the focus (after stepping with the arrow keys)', async ({ editor }) => {
+  await editor.timeSlider.focus();
+  await editor.timeSlider.press('ArrowRight');
+  await expect(editor.timeSlider).toBeFocused();
+  await editor.page.keyboard.press('Space');
+  await expect(editor.button('Pause')).toBeVisible();
+  await editor.page.keyboard.press('Space');
+  await expect(editor.button('Play')).toBeVisible();
+});
+
 test('the timeline track stays put while the playhead moves past 10 s', async ({ editor }) => {
   const track = editor.page.getByTestId('timeline-track');
   await editor.timeSlider.press('Home');

@@ -129,8 +129,8 @@ export function installShortcuts(actions: readonly Action[], target: Window = wi
     if (isTextInput(event.target) && event.key !== 'Escape') return;
     const focused = event.target instanceof HTMLElement ? event.target : null;
     if (focused?.closest('[role="dialog"]') && event.key !== 'Escape') return;
-    // A focused button already handles Space/Enter itself.
-    if (focused && (focused.tagName === 'BUTTON' || focused.getAttribute('role') === 'slider') && (event.key === ' ' || event.key === 'Enter')) return;
+    // A focused button already handles Space/Enter itself (the Time slider does not: Space plays there too).
+    if (focused?.tagName === 'BUTTON' && (event.key === ' ' || event.key === 'Enter')) return;
     const action = actionForKey(actions, event);
     if (!action) return;
     event.preventDefault();
