@@ -7,6 +7,9 @@
 import { stepFrame } from '../model/time';
 import type { Editor } from './editor';
 
+/** The longest wall-clock step of one frame (a stalled tab resumes where it was, not 10 s later). */
+const MAX_FRAME_STEP_MS = 250;
+
 export class Playback {
   private frame = 0;
   private last = 0;
@@ -51,8 +54,9 @@ export class Playback {
     if (!editor.state.playing) return;
     const [t0, t1] = editor.pathRange;
     if (!(t1 > t0)) return this.pause();
-    let t = editor.state.playhead + Math.min(now - this.last, 250) / 1000;
-    this.last = now;
+    // A frame's timestamp is when the frame began, which can precede play(): never step back.
+    let t = editor.state.playhead + Math.min(Math.max(now - this.last, 0), MAX_FRAME_STEP_MS) / 1000;
+    this.last = Math.max(now, this.last);
     if (t >= t1) {
       if (editor.prefs.loop) {
         t = t0 + ((t - t0) % (t1 - t0));
