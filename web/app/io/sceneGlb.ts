@@ -16,12 +16,29 @@ export interface SceneGlb {
   warnings: string[];
 }
 
+/**
+ * One GLTFExporter console warning in words: its text without the "THREE.GLTFExporter:"
+ * prefix, and the objects it passes named by type and name (`HemisphereLight "sky"`), never
+ * as "[object Object]".
+ */
+export function exporterWarning(args: readonly unknown[]): string {
+  const words = args.map((arg) => {
+    if (typeof arg === 'string') return arg;
+    if (typeof arg === 'object' && arg !== null && typeof (arg as { type?: unknown }).type === 'string') {
+      const { type, name } = arg as { type: string; name?: unknown };
+      return typeof name === 'string' && name !== '' ? `(${type} "${name}")` : `(${type})`;
+    }
+    return typeof arg === 'object' || typeof arg === 'function' ? '' : String(arg);
+  });
+  return words.filter((w) => w !== '').join(' ').replace(/^THREE\.GLTFExporter:\s*/, '');
+}
+
 /** Exports `root` (with its descendants, visible ones only) as a binary glTF. */
 export async function sceneToGlb(root: THREE.Object3D): Promise<SceneGlb> {
   const warnings = new Set<string>();
   const warn = console.warn;
   // GLTFExporter reports what it drops through console.warn; collect it for the user.
-  console.warn = (...args: unknown[]) => void warnings.add(args.map(String).join(' ').replace(/^THREE\.GLTFExporter:\s*/, ''));
+  console.warn = (...args: unknown[]) => void warnings.add(exporterWarning(args));
   try {
     const result = await new GLTFExporter().parseAsync(root, { binary: true, onlyVisible: true });
     if (!(result instanceof ArrayBuffer)) throw new Error('the exporter returned JSON instead of a .glb');
