@@ -1,6 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import { createDocument } from '../../model/document';
 import { documentFileText, isDocumentFileName, readDocumentText } from './documentFile';
+import { writeBakedJson } from '../../export/baked';
+import { lookAtSamples } from '../../export/testing/samples';
 
 const doc = {
   ...createDocument({ kind: 'sample', id: 'tabletop' }),
@@ -41,5 +43,16 @@ describe('project JSON files', () => {
   it('routes .json files (any case) as documents', () => {
     expect(isDocumentFileName('path.JSON')).toBe(true);
     expect(isDocumentFileName('scene.glb')).toBe(false);
+  });
+});
+
+describe('a baked camera recording given as a project', () => {
+  it('says it is a recording and names Import camera path…, the way to open it', () => {
+    const read = readDocumentText(writeBakedJson(lookAtSamples({ offset: [0, 0, 0], fps: 30 }), 30), 'shot.baked.json');
+    expect(read.ok).toBe(false);
+    if (!read.ok) {
+      expect(read.message).toBe('"shot.baked.json" is a baked camera recording (Export… → Baked cameras, JSON), not a project: open it with Import camera path… to turn it into keyframes. The current document is unchanged.');
+      expect(read.details).toEqual(['This is a baked camera recording (Export… → Baked cameras, JSON), not a project: open it with Import camera path… to turn it into keyframes.']);
+    }
   });
 });

@@ -6,6 +6,7 @@
 
 import type { CameraDocument } from '../../model/document';
 import { issueLines, parseDocumentText } from '../../model/parseText';
+import { BAKED_FORMAT } from '../../export/baked';
 
 export type DocumentReadResult =
   | { ok: true; document: CameraDocument; migratedFrom?: number }
@@ -21,8 +22,22 @@ export function isDocumentFileName(name: string): boolean {
 export function readDocumentText(text: string, fileName: string): DocumentReadResult {
   const parsed = parseDocumentText(text);
   if (parsed.ok) return parsed;
+  if (!parsed.notJson && isBakedCameraText(text)) {
+    const what = 'a baked camera recording (Export… → Baked cameras, JSON), not a project: open it with Import camera path… to turn it into keyframes.';
+    return { ok: false, message: `"${fileName}" is ${what} The current document is unchanged.`, details: [`This is ${what}`] };
+  }
   const what = parsed.notJson ? `is not valid JSON (${parsed.reason})` : `is not a valid camera document: ${parsed.reason}`;
   return { ok: false, message: `"${fileName}" ${what}. The current document is unchanged.`, details: issueLines(parsed.issues) };
+}
+
+/** True when the text is this editor's per-frame camera export, which Import camera path… reads. */
+function isBakedCameraText(text: string): boolean {
+  try {
+    const value: unknown = JSON.parse(text);
+    return typeof value === 'object' && value !== null && (value as { format?: unknown }).format === BAKED_FORMAT;
+  } catch {
+    return false;
+  }
 }
 
 export { documentFileText } from '../../model/parseText';
