@@ -150,6 +150,22 @@ test('Render video: Fig. 4 at 640×360 as MP4 (H.264) plays back with every fram
   expect(psnr(pngRgb(entries['frame_0000.png']!).rgb, first)).toBeGreaterThanOrEqual(30);
 });
 
+test('Render video takes the focus when it opens: Escape closes it at once, and later from its first field', async ({ editor }) => {
+  const renderButton = editor.button('Render video');
+  await renderButton.click();
+  const dialog = editor.page.getByRole('dialog', { name: 'Render video' });
+  await expect(dialog).toBeVisible();
+  await editor.page.keyboard.press('Escape');
+  await expect(dialog).toBeHidden();
+  await expect(renderButton).toBeFocused();
+
+  await renderButton.click();
+  await expect(dialog.getByRole('combobox', { name: 'Format' })).toBeEnabled();
+  await expect(dialog.getByRole('combobox', { name: 'Resolution' })).toBeFocused();
+  await editor.page.keyboard.press('Escape');
+  await expect(dialog).toBeHidden();
+});
+
 test('Cancel stops a render at once: no download, the editor keeps working, and two renders after it are byte-identical', async ({ editor }) => {
   await openSample(editor, 'fig4-gap');
   const downloads: string[] = [];

@@ -171,6 +171,12 @@ export function openRenderDialog(host: HTMLElement, editor: Editor, shots: Edito
   } catch (error) {
     say(`Rendering is not possible: ${errorMessage(error)}`, 'error');
   }
-  void formatAvailability(aspect, fps, maxDimension).then((availability) => form.setAvailability(availability));
-  modal.dialog.querySelector<HTMLSelectElement>('select')?.focus();
+  // The selects are disabled until the encoder check answers, and a disabled select cannot
+  // take the focus: the dialog itself holds it meanwhile (so Escape and Tab work at once).
+  modal.dialog.tabIndex = -1;
+  modal.dialog.focus();
+  void formatAvailability(aspect, fps, maxDimension).then((availability) => {
+    form.setAvailability(availability);
+    if (document.activeElement === modal.dialog) modal.dialog.querySelector<HTMLSelectElement>('select:not(:disabled)')?.focus();
+  });
 }
