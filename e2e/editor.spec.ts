@@ -79,6 +79,18 @@ test('Space plays while the Time slider has the focus (after stepping with the a
   await expect(editor.button('Play')).toBeVisible();
 });
 
+test('the viewport shows a focus ring when reached with Tab', async ({ editor }) => {
+  await editor.keyframeList.focus();
+  await editor.page.keyboard.press('Tab');
+  await expect(editor.canvas).toBeFocused();
+  const outline = await editor.canvas.evaluate((canvas) => {
+    const style = getComputedStyle(canvas);
+    return { style: style.outlineStyle, width: style.outlineWidth };
+  });
+  expect(outline.style, 'outline style of the focused viewport').not.toBe('none');
+  expect(parseFloat(outline.width), 'outline width of the focused viewport (px)').toBeGreaterThan(0);
+});
+
 test('the timeline track stays put while the playhead moves past 10 s', async ({ editor }) => {
   const track = editor.page.getByTestId('timeline-track');
   await editor.timeSlider.press('Home');
