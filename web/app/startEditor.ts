@@ -40,6 +40,7 @@ import { EditorIo } from './io/editorIo';
 import { CameraPathImport } from './importPath/cameraPathImport';
 import { AutosaveUi } from './io/autosaveUi';
 import { EditorShots } from './renderVideo/editorShots';
+import { createSmallScreenNotice } from './smallScreen';
 import { openRenderDialog } from './renderVideo/renderDialog';
 
 async function loadCoreOrExplain(): Promise<{ core: Core | null; error: string | null }> {
@@ -183,7 +184,7 @@ async function build(host: HTMLElement): Promise<TestTargets> {
   const timeline = createTimeline(commands, playback, actions);
   const analysis = installAnalysis(editor, viewport, actions, timeline.querySelector<HTMLElement>('[data-testid="timeline-track"]')!);
   bottom.append(timeline, analysis.panel.element, createStatusLine(editor));
-  app.append(createHelpOverlay(editor, actions));
+  app.append(createHelpOverlay(editor, actions), createSmallScreenNotice(() => editor.doc));
 
   const banners = el('div', { className: 'viewport-banners' });
   const autosaveBanner = createAutosaveBanner();
