@@ -69,6 +69,41 @@ test('scrubs, plays and pauses', async ({ editor }) => {
   await expect.poll(() => editor.playhead()).toBeGreaterThan(paused);
 });
 
+test('Space plays while the Time slider has the focus (after stepping with the arrow keys)', async ({ editor }) => {
+  await editor.timeSlider.focus();
+  await editor.timeSlider.press('ArrowRight');
+  await expect(editor.timeSlider).toBeFocused();
+  await editor.page.keyboard.press('Space');
+  await expect(editor.button('Pause')).toBeVisible();
+  await editor.page.keyboard.press('Space');
+  await expect(editor.button('Play')).toBeVisible();
+});
+
+test('the viewport shows a focus ring when reached with Tab', async ({ editor }) => {
+  await editor.keyframeList.focus();
+  await editor.page.keyboard.press('Tab');
+  await expect(editor.canvas).toBeFocused();
+  const outline = await editor.canvas.evaluate((canvas) => {
+    const style = getComputedStyle(canvas);
+    return { style: style.outlineStyle, width: style.outlineWidth };
+  });
+  expect(outline.style, 'outline style of the focused viewport').not.toBe('none');
+  expect(parseFloat(outline.width), 'outline width of the focused viewport (px)').toBeGreaterThan(0);
+});
+
+test('the timeline track stays put while the playhead moves past 10 s', async ({ editor }) => {
+  const track = editor.page.getByTestId('timeline-track');
+  await editor.timeSlider.press('Home');
+  await expect(editor.timeSlider).toHaveAttribute('aria-valuenow', '0.0000');
+  const atStart = (await track.boundingBox())!;
+  await editor.timeSlider.press('End');
+  // aria-valuenow is written in the same refresh as the readout beside the track.
+  await expect(editor.timeSlider).toHaveAttribute('aria-valuenow', '15.0000');
+  const atEnd = (await track.boundingBox())!;
+  expect(atEnd.x, 'track left edge at the end vs at 0 s').toBe(atStart.x);
+  expect(atEnd.width, 'track width at the end vs at 0 s').toBe(atStart.width);
+});
+
 test('undo and redo every change, by button and keyboard', async ({ editor }) => {
   const initial = await editor.keyframeCount();
   await editor.button('Add keyframe').click();
