@@ -57,9 +57,18 @@ export class Commands {
     const time = insertionTime(doc, editor.pathTimeOfPlayback(editor.state.playhead));
     const result = addKeyframe(doc, { time, ...view, origin: 'user' });
     if (result.issues.length > 0) return this.reportIssues(result.issues);
+    const gapsBefore = editor.gaps.length;
     editor.history.apply('Add keyframe', () => result.document);
     editor.setState({ selectedId: result.id, playhead: this.playheadAt(result.id, time) });
-    editor.setStatus(`Added keyframe ${this.label(result.id)} at ${formatSeconds(time)}.`, 'success');
+    const added = `Added keyframe ${this.label(result.id)} at ${formatSeconds(time)}.`;
+    const newGaps = editor.gaps.length - gapsBefore;
+    if (newGaps > 0) {
+      // A new view far from its neighbours can make the path flip: say so where the user looks.
+      const which = newGaps === 1 ? 'a gap (a sudden flip of the view)' : `${newGaps} gaps (sudden flips of the view)`;
+      editor.setStatus(`${added} It makes ${which}: Fix gaps repairs ${newGaps === 1 ? 'it' : 'them'}, or Undo.`, 'warning');
+    } else {
+      editor.setStatus(added, 'success');
+    }
   }
 
   deleteSelected(): void {
