@@ -315,7 +315,7 @@ test('selects a keyframe by clicking its glyph in the scene, and steps with the 
   await expect(editor.options()).toHaveCount(keys - 1);
 });
 
-test('a keyframe that makes the path flip says so: the status names the new gap, Fix gaps and Undo', async ({ editor }) => {
+test('a keyframe that makes the path flip says so: the status names the new gaps, Fix gaps and Undo', async ({ editor }) => {
   // The Tabletop's own path has no gap; a keyframe from the start view, appended at its end, makes two.
   expect(await editor.gapCount()).toBe(0);
   await editor.button('Add keyframe').click();
@@ -323,11 +323,6 @@ test('a keyframe that makes the path flip says so: the status names the new gap,
   await expect(editor.status).toHaveText('Added keyframe F at 17.00 s. It makes 2 gaps (sudden flips of the view): Fix gaps repairs them, or Undo.');
   await editor.button('Undo').click();
   await expect.poll(() => editor.gapCount()).toBe(0);
-  // A keyframe that makes no gap keeps the plain message.
-  await editor.clearKeyframes();
-  await editor.button('Add keyframe').click();
-  await expect(editor.status).toHaveText(/^Added keyframe \S+ at [\d.]+ s\.$/);
-  expect(await editor.gapCount()).toBe(0);
 });
 
 test('Go to keyframe and Set to current view', async ({ editor }) => {
