@@ -62,6 +62,8 @@ test('the speed plot draws the current path and follows the playhead', async ({ 
   expect(late).toBeGreaterThan(early + 1);
   await expect.poll(async () => (await plotState(editor)).playhead).toBeCloseTo(late, 3);
   await editor.timeSlider.press('ArrowRight');
+  // The slider's value updates after the key event; read it once it has moved on from `late`.
+  await expect.poll(async () => Number(await editor.timeSlider.getAttribute('aria-valuenow'))).toBeGreaterThan(late + 1e-6);
   const stepped = Number(await editor.timeSlider.getAttribute('aria-valuenow'));
   await expect.poll(async () => (await plotState(editor)).playhead).toBeCloseTo(stepped, 4);
 
@@ -76,6 +78,8 @@ test('the speed plot draws the current path and follows the playhead', async ({ 
 
 test('Compare on the Deep zoom sample: four curves, ghost paths, OptFlowCam varies least', async ({ editor }) => {
   await openSample(editor, 'deep-zoom');
+  // The speed panel has drawn the sample's path (and re-rendered its controls) before Compare is pressed.
+  await expect.poll(async () => (await plotState(editor)).seriesCount).toBe(1);
   const compare = editor.button('Compare');
   await expect(compare).toHaveAttribute('aria-pressed', 'false');
   await compare.click();
