@@ -76,3 +76,46 @@ describe('resolveRender', () => {
     expect(resolve(['p.json', '--size', '1000x1000']).warnings[0]).toMatch(/not the document's aspect/);
   });
 });
+
+describe('the look flags (issue 21)', () => {
+  it('reads --aspect-keep, --background, --supersample, --motion-blur, --subframes and --projection', () => {
+    expect(parseRenderArgs(['p.json', '--aspect-keep', 'horizontal', '--background', 'transparent', '--supersample', '2', '--motion-blur', '180', '--subframes', '16', '--projection', 'equirect'])).toMatchObject({
+      aspectKeep: 'horizontal', background: 'transparent', supersample: 2, shutterAngle: 180, subframes: 16, projection: 'equirect',
+    });
+    expect(parseRenderArgs(['p.json', '--motion-blur', '172.8']).shutterAngle).toBe(172.8);
+  });
+
+  it('rejects bad values with a message naming the flag and the allowed values', () => {
+    expect(usageError(() => parseRenderArgs(['p.json', '--aspect-keep', 'diagonal']))).toBe('--aspect-keep must be one of vertical, horizontal; got "diagonal"');
+    expect(usageError(() => parseRenderArgs(['p.json', '--background', 'glass']))).toBe('--background must be one of scene, transparent; got "glass"');
+    expect(usageError(() => parseRenderArgs(['p.json', '--supersample', '3']))).toBe('--supersample must be one of 1, 2, 4; got "3"');
+    expect(usageError(() => parseRenderArgs(['p.json', '--motion-blur', '400']))).toBe('--motion-blur must be a number from 0 to 360; got "400"');
+    expect(usageError(() => parseRenderArgs(['p.json', '--motion-blur', '-5']))).toBe('--motion-blur must be a number from 0 to 360; got "-5"');
+    expect(usageError(() => parseRenderArgs(['p.json', '--motion-blur', 'lots']))).toMatch(/--motion-blur must be a number/);
+    expect(usageError(() => parseRenderArgs(['p.json', '--motion-blur', '90', '--subframes', '2']))).toBe('--subframes must be a whole number from 4 to 64; got "2"');
+    expect(usageError(() => parseRenderArgs(['p.json', '--motion-blur', '90', '--subframes', '8.5']))).toMatch(/whole number/);
+    expect(usageError(() => parseRenderArgs(['p.json', '--projection', 'fisheye']))).toBe('--projection must be one of perspective, equirect; got "fisheye"');
+  });
+
+  it('settles the look against the document: flags over its render block, formats that can hold it', () => {
+    const plain = resolve(['p.json']);
+    expect(plain.look).toEqual({ aspectKeep: 'vertical', background: 'scene', supersample: 1, shutterAngle: 0, subframes: 16, projection: 'perspective' });
+    const saved = { ...sample(), render: { size: { width: 1080, height: 1920 }, aspectKeep: 'horizontal' as const, background: 'scene' as const, supersample: 2 as const, shutterAngle: 90, subframes: 8, projection: 'perspective' as const } };
+    const fromDoc = resolve(['p.json'], saved);
+    expect(fromDoc.size).toEqual({ width: 1080, height: 1920 });
+    expect(fromDoc.look).toMatchObject({ aspectKeep: 'horizontal', supersample: 2, shutterAngle: 90, subframes: 8 });
+    expect(fromDoc.warnings[0]).toMatch(/keeps the horizontal FOV/);
+    expect(resolve(['p.json', '--supersample', '1', '--motion-blur', '0', '--size', '720p'], saved).look).toMatchObject({ supersample: 1, shutterAngle: 0 });
+    // Transparent: WebM (VP9) by default, MP4 refused with the reason.
+    expect(resolve(['p.json', '--background', 'transparent']).format.id).toBe('webm-vp9');
+    expect(resolve(['p.json', '--background', 'transparent', '--out', 'f.zip']).format.id).toBe('png-zip');
+    expect(usageError(() => resolve(['p.json', '--background', 'transparent', '--out', 'f.mp4']))).toBe('MP4 (H.264) has no alpha channel, so it cannot be transparent; choose WebM (VP9) or PNG sequence (.zip)');
+    expect(usageError(() => resolve(['p.json', '--background', 'transparent', '--format', 'webm', '--codec', 'av1']))).toMatch(/WebM \(AV1\) has no alpha channel/);
+    expect(usageError(() => resolve(['p.json', '--subframes', '8']))).toMatch(/--subframes needs motion blur/);
+    // 360°: 2:1, 3840×1920 by default, presets at 2:1.
+    expect(resolve(['p.json', '--projection', 'equirect']).size).toEqual({ width: 3840, height: 1920 });
+    expect(resolve(['p.json', '--projection', 'equirect', '--size', '720p']).size).toEqual({ width: 1440, height: 720 });
+    expect(resolve(['p.json', '--projection', 'equirect', '--size', '2048x1024']).warnings).toEqual([]);
+    expect(usageError(() => resolve(['p.json', '--projection', 'equirect', '--size', '1920x1080']))).toMatch(/twice as wide as high/);
+  });
+});

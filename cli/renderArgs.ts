@@ -10,10 +10,14 @@ import {
   DEFAULT_QUALITY, DEFAULT_RESOLUTION_HEIGHT, QUALITY_PRESETS, RESOLUTION_HEIGHTS, rangeProblem, sizeAtAspect, videoFormatFor,
   type FrameRange, type FrameSize, type QualityId, type RenderFormat, renderFormat,
 } from '../web/app/renderVideo/renderOptions';
+import { lookOf, lookProblem, type RenderLook } from '../web/app/renderVideo/renderLook';
+import { ASPECT_KEEPS, PROJECTIONS, RENDER_BACKGROUNDS, RENDER_LIMITS, renderSettingsOf, SUPERSAMPLES, type AspectKeep, type Projection, type RenderBackground, type Supersample } from '../web/model/renderSettings';
 
 export const RENDER_USAGE =
-  'usage: npm run render -- <project.json> [--out file.mp4|.webm|.zip] [--size WxH|360p|720p|1080p|1440p|2160p] [--format mp4|webm|png-zip] ' +
-  '[--codec avc|vp9|av1] [--quality draft|standard|high|maximum] [--frames A:B] [--scene file.glb] [--show-paths]';
+  'usage: npm run render -- <project.json> [--out file.mp4|.webm|.zip] [--size WxH|360p|720p|1080p|1440p|2160p|4320p] [--format mp4|webm|png-zip] ' +
+  '[--codec avc|vp9|av1] [--quality draft|standard|high|maximum] [--frames A:B] [--scene file.glb] [--show-paths] ' +
+  '[--aspect-keep vertical|horizontal] [--background scene|transparent] [--supersample 1|2|4] [--motion-blur 0-360 [--subframes 4-64]] ' +
+  '[--projection perspective|equirect]';
 
 /** A bad command line or a request the document cannot satisfy (exit code 2). */
 export class RenderUsageError extends Error {}
@@ -22,7 +26,9 @@ export type OutputKind = 'mp4' | 'webm' | 'png-zip';
 const KINDS: readonly OutputKind[] = ['mp4', 'webm', 'png-zip'];
 const CODECS: readonly VideoCodecId[] = ['avc', 'vp9', 'av1'];
 /** Largest side accepted on the command line (the browser may allow less; it says so). */
-const MAX_SIDE = 16384;
+const MAX_SIDE = RENDER_LIMITS.sideMax;
+/** The size of a 360° render when none is given: 4K equirectangular. */
+const DEFAULT_EQUIRECT_SIZE: FrameSize = { width: 3840, height: 1920 };
 
 export type SizeArg = { preset: number } | FrameSize;
 
@@ -36,6 +42,21 @@ export interface RenderArgs {
   frames?: FrameRange;
   scene?: string;
   showPaths: boolean;
+  /** Look options given on the command line (the document's render settings fill the rest). */
+  aspectKeep?: AspectKeep;
+  background?: RenderBackground;
+  supersample?: Supersample;
+  shutterAngle?: number;
+  subframes?: number;
+  projection?: Projection;
+}
+
+function numberIn(flag: string, text: string, min: number, max: number, integer: boolean): number {
+  const value = Number(text);
+  if (!/^\d+(\.\d+)?$/.test(text) || value < min || value > max || (integer && !Number.isInteger(value))) {
+    throw new RenderUsageError(`${flag} must be a ${integer ? 'whole ' : ''}number from ${min} to ${max}; got "${text}"`);
+  }
+  return value;
 }
 
 function oneOf<T extends string>(flag: string, value: string, allowed: readonly T[]): T {
@@ -90,6 +111,12 @@ export function parseRenderArgs(argv: readonly string[]): RenderArgs {
     else if (a === '--frames') args.frames = parseFrames(value());
     else if (a === '--scene') args.scene = value();
     else if (a === '--show-paths') args.showPaths = true;
+    else if (a === '--aspect-keep') args.aspectKeep = oneOf(a, value(), ASPECT_KEEPS);
+    else if (a === '--background') args.background = oneOf(a, value(), RENDER_BACKGROUNDS);
+    else if (a === '--supersample') args.supersample = Number(oneOf(a, value(), SUPERSAMPLES.map(String))) as Supersample;
+    else if (a === '--motion-blur') args.shutterAngle = numberIn(a, value(), RENDER_LIMITS.shutterMin, RENDER_LIMITS.shutterMax, false);
+    else if (a === '--subframes') args.subframes = numberIn(a, value(), RENDER_LIMITS.subframesMin, RENDER_LIMITS.subframesMax, true);
+    else if (a === '--projection') args.projection = oneOf(a, value(), PROJECTIONS);
     else if (a.startsWith('-')) throw new RenderUsageError(`unknown option ${a}`);
     else if (args.input === undefined) args.input = a;
     else throw new RenderUsageError(`unexpected argument "${a}" (one project file only)`);
@@ -112,6 +139,7 @@ export interface ResolvedRender {
   format: RenderFormat;
   size: FrameSize;
   range: FrameRange;
+  look: RenderLook;
   out: string;
   /** Notes for the user (printed as warnings). */
   warnings: string[];
@@ -134,12 +162,30 @@ export function resolveRender(args: RenderArgs, doc: CameraDocument, frameCount:
   const fromOut = args.out === undefined ? undefined : kindOfFile(args.out);
   if (args.out !== undefined && !fromOut) throw new RenderUsageError(`--out must end in .mp4, .webm or .zip; got "${args.out}"`);
   if (args.kind && fromOut && args.kind !== fromOut) throw new RenderUsageError(`--format ${args.kind} does not match the file name ${args.out}`);
-  const format = formatOf(args.kind ?? fromOut ?? 'mp4', args.codec);
-  const aspect = doc.settings.aspect;
-  const size = args.size === undefined ? sizeAtAspect(DEFAULT_RESOLUTION_HEIGHT, aspect) : 'preset' in args.size ? sizeAtAspect(args.size.preset, aspect) : args.size;
+  const saved = renderSettingsOf(doc);
+  const look: RenderLook = {
+    ...lookOf(saved),
+    ...(args.aspectKeep ? { aspectKeep: args.aspectKeep } : {}),
+    ...(args.background ? { background: args.background } : {}),
+    ...(args.supersample ? { supersample: args.supersample } : {}),
+    ...(args.shutterAngle !== undefined ? { shutterAngle: args.shutterAngle } : {}),
+    ...(args.subframes !== undefined ? { subframes: args.subframes } : {}),
+    ...(args.projection ? { projection: args.projection } : {}),
+  };
+  if (args.subframes !== undefined && look.shutterAngle === 0) throw new RenderUsageError('--subframes needs motion blur: give --motion-blur with a shutter angle above 0 (e.g. --motion-blur 180)');
+  // Transparent pictures need a format with alpha: WebM (VP9) unless a format is asked for.
+  const format = formatOf(args.kind ?? fromOut ?? (look.background === 'transparent' ? 'webm' : 'mp4'), args.codec);
+  const aspect = look.projection === 'equirect' ? 2 : doc.settings.aspect;
+  const size =
+    args.size === undefined ? (look.projection === 'equirect' ? DEFAULT_EQUIRECT_SIZE : (saved.size ?? sizeAtAspect(DEFAULT_RESOLUTION_HEIGHT, aspect)))
+    : 'preset' in args.size ? sizeAtAspect(args.size.preset, aspect)
+    : args.size;
   if (format.kind === 'video' && (size.width % 2 !== 0 || size.height % 2 !== 0)) throw new RenderUsageError(`video sizes must be even (4:2:0 chroma); got ${size.width}x${size.height}`);
-  if (Math.abs(size.width / size.height / aspect - 1) > 0.01) {
-    warnings.push(`${size.width}x${size.height} is not the document's aspect ${aspect.toFixed(4)}: the picture keeps the vertical FOV and shows more or less at the sides than the exported cameras`);
+  const refused = lookProblem(look, format, size);
+  if (refused) throw new RenderUsageError(refused);
+  if (look.projection === 'perspective' && Math.abs(size.width / size.height / aspect - 1) > 0.01) {
+    const shows = look.aspectKeep === 'vertical' ? 'the vertical FOV and shows more or less at the sides' : 'the horizontal FOV and shows more or less at the top and bottom';
+    warnings.push(`${size.width}x${size.height} is not the document's aspect ${aspect.toFixed(4)}: the picture keeps ${shows} than the exported cameras (--aspect-keep)`);
   }
   const range = args.frames ?? { first: 0, last: frameCount - 1 };
   const problem = rangeProblem(range, frameCount);
@@ -147,5 +193,5 @@ export function resolveRender(args: RenderArgs, doc: CameraDocument, frameCount:
   if (doc.scene.kind === 'file' && args.scene === undefined) throw new RenderUsageError(`the document was made for the scene file "${doc.scene.name}"; pass it with --scene`);
   const stem = args.input.replace(/\.json$/i, '');
   const out = args.out ?? `${stem}-${size.width}x${size.height}${format.kind === 'png-zip' ? '-png.zip' : `.${format.extension}`}`;
-  return { format, size, range, out, warnings };
+  return { format, size, range, look, out, warnings };
 }

@@ -13,6 +13,7 @@ import { readProject } from './projectFile';
 import { sampleExportFrames, type PathSampler } from '../web/export/exportDocument';
 import { sampleCount } from '../web/core/layout';
 import { formatSize } from '../web/app/renderVideo/renderOptions';
+import { describeLook } from '../web/app/renderVideo/renderLook';
 import { describeProgress, formatDuration, type RenderProgress } from '../web/app/renderVideo/progressMeter';
 import type { PageRenderInput } from '../web/app/renderVideo/page/renderPage';
 import { parseRenderArgs, RENDER_USAGE, RenderUsageError, resolveRender } from './renderArgs';
@@ -100,16 +101,16 @@ export async function runRender(argv: readonly string[], io: RenderIo): Promise<
     io.err(`error: cannot write ${resolved.out}: ${errorMessage(e)}`);
     return EXIT_FAILURE;
   }
-  const { format, size, range, out } = resolved;
+  const { format, size, range, out, look } = resolved;
   const frames = range.last - range.first + 1;
-  const what = `${format.label} ${formatSize(size)}, frames ${range.first}–${range.last} of 0–${frameCount - 1}`;
+  const what = [`${format.label} ${formatSize(size)}`, ...describeLook(look), `frames ${range.first}–${range.last} of 0–${frameCount - 1}`].join(', ');
   io.progress(`rendering ${out}: ${what}…`, null);
   const started = Date.now();
   let bytes: number;
   try {
     bytes = await io.render(
       {
-        documentText: text, format: format.id, size, quality: args.quality, range, showPaths: args.showPaths,
+        documentText: text, format: format.id, size, quality: args.quality, range, showPaths: args.showPaths, look,
         fileName: out.split(/[\\/]/).pop()!, scenePath: args.scene ?? null, out,
       },
       (p) => io.progress(`rendering ${out}: ${describeProgress(p)}`, p.done / p.total),

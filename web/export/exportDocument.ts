@@ -109,8 +109,21 @@ export function frameTimes(doc: CameraDocument, fps: number): Float64Array {
 
 /** The path at every frame's playback time (layout SAMPLE_STRIDE, time field = playback time); only finite cameras. */
 function sampleFrames(doc: CameraDocument, core: PathSampler, fps: number): Float64Array {
+  return sampleTimes(doc, core, fps, frameTimes(doc, fps));
+}
+
+/**
+ * The camera at any playback `times` (seconds, within the first and last keyframe times), with
+ * the document's timing as for its frames: the motion-blur sub-frames of the video renderer.
+ * Throws as {@link sampleExportFrames}.
+ */
+export function samplePlaybackTimes(doc: CameraDocument, core: PathSampler, times: Float64Array): Float64Array {
+  checkInput(doc, doc.settings.fps);
+  return sampleTimes(doc, core, doc.settings.fps, times);
+}
+
+function sampleTimes(doc: CameraDocument, core: PathSampler, fps: number, times: Float64Array): Float64Array {
   const settings = { ...doc.settings, fps };
-  const times = frameTimes(doc, fps);
   const { mode, ease } = settings.timing;
   if (mode === 'keyframes' && ease === 'none') {
     const samples = core.samplePath(doc.keyframes, settings, times);

@@ -14,6 +14,8 @@
  * `document.ts` re-exports everything here; import from there.
  */
 
+import type { RenderSettings } from './renderSettings';
+
 export const DOCUMENT_FORMAT = 'optflowcam-document';
 export const DOCUMENT_VERSION = 2;
 
@@ -120,6 +122,8 @@ export interface CameraDocument {
   settings: DocumentSettings;
   /** Sorted by time, strictly increasing. 0 or 1 keyframes are allowed (the editor starts empty). */
   keyframes: Keyframe[];
+  /** How the shot is rendered to video (renderSettings.ts); absent → DEFAULT_RENDER_SETTINGS. Optional within version 2. */
+  render?: RenderSettings;
 }
 
 /** Keyframe timing without easing: the camera is at each keyframe at its time. Documents without `timing` get this. */

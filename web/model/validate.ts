@@ -9,6 +9,7 @@
  */
 import { describeChoices, describeValue, isPlainObject } from './describe';
 import { isValidSceneFileName } from './sceneFileName';
+import { readRenderSettings } from './renderSettings';
 import {
   DEFAULT_TIMING,
   DOCUMENT_FORMAT,
@@ -54,8 +55,11 @@ export function validateCurrentDocument(raw: unknown): ValidationResult {
   const scene = readScene(raw.scene, 'scene', issues);
   const settings = readSettings(raw.settings, 'settings', issues);
   const keyframes = readKeyframes(raw.keyframes, 'keyframes', issues);
+  const render = raw.render === undefined ? undefined : readRenderSettings(raw.render, 'render', issues);
   if (issues.length > 0 || !scene || !settings || !keyframes) return fail(issues);
-  return { ok: true, document: { format: DOCUMENT_FORMAT, version: DOCUMENT_VERSION, scene, settings, keyframes } };
+  const document: CameraDocument = { format: DOCUMENT_FORMAT, version: DOCUMENT_VERSION, scene, settings, keyframes };
+  if (render) document.render = render;
+  return { ok: true, document };
 }
 
 /**

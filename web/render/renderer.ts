@@ -9,11 +9,12 @@ export const SHOT_BACKGROUND = 0x24272d;
  * A WebGLRenderer for `canvas`: antialiased, logarithmic depth (made
  * scale-invariant, see log-depth.ts), sRGB output, ACES filmic tone mapping at
  * exposure 1, PCF shadow maps enabled (scenes opt in per light), device pixel
- * ratio capped at 2. The caller sets the size.
+ * ratio capped at 2; `alpha` gives the canvas an alpha channel (premultiplied; the frame renderer's, for
+ * transparent backgrounds). The caller sets the size.
  */
-export function createRenderer(canvas: HTMLCanvasElement | OffscreenCanvas): THREE.WebGLRenderer {
+export function createRenderer(canvas: HTMLCanvasElement | OffscreenCanvas, options: { alpha?: boolean } = {}): THREE.WebGLRenderer {
   installScaleInvariantLogDepth();
-  const renderer = new THREE.WebGLRenderer({ canvas, antialias: true, logarithmicDepthBuffer: true, powerPreference: 'high-performance' });
+  const renderer = new THREE.WebGLRenderer({ canvas, antialias: true, logarithmicDepthBuffer: true, powerPreference: 'high-performance', alpha: options.alpha ?? false });
   renderer.outputColorSpace = THREE.SRGBColorSpace;
   renderer.toneMapping = THREE.ACESFilmicToneMapping;
   renderer.toneMappingExposure = 1;

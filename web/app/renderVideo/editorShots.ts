@@ -10,9 +10,11 @@ import { FrameRenderer, type ShotStage } from '../../render/frame-renderer';
 import { errorMessage } from '../../model/errors';
 import type { Editor } from '../editor';
 import type { Viewport } from '../viewport/viewport';
+import type { SafeFrame } from '../viewport/safeFrame';
 import { MakingOfOverlay } from './makingOfOverlay';
 import { PngEncoder } from './pngZipSink';
-import { createSink, type RenderRequest } from './renderRequest';
+import { createSink, frameLook, type RenderRequest } from './renderRequest';
+import { shotSamples } from './shotSamples';
 import { renderShot } from './renderShot';
 import type { RenderProgress } from './progressMeter';
 
@@ -61,6 +63,11 @@ export class EditorShots {
     return this.renderer;
   }
 
+  /** Shows the render's picture as a safe frame in the camera view (null: none; undefined: the document's render settings). */
+  showSafeFrame(frame: SafeFrame | null | undefined): void {
+    this.viewport.setSafeFrameOverride(frame);
+  }
+
   /** Every export frame of `doc`. */
   frames(doc: CameraDocument): Float64Array {
     if (!this.editor.core) throw new Error('the interpolation core did not load');
@@ -81,11 +88,12 @@ export class EditorShots {
 
   private async renderNow(doc: CameraDocument, request: RenderRequest, signal: AbortSignal, onProgress: (p: RenderProgress) => void): Promise<Blob> {
     const renderer = this.frameRenderer();
-    renderer.setSize(request.size.width, request.size.height);
+    renderer.setSize(request.size.width, request.size.height, frameLook(request, doc.settings.aspect));
     const shot = viewportStage(this.viewport, doc, this.frames(doc), request.showPaths);
     try {
       const sink = await createSink(request, doc.settings.fps);
-      return await renderShot({ renderer, stage: shot.stage, frames: shot.frames, range: request.range, sink, signal, onProgress });
+      const samples = shotSamples(doc, this.editor.core!, shot.frames, request.range, request.look);
+      return await renderShot({ renderer, stage: shot.stage, shot: samples, range: request.range, sink, signal, onProgress });
     } finally {
       shot.dispose();
       renderer.release();
@@ -99,10 +107,11 @@ export class EditorShots {
 
   private async renderStillNow(doc: CameraDocument, request: RenderRequest, frame: number): Promise<Blob> {
     const renderer = this.frameRenderer();
-    renderer.setSize(request.size.width, request.size.height);
+    renderer.setSize(request.size.width, request.size.height, frameLook(request, doc.settings.aspect));
     const shot = viewportStage(this.viewport, doc, this.frames(doc), request.showPaths);
     try {
-      const pixels = renderer.render(shot.stage, shot.frames, frame);
+      const samples = shotSamples(doc, this.editor.core!, shot.frames, { first: frame, last: frame }, request.look);
+      const pixels = renderer.render(shot.stage, samples.samples, samples.indices(frame));
       return await new PngEncoder(request.size.width, request.size.height).encode(pixels);
     } finally {
       shot.dispose();

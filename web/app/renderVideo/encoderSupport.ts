@@ -4,7 +4,7 @@
  * bitrate) and of WebGL (the largest picture it draws), with a sentence for
  * whatever is missing.
  */
-import { formatSize, bitrateFor, DEFAULT_QUALITY, RENDER_FORMATS, RESOLUTION_HEIGHTS, sizeAtAspect, type RenderFormat, type ResolutionHeight } from './renderOptions';
+import { formatSize, bitrateFor, DEFAULT_QUALITY, RENDER_FORMATS, RESOLUTION_HEIGHTS, sizeAtAspect, type FrameSize, type RenderFormat, type ResolutionHeight } from './renderOptions';
 import { encoderConfig } from './videoSink';
 
 export interface FormatAvailability {
@@ -54,4 +54,21 @@ export async function formatAvailability(aspect: number, fps: number, maxDimensi
       return { format, heights, note: [note, heights.length > 0 ? webGlNote : null].filter(Boolean).join(' ') || null };
     }),
   );
+}
+
+/**
+ * Why this browser cannot render `format` at `size` (drawn at `supersample`× in each direction),
+ * or null when it can: WebGL's largest picture, then the video encoder (isConfigSupported).
+ */
+export async function sizeRefusal(format: RenderFormat, size: FrameSize, fps: number, maxDimension: number, supersample: number): Promise<string | null> {
+  const drawn = { width: size.width * supersample, height: size.height * supersample };
+  if (drawn.width > maxDimension || drawn.height > maxDimension) {
+    const what = supersample > 1 ? `${formatSize(size)} at ${supersample}× supersampling (${formatSize(drawn)})` : formatSize(size);
+    return `${what} is larger than this browser's WebGL draws (${maxDimension} px)`;
+  }
+  if (format.kind === 'png-zip') return null;
+  if (typeof VideoEncoder === 'undefined') return 'this browser has no WebCodecs video encoder';
+  const config = encoderConfig({ format, ...size, fps, bitrate: bitrateFor(DEFAULT_QUALITY, format.codec, size, fps) });
+  if (!config) return `${format.label} has no level for ${formatSize(size)} at ${fps} fps`;
+  return (await encoderAccepts(config)) ? null : `this browser's ${format.label} encoder does not accept ${formatSize(size)}`;
 }

@@ -25,6 +25,7 @@ import type { RenderRequest } from './renderRequest';
 import { isCancelled } from './renderShot';
 import { rangeLength } from './renderOptions';
 import { sampleCount } from '../../core/layout';
+import { renderSettingsOf } from '../../model/renderSettings';
 
 /** The file name of a render of `doc`. */
 export function renderOutputName(doc: CameraDocument, request: RenderRequest): string {
@@ -64,7 +65,7 @@ export function openRenderDialog(host: HTMLElement, editor: Editor, shots: Edito
   /** A render or a still is being made. */
   let busy = false;
 
-  const form = new RenderForm({ frameCount, fps, aspect }, () => refresh());
+  const form = new RenderForm({ frameCount, fps, aspect, ...(editor.doc.render ? { render: editor.doc.render } : {}) }, () => refresh());
   const progress = progressBar();
   const message = el('p', { className: 'render-message', role: 'status' });
   const fileName = el('span', { className: 'export-file-name' });
@@ -77,7 +78,10 @@ export function openRenderDialog(host: HTMLElement, editor: Editor, shots: Edito
     'Render video',
     'render-dialog',
     () => [form.element, progress.element, message, el('div', { className: 'dialog-buttons export-buttons' }, fileName, stillButton, cancelButton, renderButton)],
-    () => running?.abort(),
+    () => {
+      running?.abort();
+      shots.showSafeFrame(undefined);
+    },
     () => running !== null,
   );
   cancelButton.addEventListener('click', () => (running ? running.abort() : modal.close()));
@@ -90,8 +94,17 @@ export function openRenderDialog(host: HTMLElement, editor: Editor, shots: Edito
     message.setAttribute('role', tone === 'error' ? 'alert' : 'status');
   }
 
+  /** Saves the dialog's options as the document's render settings (one undo entry) when they changed. */
+  function saveSettings(): void {
+    const settings = form.settings();
+    if (!settings || JSON.stringify(settings) === JSON.stringify(renderSettingsOf(editor.doc))) return;
+    editor.history.apply('Change render settings', (d) => ({ ...d, render: settings }));
+  }
+
   function refresh(): void {
     const request = form.request();
+    const size = request?.size;
+    shots.showSafeFrame(size && request.look.projection === 'perspective' ? { aspect: size.width / size.height, keep: request.look.aspectKeep } : null);
     fileName.textContent = request ? renderOutputName(editor.doc, request) : '';
     renderButton.disabled = stillButton.disabled = busy || request === null;
   }
@@ -109,6 +122,7 @@ export function openRenderDialog(host: HTMLElement, editor: Editor, shots: Edito
   async function renderVideo(): Promise<void> {
     const request = form.request();
     if (!request || running) return;
+    saveSettings();
     const doc = editor.doc;
     const name = renderOutputName(doc, request);
     const controller = new AbortController();
@@ -148,6 +162,7 @@ export function openRenderDialog(host: HTMLElement, editor: Editor, shots: Edito
   async function renderStill(): Promise<void> {
     const request = form.request();
     if (!request || running) return;
+    saveSettings();
     const doc = editor.doc;
     const frame = playheadFrame(doc, editor.state.playhead, frameCount);
     const name = renderFileName(doc, request.size, `-frame${String(frame).padStart(4, '0')}.png`);
@@ -176,7 +191,7 @@ export function openRenderDialog(host: HTMLElement, editor: Editor, shots: Edito
   modal.dialog.tabIndex = -1;
   modal.dialog.focus();
   void formatAvailability(aspect, fps, maxDimension).then((availability) => {
-    form.setAvailability(availability);
+    form.setAvailability(availability, maxDimension);
     if (document.activeElement === modal.dialog) modal.dialog.querySelector<HTMLSelectElement>('select:not(:disabled)')?.focus();
   });
 }

@@ -52,7 +52,7 @@ export function videoFormatFor(container: ContainerId, codec: VideoCodecId): Vid
 }
 
 /** Resolution presets by picture height, in menu order. */
-export const RESOLUTION_HEIGHTS = [360, 720, 1080, 1440, 2160] as const;
+export const RESOLUTION_HEIGHTS = [360, 720, 1080, 1440, 2160, 4320] as const;
 export type ResolutionHeight = (typeof RESOLUTION_HEIGHTS)[number];
 export const DEFAULT_RESOLUTION_HEIGHT: ResolutionHeight = 720;
 
@@ -68,6 +68,39 @@ export function sizeAtAspect(height: number, aspect: number): FrameSize {
 }
 
 export const formatSize = ({ width, height }: FrameSize) => `${width}×${height}`;
+
+/** A size the Resolution menu offers besides the heights at the document's aspect. */
+export interface ShapePreset {
+  id: string;
+  size: FrameSize;
+  /** e.g. "9:16 portrait". */
+  name: string;
+}
+
+/** Sizes of other shapes than the document's (social formats, cinema). */
+export const SHAPE_PRESETS: readonly ShapePreset[] = [
+  { id: '9:16', size: { width: 1080, height: 1920 }, name: '9:16 portrait' },
+  { id: '1:1', size: { width: 1080, height: 1080 }, name: '1:1 square' },
+  { id: '4:5', size: { width: 1080, height: 1350 }, name: '4:5 portrait' },
+  { id: '21:9', size: { width: 2520, height: 1080 }, name: '21:9 cinema' },
+];
+
+/** Sizes of 360° equirectangular renders (2:1). */
+export const EQUIRECT_PRESETS: readonly ShapePreset[] = [
+  { id: '360-2k', size: { width: 2048, height: 1024 }, name: '360°, 2K' },
+  { id: '360-4k', size: { width: 3840, height: 1920 }, name: '360°, 4K' },
+  { id: '360-4096', size: { width: 4096, height: 2048 }, name: '360°, 4096' },
+  { id: '360-8k', size: { width: 7680, height: 3840 }, name: '360°, 8K' },
+];
+
+/** Why `size` is not a picture size a video can have (even sides, within the limits), or null. */
+export function sizeProblem(size: FrameSize, video: boolean, maxSide: number): string | null {
+  const { width, height } = size;
+  if (!Number.isInteger(width) || !Number.isInteger(height) || width < 2 || height < 2) return 'width and height must be whole numbers of pixels, at least 2';
+  if (width > maxSide || height > maxSide) return `each side can be at most ${maxSide} pixels`;
+  if (video && (width % 2 !== 0 || height % 2 !== 0)) return `video sizes must be even (4:2:0 chroma); ${width}×${height} is not`;
+  return null;
+}
 
 export type QualityId = 'draft' | 'standard' | 'high' | 'maximum';
 

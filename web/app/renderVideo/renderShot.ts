@@ -10,14 +10,15 @@
  */
 import type { FrameRenderer, ShotStage } from '../../render/frame-renderer';
 import type { FrameSink } from './frameSink';
+import type { ShotSamples } from './shotSamples';
 import { ProgressMeter, type RenderProgress } from './progressMeter';
 import type { FrameRange } from './renderOptions';
 
 export interface RenderJob {
   renderer: FrameRenderer;
   stage: ShotStage;
-  /** Every frame of the document (web/export sampleExportFrames). */
-  frames: Float64Array;
+  /** The cameras of every frame of the range (shotSamples.ts: the frames, or their motion-blur sub-frames). */
+  shot: ShotSamples;
   range: FrameRange;
   sink: FrameSink;
   signal?: AbortSignal;
@@ -44,13 +45,13 @@ export const isCancelled = (error: unknown) => error instanceof DOMException && 
 
 /** Renders `range` into the sink and returns the finished file; rejects with cancelledError() when cancelled. */
 export async function renderShot(job: RenderJob): Promise<Blob> {
-  const { renderer, stage, frames, range, sink, signal, onProgress } = job;
+  const { renderer, stage, shot, range, sink, signal, onProgress } = job;
   const meter = new ProgressMeter(range.last - range.first + 1, performance.now());
   let pixels: Uint8Array | undefined;
   try {
     for (let frame = range.first; frame <= range.last; frame++) {
       if (signal?.aborted) throw cancelledError();
-      pixels = renderer.render(stage, frames, frame, pixels);
+      pixels = renderer.render(stage, shot.samples, shot.indices(frame), pixels);
       await sink.add(pixels, frame);
       onProgress?.(meter.tick(performance.now()));
       await yieldToPage();

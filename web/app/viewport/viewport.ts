@@ -17,6 +17,7 @@ import { KeyframeGlyphs, GLYPH_COLORS, frustumGeometry } from './keyframeGlyphs'
 import { KeyframeGizmo } from './keyframeGizmo';
 import { PathOverlay } from './pathOverlay';
 import { CameraViewInset, insetLayout } from './cameraViewInset';
+import { SafeFrameOutline, safeFrameLayout, type SafeFrame } from './safeFrame';
 import { poseFromSample } from '../../render/shot-camera';
 import { worldPerPixelAt } from './screenScale';
 import { sampleCount, sampleOffset } from '../../core/layout';
@@ -52,6 +53,8 @@ export class Viewport {
   readonly gizmo: KeyframeGizmo;
   readonly paths: PathOverlay;
   readonly inset = new CameraViewInset();
+  private readonly safeFrame = new SafeFrameOutline();
+  private safeFrameOverride: SafeFrame | null | undefined = undefined;
   content: SceneContent | null = null;
 
   private readonly overlays = new THREE.Group();
@@ -76,7 +79,7 @@ export class Viewport {
     this.canvas.tabIndex = 0;
     const labelLayer = el('div', { className: 'label-layer' });
     this.insetCaption = el('span', { className: 'inset-caption' });
-    this.insetFrame = el('div', { className: 'inset-frame', 'data-testid': 'camera-view-inset', hidden: true }, this.insetCaption);
+    this.insetFrame = el('div', { className: 'inset-frame', 'data-testid': 'camera-view-inset', hidden: true }, this.insetCaption, this.safeFrame.element);
     this.element = el('div', { className: 'viewport' }, this.canvas, labelLayer, this.insetFrame);
     host.appendChild(this.element);
 
@@ -288,9 +291,27 @@ export class Viewport {
     this.playheadGlyph.scale.setScalar(worldPerPixelAt(this.camera, pose.eye, height) * 26);
   }
 
+  /** The render picture the Render video dialog is set to; null = the document's render settings. */
+  setSafeFrameOverride(frame: SafeFrame | null | undefined): void {
+    this.safeFrameOverride = frame;
+    this.requestRender();
+  }
+
+  /** The render's picture when its aspect differs from the document's: the dialog's choice, else the saved render settings. */
+  private currentSafeFrame(): SafeFrame | null {
+    if (this.safeFrameOverride !== undefined) return this.safeFrameOverride;
+    const render = this.editor.doc.render;
+    if (!render?.size || render.projection !== 'perspective') return null;
+    return { aspect: render.size.width / render.size.height, keep: render.aspectKeep };
+  }
+
   private renderInset(width: number, height: number): void {
     const sample = this.editor.prefs.cameraView ? this.editor.sampleAt(this.editor.state.playhead) : null;
-    const aspect = this.editor.doc.settings.aspect;
+    const docAspect = this.editor.doc.settings.aspect;
+    const frame = this.currentSafeFrame();
+    const safe = frame && Math.abs(frame.aspect / docAspect - 1) > 1e-3 ? safeFrameLayout(docAspect, frame) : null;
+    // With a safe frame the inset shows the union of the document's frame and the render's picture.
+    const aspect = safe ? (docAspect * safe.union.width) / safe.union.height : docAspect;
     const layout = insetLayout(width, height, aspect);
     this.insetFrame.hidden = !this.editor.prefs.cameraView;
     if (!this.editor.prefs.cameraView) return;
@@ -299,6 +320,9 @@ export class Viewport {
     this.insetCaption.textContent = sample ? `Camera · ${this.editor.state.playhead.toFixed(2)} s` : 'Camera view: add two keyframes';
     if (!sample) return;
     const pose = poseFromSample(sample);
+    const p = layout.picture;
+    this.safeFrame.place(safe ? { x: p.x - b.x - 1, y: p.y - b.y - 1, width: p.width, height: p.height } : null, safe?.picture);
+    if (safe) pose.vfovRad = 2 * Math.atan(Math.tan(pose.vfovRad / 2) * safe.union.height);
     this.inset.setPose(pose, aspect);
     if (this.content) updateClipPlanes(this.inset.camera, this.content, Math.max(pose.poiDistance, Number.MIN_VALUE));
     this.withoutEditingOverlays(() => this.inset.render(this.renderer, this.scene, height, layout));

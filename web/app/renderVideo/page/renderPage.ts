@@ -26,6 +26,10 @@ import type { RenderProgress } from '../progressMeter';
 import { createSink } from '../renderRequest';
 import { renderFormat, type FrameRange, type FrameSize, type QualityId, type RenderFormatId } from '../renderOptions';
 import { renderShot } from '../renderShot';
+import { frameLook } from '../renderRequest';
+import { DEFAULT_LOOK, type RenderLook } from '../renderLook';
+import { shotSamples, type ShotSamples } from '../shotSamples';
+import { samplePlaybackTimes } from '../../../export/exportDocument';
 
 export interface PageRenderInput {
   /** The project file's text (parsed, migrated and validated here as everywhere: parseDocumentText). */
@@ -35,6 +39,13 @@ export interface PageRenderInput {
   quality: QualityId;
   range: FrameRange;
   showPaths: boolean;
+  /** Kept FOV, background, supersampling, motion blur, projection; default the plain look. */
+  look?: RenderLook;
+  /**
+   * Stills at these playback times (seconds) instead of the document's frames: one PNG each,
+   * numbered from 0 in the ZIP (format png-zip; motion blur does not apply).
+   */
+  times?: number[];
   /**
    * The glTF scene to use instead of the document's: the scene file and the files it names
    * (a .gltf's buffers and images), paths relative to the scene's folder, each fetched from `base` + path.
@@ -108,15 +119,21 @@ async function render(input: PageRenderInput, core: Awaited<ReturnType<typeof lo
     const scene = new THREE.Scene();
     scene.background = new THREE.Color(SHOT_BACKGROUND);
     scene.add(content.root);
-    renderer.setSize(input.size.width, input.size.height);
-    const request = { format: renderFormat(input.format), size: input.size, quality: input.quality, range: input.range, showPaths: input.showPaths };
+    const look = input.look ?? DEFAULT_LOOK;
+    const times = input.times;
+    const range = times ? { first: 0, last: times.length - 1 } : input.range;
+    const request = { format: renderFormat(input.format), size: input.size, quality: input.quality, range, showPaths: input.showPaths, look };
+    renderer.setSize(input.size.width, input.size.height, frameLook(request, doc.settings.aspect));
+    const shot: ShotSamples = times
+      ? { samples: samplePlaybackTimes(doc, core, Float64Array.from(times)), indices: (frame) => [frame] }
+      : shotSamples(doc, core, frames, range, look);
     const mode = input.mode ?? 'download';
     const sink = mode === 'render-only' ? new DiscardSink() : await createSink(request, doc.settings.fps);
     const started = performance.now();
-    const file = await renderShot({ renderer, stage: { scene, clip: content, overlay }, frames, range: input.range, sink, onProgress: (p) => window.__optflowcamRenderProgress?.(p) });
+    const file = await renderShot({ renderer, stage: { scene, clip: content, overlay }, shot, range, sink, onProgress: (p) => window.__optflowcamRenderProgress?.(p) });
     const seconds = (performance.now() - started) / 1000;
     if (mode === 'download') downloadBlob(input.fileName, file);
-    return { frames: input.range.last - input.range.first + 1, bytes: file.size, seconds };
+    return { frames: range.last - range.first + 1, bytes: file.size, seconds };
   } finally {
     overlay?.dispose();
     content?.dispose();
