@@ -3,12 +3,14 @@
  * with the document's frame count; bad options exit 2 with a message before any browser
  * starts. (The command's decisions are unit-tested in cli/renderCommand.test.ts.)
  */
-import { spawn } from 'node:child_process';
+import { spawn, spawnSync } from 'node:child_process';
 import { existsSync, mkdirSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { expect, test } from '@playwright/test';
+import { unzipSync } from 'fflate';
 import { demux, probe, requireFfmpeg } from './media';
+import { decodePng } from './pixels';
 
 const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..');
 const OUT = join(ROOT, 'test-results', 'render-cli');
@@ -82,4 +84,51 @@ test('bad options and invalid projects exit 2 with a message, and write nothing'
   const missing = await render([join(OUT, 'nowhere.json')]);
   expect(missing.code).toBe(1);
   expect(missing.stderr).toMatch(/error: cannot read .*nowhere\.json/);
+});
+
+test('npm run render: the look flags reach the renderer (portrait, Keep, supersampling, motion blur; 360° transparent WebM)', async () => {
+  test.slow(); // two renders, each starting vite and Chromium
+  requireFfmpeg();
+  const project = projectFile('fig4-gap');
+  const zip = join(OUT, 'portrait.zip');
+  const portrait = await render([project, '--out', zip, '--size', '216x384', '--aspect-keep', 'horizontal', '--supersample', '2', '--motion-blur', '180', '--subframes', '4', '--frames', '50:51']);
+  expect(portrait.code, portrait.stderr).toBe(0);
+  expect(portrait.stdout).toMatch(/^wrote .*portrait\.zip: PNG sequence \(\.zip\) 216×384, 2× supersampling, motion blur 180° × 4 sub-frames, frames 50–51 of 0–100/);
+  expect(portrait.stderr).toMatch(/warning: 216x384 is not the document's aspect .*keeps the horizontal FOV/);
+  const entries = unzipSync(new Uint8Array(readFileSync(zip)));
+  expect(Object.keys(entries).sort()).toEqual(['frame_0050.png', 'frame_0051.png']);
+  const png = decodePng(Buffer.from(entries['frame_0050.png']!));
+  expect([png.width, png.height]).toEqual([216, 384]);
+
+  const webm = join(OUT, 'tour-360.webm');
+  const sphere = await render([project, '--out', webm, '--projection', 'equirect', '--size', '256x128', '--background', 'transparent', '--frames', '0:2']);
+  expect(sphere.code, sphere.stderr).toBe(0);
+  expect(sphere.stdout).toMatch(/WebM \(VP9\) 256×128, 360° equirectangular, transparent background, frames 0–2/);
+  const probed = spawnSync('ffprobe', ['-v', 'error', '-select_streams', 'v:0', '-show_entries', 'stream=width,height:stream_side_data:stream_tags', '-of', 'json', webm], { encoding: 'utf8' });
+  const stream = JSON.parse(probed.stdout).streams[0];
+  expect(stream).toMatchObject({ width: 256, height: 128 });
+  expect(stream.side_data_list).toContainEqual(expect.objectContaining({ side_data_type: 'Spherical Mapping', projection: 'equirectangular' }));
+  expect(stream.tags).toMatchObject({ alpha_mode: '1' });
+});
+
+test('bad look flags exit 2 with a message and write nothing', async () => {
+  const project = projectFile('fig4-gap');
+  const out = join(OUT, 'never.mp4');
+  const cases: [string[], RegExp][] = [
+    [['--aspect-keep', 'diagonal'], /error: --aspect-keep must be one of vertical, horizontal; got "diagonal"/],
+    [['--background', 'glass'], /error: --background must be one of scene, transparent; got "glass"/],
+    [['--background', 'transparent'], /error: MP4 \(H\.264\) has no alpha channel, so it cannot be transparent; choose WebM \(VP9\) or PNG sequence/],
+    [['--supersample', '3'], /error: --supersample must be one of 1, 2, 4; got "3"/],
+    [['--motion-blur', '361'], /error: --motion-blur must be a number from 0 to 360; got "361"/],
+    [['--motion-blur', '180', '--subframes', '65'], /error: --subframes must be a whole number from 4 to 64; got "65"/],
+    [['--subframes', '8'], /error: --subframes needs motion blur/],
+    [['--projection', 'fisheye'], /error: --projection must be one of perspective, equirect; got "fisheye"/],
+    [['--projection', 'equirect', '--size', '1920x1080'], /error: a 360° equirectangular picture is twice as wide as high/],
+  ];
+  for (const [args, message] of cases) {
+    const run = await render([project, '--out', out, ...args]);
+    expect(run.code, `${args.join(' ')}\n${run.stderr}`).toBe(2);
+    expect(run.stderr).toMatch(message);
+  }
+  expect(existsSync(out)).toBe(false);
 });

@@ -73,6 +73,8 @@ Object.assign(results, await runBundled('publish'));
 console.error('bench: video renderer in headless Chromium (a few minutes)…');
 Object.assign(results, JSON.parse(run('node', ['scripts/bench/render.mjs']).trim().split('\n').pop()));
 results.ratio_render_vs_render_only_720p = results.render_720p_fps / results.render_only_720p_fps;
+results.ratio_render_ssaa2_vs_720p = results.render_720p_ssaa2_fps / results.render_720p_fps;
+results.ratio_render_blur16_vs_720p = results.render_720p_blur16_fps / results.render_720p_fps;
 
 const ratio = results.wasm_spline_6key_200 / results.threejs_catmullrom_eye_poi_6key_200;
 results.ratio_wasm_vs_threejs_6key_200 = ratio;

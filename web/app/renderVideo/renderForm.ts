@@ -101,6 +101,8 @@ export class RenderForm {
     this.availability = availability.filter((a) => a.heights.length > 0);
     for (const a of this.availability) for (const h of a.heights) this.refusals.set(this.refusalKey(a.format, sizeAtAspect(h, this.shot.aspect), 1), null);
     this.format.replaceChildren(...this.availability.map((a) => el('option', { value: a.format.id, text: a.format.label })));
+    // Saved transparent settings start on a format that keeps the alpha.
+    if (this.lookFields.look().background === 'transparent' && this.availability.some((a) => a.format.id === 'webm-vp9')) this.format.value = 'webm-vp9';
     this.checked = true;
     const notes = availability.map((a) => a.note).filter((n): n is string => n !== null);
     this.notes.textContent = notes.length > 0 ? `Not offered: ${[...new Set(notes)].join(' ')}` : '';
