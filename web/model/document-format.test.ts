@@ -2,6 +2,7 @@ import { describe, it, expect } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { DOCUMENT_VERSION, LIMITS, parseDocument, SAME_POINT_RELATIVE_TOLERANCE } from './document';
+import { DEFAULT_RENDER_SETTINGS } from './renderSettings';
 
 /** The JSON examples in docs/document-format.md must stay valid documents, and its tables must match the schema. */
 const markdown = readFileSync(fileURLToPath(new URL('../../docs/document-format.md', import.meta.url)), 'utf8');
@@ -32,7 +33,8 @@ describe('docs/document-format.md', () => {
     const complete = parseDocument(JSON.parse(examples[0]!));
     const keyframe = complete.ok ? complete.document.keyframes[0]! : {};
     expect(tableFields('`keyframes[i]`')).toEqual(Object.keys(keyframe));
-    expect(tableFields('Top level')).toEqual(['format', 'version', 'scene', 'settings', 'keyframes']);
+    expect(tableFields('Top level')).toEqual(['format', 'version', 'scene', 'settings', 'keyframes', 'render']);
+    expect(tableFields('`render`')).toEqual(Object.keys(DEFAULT_RENDER_SETTINGS));
   });
   it('states the limits the model enforces', () => {
     expect(markdown).toContain(`0 to ${LIMITS.maxKeyframes} keyframes`);
