@@ -2,7 +2,7 @@ import { defineConfig } from 'vite';
 import { threeDecoders } from './scripts/vite-three-decoders';
 
 // The repo root is the vite root: index.html is the editor, public/ (sample
-// scenes) is served at /. The wasm core is built into web/core/pkg/ by
+// scenes) is served at /. The wasm core is built into web/headless/core/pkg/ by
 // scripts/build-core.mjs before vite starts.
 export default defineConfig({
   root: '.',
@@ -20,14 +20,14 @@ export default defineConfig({
   // triggers vite's "new dependencies found, reloading" (which would reset a
   // user's first seconds and make e2e tests flaky).
   optimizeDeps: {
-    entries: ['index.html', 'web/app/renderVideo/page/index.html'],
+    entries: ['index.html', 'web/browser/renderPage/index.html'],
     include: [
       'three',
       'three/examples/jsm/controls/TransformControls.js',
       'three/examples/jsm/geometries/TeapotGeometry.js',
       'three/examples/jsm/loaders/GLTFLoader.js',
       'three/examples/jsm/exporters/GLTFExporter.js',
-      // Imported on demand when a glTF file needs them (web/app/sceneLoading/gltfDecoders.ts).
+      // Imported on demand when a glTF file needs them (web/browser/render/sceneLoading/gltfDecoders.ts).
       'three/examples/jsm/loaders/DRACOLoader.js',
       'three/examples/jsm/loaders/KTX2Loader.js',
       'three/examples/jsm/libs/meshopt_decoder.module.js',

@@ -2,7 +2,7 @@
  * What the command-line tools share: exit codes and argument checks. A UsageError is a bad
  * argument; the tools print it with their usage line and exit with EXIT_INVALID.
  */
-import { errorMessage } from '../web/model/errors';
+import { errorMessage } from '../web/headless/model/errors';
 
 export const EXIT_OK = 0;
 export const EXIT_IO = 1;

@@ -1,7 +1,7 @@
 /**
  * The command-line bundle is rebuilt exactly when a source it bundles changes: staleness
  * comes from the bundler's own list of inputs (cli/build.mjs), so a module the exporter
- * imports from anywhere in web/ (here web/analysis, which the time warp brought in) counts.
+ * imports from anywhere in web/ (here web/headless/analysis, which the time warp brought in) counts.
  */
 import { mkdtempSync, readFileSync, rmSync, statSync, utimesSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -18,19 +18,19 @@ describe('command-line bundle staleness', () => {
     expect(staleReason('main', outDir)).toBe('not built yet');
     await buildCli('main', outDir);
     const { files } = JSON.parse(readFileSync(bundlePaths('main', outDir).inputs, 'utf8')) as { files: string[] };
-    for (const source of ['cli/main.ts', 'web/export/exportDocument.ts', 'web/analysis/timing.ts', 'web/model/validate.ts']) {
+    for (const source of ['cli/main.ts', 'web/headless/export/exportDocument.ts', 'web/headless/analysis/timing.ts', 'web/headless/model/validate.ts']) {
       expect(files).toContain(source);
     }
     expect(files.every((f) => !f.includes('node_modules')), 'packages stay external').toBe(true);
     expect(staleReason('main', outDir)).toBeNull();
 
     // An edit to the time warp (its mtime moves past the bundle's) makes the bundle stale.
-    const source = resolve(ROOT, 'web/analysis/timing.ts');
+    const source = resolve(ROOT, 'web/headless/analysis/timing.ts');
     const { atime, mtime } = statSync(source);
     const later = new Date(statSync(bundlePaths('main', outDir).bundle).mtimeMs + 5000);
     try {
       utimesSync(source, later, later);
-      expect(staleReason('main', outDir)).toBe('web/analysis/timing.ts changed');
+      expect(staleReason('main', outDir)).toBe('web/headless/analysis/timing.ts changed');
     } finally {
       utimesSync(source, atime, mtime);
     }

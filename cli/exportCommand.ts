@@ -4,7 +4,7 @@
  * command is testable; cli/main.ts wires Node's file system and the wasm core.
  *
  * Input is checked before any work: numbers are plain decimals (`0x10`, `1e`, `Infinity`
- * are refused) within the document's ranges (web/model LIMITS for --fps); `--out` naming the
+ * are refused) within the document's ranges (web/headless/model LIMITS for --fps); `--out` naming the
  * project file itself (after resolving paths and links) is refused unless `--force`; a project
  * file over LIMITS.maxDocumentBytes is refused without reading it. The output is written part
  * by part (never one giant string).
@@ -13,12 +13,12 @@
  * 2 invalid input (bad arguments, invalid or oversized document, keyframes the core rejects,
  * a path with no valid camera somewhere, an export over MAX_EXPORT_FRAMES).
  */
-import { errorMessage } from '../web/model/errors';
-import { LIMITS } from '../web/model/schema';
+import { errorMessage } from '../web/headless/model/errors';
+import { LIMITS } from '../web/headless/model/schema';
 import { readProject } from './projectFile';
 import { EXIT_INVALID, EXIT_IO, EXIT_OK, coreOrExplained, eachArg, parsedOrExplained, positiveNumber, UsageError } from './args';
-import { EXPORT_FORMATS, exportDocument, type ExportFormat, type PathSampler } from '../web/export/exportDocument';
-import { UNIT_SCALE_MAX, UNIT_SCALE_MIN } from '../web/export/gsc';
+import { EXPORT_FORMATS, exportDocument, type ExportFormat, type PathSampler } from '../web/headless/export/exportDocument';
+import { UNIT_SCALE_MAX, UNIT_SCALE_MIN } from '../web/headless/export/gsc';
 
 export { EXIT_INVALID, EXIT_IO, EXIT_OK } from './args';
 

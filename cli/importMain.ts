@@ -4,11 +4,11 @@
  */
 import { readFileSync, writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
-import { loadCoreSync } from '../web/core/index';
+import { loadCoreSync } from '../web/headless/core/index';
 import { runImport } from './importCommand';
 
 /** The core's wasm, relative to the bundle in cli/dist/ (built by `node scripts/build-core.mjs`). */
-const WASM = fileURLToPath(new URL('../../web/core/pkg/optflowcam_core_bg.wasm', import.meta.url));
+const WASM = fileURLToPath(new URL('../../web/headless/core/pkg/optflowcam_core_bg.wasm', import.meta.url));
 
 export function main(argv: readonly string[]): number {
   return runImport(argv, {

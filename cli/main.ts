@@ -9,11 +9,11 @@
 import { closeSync, existsSync, openSync, readFileSync, realpathSync, renameSync, rmSync, statSync, writeSync } from 'node:fs';
 import { dirname, join, basename, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { loadCoreSync } from '../web/core/index';
+import { loadCoreSync } from '../web/headless/core/index';
 import { runExport, type CliIo } from './exportCommand';
 
 /** The core's wasm, relative to the bundle in cli/dist/ (built by `node scripts/build-core.mjs`). */
-const WASM = fileURLToPath(new URL('../../web/core/pkg/optflowcam_core_bg.wasm', import.meta.url));
+const WASM = fileURLToPath(new URL('../../web/headless/core/pkg/optflowcam_core_bg.wasm', import.meta.url));
 
 /** `path` resolved, with links followed when it exists (so a link to the project counts as the project). */
 function canonical(path: string): string {

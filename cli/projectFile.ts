@@ -4,10 +4,10 @@
  * JSON → migrate → validate), with the one way the command-line tools report a file that
  * is not a camera document (the first 20 problems, then how many more).
  */
-import type { CameraDocument } from '../web/model/document';
-import { errorMessage } from '../web/model/errors';
-import { issueLines, parseDocumentText } from '../web/model/parseText';
-import { LIMITS } from '../web/model/schema';
+import type { CameraDocument } from '../web/headless/model/document';
+import { errorMessage } from '../web/headless/model/errors';
+import { issueLines, parseDocumentText } from '../web/headless/model/parseText';
+import { LIMITS } from '../web/headless/model/schema';
 
 export type ProjectRead =
   | { ok: true; text: string; document: CameraDocument }

@@ -5,11 +5,11 @@
  */
 import { accessSync, closeSync, constants, existsSync, openSync, readFileSync, statSync } from 'node:fs';
 import { dirname, resolve } from 'node:path';
-import { loadCoreSync } from '../web/core/index';
+import { loadCoreSync } from '../web/headless/core/index';
 import { openSession, renderInBrowser, ROOT, type RenderSession } from './renderBrowser';
 import { runRender } from './renderCommand';
 
-const WASM = resolve(ROOT, 'web/core/pkg/optflowcam_core_bg.wasm');
+const WASM = resolve(ROOT, 'web/headless/core/pkg/optflowcam_core_bg.wasm');
 
 // The render benchmark (scripts/bench/render.mjs) serves and opens the same page.
 export { launchBrowser, serveApp } from './renderBrowser';

@@ -1,7 +1,7 @@
 /**
  * Runs one render in headless Chromium for `npm run render`: serves the app
  * from this checkout with vite on a free 127.0.0.1 port (a secure context, so
- * WebCodecs works), opens the renderer page (web/app/renderVideo/page/) in the
+ * WebCodecs works), opens the renderer page (web/browser/renderPage/) in the
  * Chromium the e2e tests use (scripts/chromium.mjs), calls its
  * `window.__optflowcamRender.render` and saves the download it produces —
  * first under a temporary name next to the output, renamed when complete, so
@@ -15,13 +15,13 @@ import { createServer, type ViteDevServer } from 'vite';
 import { chromium, type Browser } from '@playwright/test';
 // @ts-expect-error -- plain ESM helper shared with the e2e tests (playwright.config.ts)
 import { CHROMIUM_ARGS, findChromium } from '../scripts/chromium.mjs';
-import type { RenderProgress } from '../web/app/renderVideo/progressMeter';
-import type { PageRenderInput, PageRenderResult } from '../web/app/renderVideo/page/renderPage';
+import type { RenderProgress } from '../web/headless/renderOptions/progressMeter';
+import type { PageRenderInput, PageRenderResult } from '../web/browser/renderPage/renderPage';
 import type { BrowserJob } from './renderCommand';
 
 /** The repository root (this file is bundled into cli/dist/). */
 export const ROOT = resolve(dirname(fileURLToPath(import.meta.url)), '..', '..');
-const PAGE = '/web/app/renderVideo/page/index.html';
+const PAGE = '/web/browser/renderPage/index.html';
 const SCENE_ROUTE = '/__optflowcam-render/scene/';
 
 /**

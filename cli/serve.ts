@@ -6,9 +6,9 @@
 import { existsSync } from 'node:fs';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { USAGE, parseServeArgs } from '../web/server/config';
-import { formatBytes } from '../web/server/problem';
-import { startShareServer } from '../web/server/server';
+import { USAGE, parseServeArgs } from '../server/config';
+import { formatBytes } from '../server/problem';
+import { startShareServer } from '../server/server';
 
 /** The checkout, relative to the bundle in cli/dist/. */
 const ROOT = fileURLToPath(new URL('../..', import.meta.url));

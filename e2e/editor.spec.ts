@@ -4,7 +4,7 @@
  * with the gizmo, reload with the document intact, and fix the Fig. 4 gap.
  */
 import { test, expect, type EditorPage } from './fixtures';
-import { eyeOf } from '../web/model/keyframeCamera';
+import { eyeOf } from '../web/headless/model/keyframeCamera';
 import { triangleGltf } from './io';
 
 const BLUE: [number, number, number] = [0x2f, 0x7d, 0xff];

@@ -6,14 +6,14 @@
  */
 import validator from 'gltf-validator';
 import { test, expect, EditorPage } from './fixtures';
-import { parseBakedCsv, parseBakedJson } from '../web/export/baked';
-import { parseGsc } from '../web/export/gsc';
-import { encodeShareFragment } from '../web/export/share';
+import { parseBakedCsv, parseBakedJson } from '../web/headless/export/baked';
+import { parseGsc } from '../web/headless/export/gsc';
+import { encodeShareFragment } from '../web/headless/export/share';
 import { E2E_ORIGIN } from './origin';
 import { download, freshEditor, importJson, openAt } from './io';
-import { eyeOf, type CameraDocument } from '../web/model/document';
+import { eyeOf, type CameraDocument } from '../web/headless/model/document';
 
-/** Frames the exporters write: floor(duration·fps) + 1 (web/export frameTimes, same tolerance). */
+/** Frames the exporters write: floor(duration·fps) + 1 (web/headless/export frameTimes, same tolerance). */
 function expectedFrames(doc: CameraDocument): number {
   const keys = doc.keyframes;
   return Math.floor((keys[keys.length - 1]!.time - keys[0]!.time) * doc.settings.fps + 1e-9) + 1;

@@ -4,7 +4,7 @@
  * (window.__optflowcamTest) only to assert.
  */
 import { test as base, expect, type Locator, type Page } from '@playwright/test';
-import type { CameraDocument, Vec3 } from '../web/model/document';
+import type { CameraDocument, Vec3 } from '../web/headless/model/document';
 
 
 export class EditorPage {

@@ -11,7 +11,7 @@ import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { EditorPage } from './fixtures';
 import { startE2eShareServer, type E2eShareServer } from './shareServer';
-import { makeGlb } from '../web/server/testing';
+import { makeGlb } from '../server/testing';
 import { l1, screenshotImage, type Image } from './pixels';
 
 const FIXTURES = fileURLToPath(new URL('fixtures', import.meta.url));

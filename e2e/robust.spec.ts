@@ -8,10 +8,10 @@ import type { Page } from '@playwright/test';
 import { deflateSync } from 'fflate';
 import { test, expect, type EditorPage } from './fixtures';
 import { download, importJson, openAt, triangleGltf } from './io';
-import { bytesToBase64Url } from '../web/export/base64';
-import { encodeShareFragment } from '../web/export/share';
-import { createDocument, eyeOf, keyframeFromView, LIMITS, type CameraDocument } from '../web/model/document';
-import { testKey, versionOneDocument } from '../web/model/testing';
+import { bytesToBase64Url } from '../web/headless/export/base64';
+import { encodeShareFragment } from '../web/headless/export/share';
+import { createDocument, eyeOf, keyframeFromView, LIMITS, type CameraDocument } from '../web/headless/model/document';
+import { testKey, versionOneDocument } from '../web/headless/model/testing';
 
 const AUTOSAVE_KEY = 'optflowcam.autosave.v1';
 

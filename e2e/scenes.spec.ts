@@ -15,7 +15,7 @@ import { fileURLToPath } from 'node:url';
 import { test as base, type Locator, type Page, type TestInfo } from '@playwright/test';
 import { cspViolations, EditorPage, expect } from './fixtures';
 import { differingPixels, l1, screenshotImage, SPACE, stats, type Image, type PixelStats, type Rgb } from './pixels';
-import type { CameraDocument } from '../web/model/document';
+import type { CameraDocument } from '../web/headless/model/document';
 
 const HERE = dirname(fileURLToPath(import.meta.url));
 const ROOT = join(HERE, '..');

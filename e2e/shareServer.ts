@@ -8,8 +8,8 @@ import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { defaultConfig, type ServerConfig } from '../web/server/config';
-import { startShareServer, type RunningServer } from '../web/server/server';
+import { defaultConfig, type ServerConfig } from '../server/config';
+import { startShareServer, type RunningServer } from '../server/server';
 
 const ROOT = resolve(fileURLToPath(new URL('..', import.meta.url)));
 

@@ -9,7 +9,7 @@ test('the editor page loads and the wasm core samples a path in the browser', as
 
   const result = await page.evaluate(async () => {
     // Vite serves the facade module as-is in development.
-    const facade = (await import('/web/core/index.ts' as string)) as typeof import('../web/core/index');
+    const facade = (await import('/web/headless/core/index.ts' as string)) as typeof import('../web/headless/core/index');
     const core = await facade.loadCore();
     const key = (id: string, time: number, z: number) => ({
       id, time, poi: [0, 0, 0] as [number, number, number], eyeOffset: [0, 1, z] as [number, number, number],

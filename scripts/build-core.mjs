@@ -1,5 +1,5 @@
 #!/usr/bin/env node
-// Builds the Rust core to WebAssembly and generates its bindings in web/core/pkg/.
+// Builds the Rust core to WebAssembly and generates its bindings in web/headless/core/pkg/.
 // Installs what a fresh machine lacks: the wasm32 target and wasm-bindgen-cli at
 // exactly the version pinned in Cargo.lock. A machine without Rust gets one line
 // saying what to install.
@@ -9,7 +9,7 @@ import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
-const pkgDir = join(root, 'web', 'core', 'pkg');
+const pkgDir = join(root, 'web', 'headless', 'core', 'pkg');
 const wasmFile = join(root, 'target', 'wasm32-unknown-unknown', 'release', 'optflowcam_core.wasm');
 const TARGET = 'wasm32-unknown-unknown';
 const quiet = process.argv.includes('--quiet');

@@ -1,6 +1,6 @@
 /**
  * The web-platform APIs that both browsers and Node (≥ 18) provide: the only
- * globals the headless layers (web/core, web/model, web/analysis, web/export)
+ * globals the headless layers (web/headless/core, web/headless/model, web/headless/analysis, web/headless/export)
  * may use. tsconfig.headless.json type-checks those folders with this file and
  * no DOM library, so any use of `document`, `window`, a canvas or another
  * browser-only API there is a compile error (ARCHITECTURE.md, "Layers").
@@ -13,7 +13,7 @@ declare class TextDecoder {
   decode(input?: ArrayBufferView | ArrayBuffer): string;
 }
 type BufferSource = ArrayBufferView | ArrayBuffer;
-/** Only the feature check of web/core/index.ts (coreLoadFailure). */
+/** Only the feature check of web/headless/core/index.ts (coreLoadFailure). */
 declare namespace WebAssembly {
   function validate(bytes: BufferSource): boolean;
 }

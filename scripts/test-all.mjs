@@ -3,7 +3,7 @@
 //   1. build the wasm core (installs the wasm target / wasm-bindgen-cli when missing)
 //   2. cargo test --workspace (unit, invariant and reference-vector tests)
 //   3. TypeScript type check, and the headless layers without the DOM library
-//   4. vitest (web/ and cli/ unit tests, the core through wasm)
+//   4. vitest (web/, server/ and cli/ unit tests, the core through wasm)
 //   5. Playwright e2e in headless Chromium
 import { spawnSync } from 'node:child_process';
 import { existsSync } from 'node:fs';

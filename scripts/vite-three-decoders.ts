@@ -2,7 +2,7 @@
  * A vite plugin that serves three.js's Draco decoder and Basis (KTX2) transcoder from
  * node_modules/three in development and copies them into the build, so glTF files that need them
  * open with no request leaving the site (no CDN) and no copies in the repository. The file list
- * is web/gltf/decoderFiles.ts. It also writes KTX2Loader's transcoder worker as a script of the
+ * is web/headless/gltf/decoderFiles.ts. It also writes KTX2Loader's transcoder worker as a script of the
  * site (see KTX2_WORKER_URL there for why), served with its own narrow Content-Security-Policy.
  *
  * DRACOLoader and KTX2Loader name default decoder files with `new URL('../libs/…',
@@ -13,7 +13,7 @@
 import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import type { Plugin } from 'vite';
-import { DECODER_FILES, DECODER_URL_PATH, KTX2_WORKER_POLICY, KTX2_WORKER_URL } from '../web/gltf/decoderFiles';
+import { DECODER_FILES, DECODER_URL_PATH, KTX2_WORKER_POLICY, KTX2_WORKER_URL } from '../web/headless/gltf/decoderFiles';
 
 const require = createRequire(import.meta.url);
 const MIME: Record<string, string> = { '.js': 'text/javascript; charset=utf-8', '.wasm': 'application/wasm' };

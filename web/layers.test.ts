@@ -1,9 +1,9 @@
 /**
  * The line between headless and browser code (ARCHITECTURE.md, "Layers"):
- * web/core, web/model, web/analysis, web/export, web/gltf, web/import and web/server run in Node with no DOM —
+ * web/headless/ (core, model, analysis, export, gltf, import, renderOptions) and server/ run in Node with no DOM —
  * the CLI, a server and a renderer page reuse them — so they import only each
- * other and a short list of platform-neutral packages, never three.js, web/app
- * or web/render. (tsconfig.headless.json separately type-checks them without
+ * other and a short list of platform-neutral packages, never three.js
+ * or web/browser. (tsconfig.headless.json separately type-checks them without
  * the DOM library.) Tests and test fixtures (`*.test.ts`, `testing.ts`,
  * `testing/`) are exempt.
  */
@@ -15,14 +15,15 @@ import { describe, expect, it } from 'vitest';
 const root = resolve(dirname(fileURLToPath(import.meta.url)), '..');
 /** The headless layers and the packages each may import. */
 const HEADLESS: Record<string, readonly string[]> = {
-  'web/core': [],
-  'web/model': [],
-  'web/analysis': [],
-  'web/export': ['fflate'],
-  'web/gltf': [],
-  'web/import': [],
+  'web/headless/core': [],
+  'web/headless/model': [],
+  'web/headless/analysis': [],
+  'web/headless/export': ['fflate'],
+  'web/headless/gltf': [],
+  'web/headless/import': [],
+  'web/headless/renderOptions': [],
   // The share server runs on Node: its platform modules and the embedded database, never the DOM.
-  'web/server': ['better-sqlite3', 'node:crypto', 'node:fs', 'node:fs/promises', 'node:http', 'node:net', 'node:os', 'node:path'],
+  'server': ['better-sqlite3', 'node:crypto', 'node:fs', 'node:fs/promises', 'node:http', 'node:net', 'node:os', 'node:path'],
 };
 
 function sources(dir: string): string[] {

@@ -1,6 +1,6 @@
 //! Prints, as JSON, the native results for every case of the reference vectors
 //! (geodesic samples and distances, spline samples), so that the wasm build can
-//! be compared with native code (web/core/core.test.ts).
+//! be compared with native code (web/headless/core/core.test.ts).
 //!
 //! `cargo run -p optflowcam-core --example native_samples -- <vectors dir>`
 //! Output: `{ "<case id>": [m x, m y, m z, s, R row-major…, per sample] }`; geodesic

@@ -1,5 +1,5 @@
 //! Metric arc length of a camera path, the table behind constant perceived
-//! speed (web/analysis/timing.ts turns it into the playback warp).
+//! speed (web/headless/analysis/timing.ts turns it into the playback warp).
 //!
 //! `S(t) = ∫ v dt` from the first keyframe time, `v` the image-flow speed
 //! (Eq. 22, the paper's metric; `crate::speed`). `S` is measured on a grid of
@@ -21,7 +21,7 @@
 //! [`MAX_REFINE_SPLIT`]), the most uneven first while the grid stays within
 //! [`MAX_NODES`], for at most [`MAX_REFINE_ROUNDS`] rounds. Each round samples
 //! only the new nodes and midpoints; the rest keep their cameras. This is the
-//! algorithm web/analysis/arcLength.ts ran through the facade (one sampling
+//! algorithm web/headless/analysis/arcLength.ts ran through the facade (one sampling
 //! call and one speed call per round, every node each time), now in one pass.
 
 use crate::camera::Camera;

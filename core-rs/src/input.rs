@@ -12,7 +12,7 @@
 //!
 //! # One set of rules
 //!
-//! The limits below are the document's (`web/model/schema.ts`: `LIMITS`,
+//! The limits below are the document's (`web/headless/model/schema.ts`: `LIMITS`,
 //! `SAME_POINT_RELATIVE_TOLERANCE`, `MIN_VECTOR_LENGTH`,
 //! `UP_PARALLEL_SINE_TOLERANCE`), so a keyframe the editor accepts is one the
 //! core accepts and the other way round. [`VALIDATION_LIMITS`] exports them

@@ -1,6 +1,6 @@
 //! The wasm-bindgen API: one call per path, flat `Float64Array`s in and out.
 //!
-//! Layouts (documented once, mirrored in `web/core/layout.ts`):
+//! Layouts (documented once, mirrored in `web/headless/core/layout.ts`):
 //! * keyframes in: [`KEY_STRIDE`] = 11 — time, POI xyz, eye offset xyz (`eye − POI`), up xyz, vertical FOV (rad);
 //! * samples out: [`SAMPLE_STRIDE`] = 13 — time, eye xyz, POI xyz, three.js quaternion xyzw, s, vertical FOV;
 //! * gaps out: [`GAP_STRIDE`] = 5 — time, segment, level (0 B0, 1 B1, 2 C), eye jump, rotation jump (rad);

@@ -1,6 +1,6 @@
 //! The wasm-bindgen API of keyframe fitting (`crate::fit`), one call per recording.
 //!
-//! Layouts (mirrored in `web/core/fit.ts`):
+//! Layouts (mirrored in `web/headless/core/fit.ts`):
 //! * recorded cameras in: [`RECORDED_STRIDE`] = 11 — time (s), POI xyz, eye offset xyz
 //!   (`eye − POI`), up xyz, vertical FOV (rad);
 //! * fit out: a header of [`FIT_HEADER`] = 4 numbers — keyframe count `K`, worst deviation,

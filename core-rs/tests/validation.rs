@@ -1,5 +1,5 @@
 //! The core's keyframe validation against the table both sides share
-//! (`tests/validation-cases.json`; web/model/validationRules.test.ts reads the
+//! (`tests/validation-cases.json`; web/headless/model/validationRules.test.ts reads the
 //! same file for parseDocument and the facade).
 
 use optflowcam_core::input::{parse_keys, KEY_STRIDE};
@@ -11,7 +11,7 @@ fn vec3(v: &Value) -> [f64; 3] {
     [0, 1, 2].map(|i| v[i].as_f64().expect("a number"))
 }
 
-/// The flat record packKeys (web/core/index.ts) makes of a document keyframe.
+/// The flat record packKeys (web/headless/core/index.ts) makes of a document keyframe.
 fn record(key: &Value) -> [f64; KEY_STRIDE] {
     let (eye, poi, up) = (vec3(&key["eye"]), vec3(&key["poi"]), vec3(&key["up"]));
     let fov = key["fov"].as_f64().expect("fov");

@@ -4,7 +4,7 @@
  */
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
-import { playOnce } from '../../web/export/testing/playClips';
+import { playOnce } from '../../web/headless/export/testing/playClips';
 
 export interface PlayedCamera {
   meshes: number;

@@ -1,4 +1,4 @@
-"""Blender as a real producer of camera animations, for the importer (web/import).
+"""Blender as a real producer of camera animations, for the importer (web/headless/import).
 
 Run:  python -- out.glb expected.json   (with the `bpy` module: Blender 4.2+ as a Python package)
 

@@ -1,8 +1,8 @@
-"""Blender client check for the glTF camera export (web/export/gltf.ts).
+"""Blender client check for the glTF camera export (web/headless/export/gltf.ts).
 
 Run:  blender -b --factory-startup --python e2e/export-clients/blender_check.py -- file.glb expected.json
 
-`expected.json` is the baked camera JSON of the same samples (web/export/baked.ts:
+`expected.json` is the baked camera JSON of the same samples (web/headless/export/baked.ts:
 format "optflowcam-baked-camera": fps, frames[{time, eye, up, quaternion, vfovDeg}]).
 
 Blender is Z-up; its glTF importer converts glTF's Y-up to Z-up, (x, y, z) -> (x, -z, y).

@@ -10,17 +10,17 @@
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { CatmullRomCurve3, Vector3 } from 'three';
-import { loadCoreSync, type CorePath } from '../../web/core/index';
-import { buildTimeWarp, evenTimes, samplePlayback } from '../../web/analysis/timing';
-import { keyframesFromVectors, type VectorCamera } from '../../web/core/vectorKeys';
-import { eyeOf, type DocumentSettings, type Keyframe, type Settings, type Timing } from '../../web/model/document';
+import { loadCoreSync, type CorePath } from '../../web/headless/core/index';
+import { buildTimeWarp, evenTimes, samplePlayback } from '../../web/headless/analysis/timing';
+import { keyframesFromVectors, type VectorCamera } from '../../web/headless/core/vectorKeys';
+import { eyeOf, type DocumentSettings, type Keyframe, type Settings, type Timing } from '../../web/headless/model/document';
 // @ts-expect-error -- plain ESM helpers
 import { tour } from "./keys.mjs";
 // @ts-expect-error -- plain ESM helpers
 import { medianMs } from './timing.mjs';
 
 const root = process.env.OPTFLOWCAM_ROOT ?? process.cwd();
-const core = loadCoreSync(readFileSync(join(root, 'web/core/pkg/optflowcam_core_bg.wasm')));
+const core = loadCoreSync(readFileSync(join(root, 'web/headless/core/pkg/optflowcam_core_bg.wasm')));
 const settings: Settings = { method: 'optflowcam', parametrization: 'centripetal', rho: Math.SQRT2, fps: 30, aspect: 16 / 9 };
 
 function times(keys: Keyframe[], count: number): Float64Array {
@@ -80,7 +80,7 @@ const results: Record<string, number> = {};
 
 /**
  * A drag's commit on a 1000-keyframe path at 100000 samples, as the editor runs it
- * (web/app/displayPath.ts): the in-place edit of the moved keyframe, the gaps (only
+ * (web/browser/editor/displayPath.ts): the in-place edit of the moved keyframe, the gaps (only
  * its four segments are searched again), the warp, and the display samples of the
  * changed range. With constant speed, the warp is measured again and every sample moves.
  */

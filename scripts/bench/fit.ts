@@ -1,6 +1,6 @@
 /**
  * Keyframe fitting through the wasm core, as "Import camera path…" and `npm run import` run
- * it (web/import → Core.fitKeyframes), on 1500-frame recordings:
+ * it (web/headless/import → Core.fitKeyframes), on 1500-frame recordings:
  * - import_fit_1500: a hand-held-like orbit (zoom, roll, FOV breathing; no spline behind
  *   it, so greedy insertion and removal do the work), POIs where the view rays converge;
  * - import_fit_1500_spline: the tabletop sample path (15 s) exported at 100 fps as glTF by
@@ -10,19 +10,19 @@
  */
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { DEFAULT_FIT_TOLERANCE, loadCoreSync } from '../../web/core/index';
-import { exportBytes, exportDocument } from '../../web/export/exportDocument';
-import { parseDocument } from '../../web/model/document';
-import { packRecording } from '../../web/import/fitRecording';
-import { openRecording } from '../../web/import/openRecording';
-import { choosePoi } from '../../web/import/poi';
-import type { Recording } from '../../web/import/recording';
-import { orthonormalView } from '../../web/import/vec';
+import { DEFAULT_FIT_TOLERANCE, loadCoreSync } from '../../web/headless/core/index';
+import { exportBytes, exportDocument } from '../../web/headless/export/exportDocument';
+import { parseDocument } from '../../web/headless/model/document';
+import { packRecording } from '../../web/headless/import/fitRecording';
+import { openRecording } from '../../web/headless/import/openRecording';
+import { choosePoi } from '../../web/headless/import/poi';
+import type { Recording } from '../../web/headless/import/recording';
+import { orthonormalView } from '../../web/headless/import/vec';
 // @ts-expect-error -- plain ESM helpers
 import { medianMs } from './timing.mjs';
 
 const root = process.env.OPTFLOWCAM_ROOT ?? process.cwd();
-const core = loadCoreSync(readFileSync(join(root, 'web/core/pkg/optflowcam_core_bg.wasm')));
+const core = loadCoreSync(readFileSync(join(root, 'web/headless/core/pkg/optflowcam_core_bg.wasm')));
 const FRAMES = 1500;
 const settings = { rho: Math.SQRT2, aspect: 16 / 9 };
 const options = { tolerance: DEFAULT_FIT_TOLERANCE, maxKeys: 1000 };

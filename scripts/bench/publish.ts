@@ -11,10 +11,10 @@ import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { performance } from 'node:perf_hooks';
-import { testDocument } from '../../web/model/testing';
-import { defaultConfig } from '../../web/server/config';
-import { startShareServer } from '../../web/server/server';
-import { sizedGlb } from '../../web/server/testing';
+import { testDocument } from '../../web/headless/model/testing';
+import { defaultConfig } from '../../server/config';
+import { startShareServer } from '../../server/server';
+import { sizedGlb } from '../../server/testing';
 
 const SCENE_BYTES = 5 * 1000 * 1000;
 const WARMUP = 3;

@@ -1,6 +1,6 @@
 #!/usr/bin/env node
 // The video renderer in headless Chromium, through the command-line renderer's page
-// (web/app/renderVideo/page/, served as `npm run render` serves it) on the Tabletop sample:
+// (web/browser/renderPage/, served as `npm run render` serves it) on the Tabletop sample:
 //   render_720p_fps           frames per second of the whole pipeline at 1280×720, H.264:
 //                             render, read back, encode, mux (the file is made, then dropped);
 //   render_only_720p_fps      the same frames rendered and read back, nothing encoded;
@@ -29,7 +29,7 @@ const { server, origin } = await serveApp(root);
 const browser = await launchBrowser();
 try {
   const page = await browser.newPage();
-  await page.goto(`${origin}/web/app/renderVideo/page/index.html`);
+  await page.goto(`${origin}/web/browser/renderPage/index.html`);
   await page.waitForFunction(() => window.__optflowcamRender !== undefined, undefined, { timeout: 120_000 });
   await page.evaluate(() => window.__optflowcamRender.ready);
   const run = (size, range, mode) =>

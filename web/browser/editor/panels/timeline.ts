@@ -1,0 +1,207 @@
+/**
+ * The timeline: transport controls, a ruler, keyframe markers (drag to retime:
+ * one undo entry per drag, Escape cancels), gap ticks, and the playhead — an
+ * element with role slider named "Time" (arrow keys step one frame).
+ *
+ * The ruler and playhead are playback time. Markers and gap ticks sit where the
+ * camera reaches them in playback (the editor's time warp); with Constant speed
+ * or Ease in/out on, markers do not drag (their place follows from the path).
+ */
+
+import type { Action, ActionId } from '../actions';
+import type { Commands } from '../commands';
+import type { Playback } from '../playback';
+import { keyframeLabels } from '../../../headless/model/document';
+import { stepFrame, timeToFrame } from '../../../headless/model/time';
+import { el, formatSeconds, replaceChildren } from '../../ui/dom';
+import { actionButton } from './actionButton';
+import { icon } from '../../ui/icons';
+
+const TRANSPORT: ActionId[] = ['go-to-start', 'previous-frame', 'play-pause', 'next-frame', 'go-to-end', 'loop'];
+/** Pointer travel (px) below which pressing a marker only selects it. */
+const MARKER_DRAG_SLOP_PX = 3;
+
+/** The visible time range: from 0 (or the first key) to a little past the last key, so new keys fit. */
+export function visibleRange(first: number, last: number, count: number): [number, number] {
+  if (count === 0) return [0, 10];
+  const start = Math.min(0, first);
+  const span = Math.max(last - start, 1);
+  return [start, last + Math.max(1, span * 0.08)];
+}
+
+/** "Nice" ruler spacing (1, 2, 5 × 10^n seconds) for about `target` labels. */
+function rulerStep(span: number, target: number): number {
+  const raw = span / target;
+  const pow = 10 ** Math.floor(Math.log10(raw));
+  return [1, 2, 5, 10].map((m) => m * pow).find((s) => s >= raw) ?? 10 * pow;
+}
+
+export function createTimeline(commands: Commands, playback: Playback, actions: readonly Action[]): HTMLElement {
+  const { editor } = commands;
+  const byId = (id: ActionId) => actions.find((a) => a.id === id)!;
+  // The readout is as wide as its text at the path's end (hidden sizer in the same grid cell),
+  // so the track and the speed plot aligned with it do not shift while the playhead moves.
+  const readoutText = el('span', { className: 'time-readout-text' });
+  const readoutSizer = el('span', { className: 'time-readout-sizer', 'aria-hidden': 'true' });
+  const readout = el('span', { className: 'time-readout' }, readoutText, readoutSizer);
+  const ruler = el('div', { className: 'ruler' });
+  const markers = el('div', { className: 'markers' });
+  const gapTicks = el('div', { className: 'gap-ticks' });
+  const span = el('div', { className: 'path-span' });
+  const playhead = el('div', { className: 'playhead', role: 'slider', 'aria-label': 'Time', tabindex: 0, 'aria-valuemin': '0', 'aria-valuemax': '0', 'aria-valuenow': '0' });
+  const track = el('div', { className: 'track', 'data-testid': 'timeline-track' }, ruler, span, gapTicks, markers, playhead);
+  const transport = el('div', { className: 'transport' }, ...TRANSPORT.map((id) => actionButton(byId(id), { className: id === 'play-pause' ? 'btn-play' : undefined })), readout);
+  const root = el('section', { className: 'timeline', 'aria-label': 'Timeline' }, transport, track);
+  // The play button's icon follows its label.
+  const playButton = transport.querySelector<HTMLButtonElement>('[data-action="play-pause"]')!;
+
+  let range: [number, number] = [0, 10];
+  const timeAt = (clientX: number) => {
+    const rect = track.getBoundingClientRect();
+    const f = Math.min(1, Math.max(0, (clientX - rect.left) / Math.max(rect.width, 1)));
+    return range[0] + f * (range[1] - range[0]);
+  };
+  const percent = (t: number) => `${((t - range[0]) / (range[1] - range[0])) * 100}%`;
+
+  // Scrubbing: press on the track (outside markers) and drag.
+  track.addEventListener('pointerdown', (event) => {
+    if (event.button !== 0 || (event.target as HTMLElement).closest('.marker')) return;
+    playback.pause();
+    track.setPointerCapture(event.pointerId);
+    const move = (e: PointerEvent) => editor.setState({ playhead: timeAt(e.clientX) });
+    move(event);
+    const up = () => {
+      track.removeEventListener('pointermove', move);
+      track.removeEventListener('pointerup', up);
+      track.removeEventListener('pointercancel', up);
+    };
+    track.addEventListener('pointermove', move);
+    track.addEventListener('pointerup', up);
+    track.addEventListener('pointercancel', up);
+    playhead.focus();
+  });
+
+  playhead.addEventListener('keydown', (event) => {
+    const fps = editor.doc.settings.fps;
+    const max = Math.max(editor.pathRange[1], 0);
+    let t: number | null = null;
+    if (event.key === 'ArrowLeft' || event.key === 'ArrowDown') t = stepFrame(editor.state.playhead, fps, -1, [0, max]);
+    else if (event.key === 'ArrowRight' || event.key === 'ArrowUp') t = stepFrame(editor.state.playhead, fps, 1, [0, max]);
+    else if (event.key === 'PageDown') t = stepFrame(editor.state.playhead, fps, -fps, [0, max]);
+    else if (event.key === 'PageUp') t = stepFrame(editor.state.playhead, fps, fps, [0, max]);
+    else if (event.key === 'Home') t = 0;
+    else if (event.key === 'End') t = max;
+    if (t === null) return;
+    event.preventDefault();
+    event.stopPropagation();
+    playback.pause();
+    editor.setState({ playhead: t });
+  });
+
+  const startMarkerDrag = (id: string, event: PointerEvent, marker: HTMLElement) => {
+    if (event.button !== 0) return;
+    event.preventDefault();
+    marker.setPointerCapture(event.pointerId);
+    const startX = event.clientX;
+    let dragging = false;
+    const retimable = plainTiming();
+    const move = (e: PointerEvent) => {
+      if (!retimable) return;
+      if (!dragging) {
+        if (Math.abs(e.clientX - startX) < MARKER_DRAG_SLOP_PX) return;
+        dragging = true;
+        commands.retimeBegin(id);
+      }
+      const t = Math.max(0, timeAt(e.clientX));
+      const fps = editor.doc.settings.fps;
+      // Snap to frames unless Alt is held, so retimed keys land on exported frames.
+      commands.retimeMove(id, e.altKey ? t : timeToFrame(t, fps) / fps);
+    };
+    const end = (commit: boolean) => {
+      marker.removeEventListener('pointermove', move);
+      marker.removeEventListener('pointerup', onUp);
+      marker.removeEventListener('pointercancel', onCancel);
+      if (!dragging) {
+        commands.select(id);
+        editor.setState({ playhead: editor.playbackTimeOfKey(id) ?? editor.state.playhead });
+      } else if (commit && editor.history.inTransaction) commands.retimeCommit();
+      else if (editor.history.inTransaction) commands.retimeCancel();
+    };
+    const onUp = () => end(true);
+    const onCancel = () => end(false);
+    marker.addEventListener('pointermove', move);
+    marker.addEventListener('pointerup', onUp);
+    marker.addEventListener('pointercancel', onCancel);
+  };
+
+  const timingName = () => {
+    const { mode, ease } = editor.doc.settings.timing;
+    return [mode === 'constant-speed' ? 'Constant speed' : '', ease === 'in-out' ? 'Ease in/out' : ''].filter(Boolean).join(' and ');
+  };
+  const plainTiming = () => {
+    const { mode, ease } = editor.doc.settings.timing;
+    return mode === 'keyframes' && ease === 'none';
+  };
+
+  let renderedKeys: unknown[] = [];
+  const markerById = new Map<string, HTMLElement>();
+  editor.onRefresh(() => {
+    const keys = editor.doc.keyframes;
+    const [t0, t1] = editor.pathRange;
+    // Keep the visible range steady during a retime drag so the marker tracks the pointer.
+    if (!editor.history.inTransaction) range = visibleRange(t0, t1, keys.length);
+    const { playhead: t, playing } = editor.state;
+    const fps = editor.doc.settings.fps;
+    playhead.style.left = percent(Math.min(Math.max(t, range[0]), range[1]));
+    playhead.setAttribute('aria-valuemin', String(Math.max(0, range[0])));
+    playhead.setAttribute('aria-valuemax', String(Math.max(t1, 0)));
+    playhead.setAttribute('aria-valuenow', t.toFixed(4));
+    playhead.setAttribute('aria-valuetext', `${formatSeconds(t)}, frame ${timeToFrame(t, fps)}`);
+    const readoutAt = (time: number) => `${time.toFixed(2)} s  ·  frame ${timeToFrame(time, fps)}${keys.length >= 2 ? ` / ${timeToFrame(t1 - t0, fps)}` : ''}`;
+    readoutText.textContent = readoutAt(t);
+    readoutSizer.textContent = readoutAt(Math.max(t, t1));
+    playButton.replaceChildren();
+    playButton.appendChild(icon(playing ? 'pause' : 'play', 'fill'));
+    span.hidden = keys.length < 2;
+    span.style.left = percent(t0);
+    span.style.width = `${((t1 - t0) / (range[1] - range[0])) * 100}%`;
+    replaceChildren(gapTicks, ...editor.gaps.map((g) => el('span', { className: 'gap-tick', style: `left:${percent(editor.playbackTimeOfPathTime(g.time))}`, title: `Gap at ${formatSeconds(g.time)} (keyframe time)` })));
+    const key = [keys, editor.state.selectedId, range[0], range[1], editor.warp];
+    if (key.every((v, i) => v === renderedKeys[i])) return;
+    renderedKeys = key;
+    const step = rulerStep(range[1] - range[0], 10);
+    const ticks: HTMLElement[] = [];
+    for (let s = Math.ceil(range[0] / step) * step; s <= range[1] + 1e-9; s += step) ticks.push(el('span', { className: 'tick', style: `left:${percent(s)}`, text: `${Number(s.toFixed(6))}s` }));
+    replaceChildren(ruler, ...ticks);
+    // Markers are kept per keyframe id (a marker being dragged holds the pointer capture).
+    const labels = keyframeLabels(keys);
+    const live = new Set(keys.map((k) => k.id));
+    for (const [id, marker] of markerById) {
+      if (!live.has(id)) {
+        marker.remove();
+        markerById.delete(id);
+      }
+    }
+    for (const k of keys) {
+      let marker = markerById.get(k.id);
+      if (!marker) {
+        const created = el('div', { className: 'marker' });
+        created.addEventListener('pointerdown', (e) => startMarkerDrag(k.id, e, created));
+        markers.appendChild(created);
+        markerById.set(k.id, created);
+        marker = created;
+      }
+      const label = labels.get(k.id) ?? '?';
+      const plays = editor.playbackTimeOfKey(k.id) ?? k.time;
+      marker.className = `marker${k.id === editor.state.selectedId ? ' selected' : ''}${k.origin === 'inserted' ? ' inserted' : ''}${plainTiming() ? '' : ' fixed'}`;
+      marker.style.left = percent(plays);
+      marker.title = plainTiming()
+        ? `Keyframe ${label} at ${formatSeconds(k.time)} — drag to retime (Alt: no frame snap)`
+        : `Keyframe ${label}: keyframe time ${formatSeconds(k.time)}, reached at ${formatSeconds(plays)} in playback. Dragging is off while ${timingName()} is on (the place follows from the path); set the time in the inspector, or turn it off to drag.`;
+      marker.setAttribute('aria-label', `Keyframe ${label} marker`);
+      marker.dataset.testid = `timeline-marker-${label}`;
+      marker.textContent = label;
+    }
+  });
+  return root;
+}

@@ -1,0 +1,47 @@
+/**
+ * The scene a shot plays in: its sample scene, built in the page; the scene file it was made
+ * for (a File, or a URL fetched once) opened as "Open scene…" opens it, and checked against
+ * the SHA-256 the document names; otherwise the empty stage, with a note saying why.
+ */
+import type * as THREE from 'three';
+import type { CameraDocument } from '../../headless/model/document';
+import { errorMessage } from '../../headless/model/errors';
+import { buildSampleScene, isSampleSceneId } from '../render/scenes/index';
+import type { SceneContent } from '../render/scenes/sceneContent';
+import { buildEmptyStage } from '../render/sceneLoading/emptyStage';
+import { openGltfFiles } from '../render/sceneLoading/gltfScene';
+
+export interface PlayerScene {
+  content: SceneContent;
+  /** Why the shot plays without its scene, or null. */
+  note: string | null;
+}
+
+async function fileFrom(scene: File | string, name: string): Promise<File> {
+  if (typeof scene !== 'string') return scene;
+  const response = await fetch(scene);
+  if (!response.ok) throw new Error(`the scene could not be downloaded (HTTP ${response.status})`);
+  return new File([await response.blob()], name);
+}
+
+/** The content for `doc`'s scene; `scene` is the file a file scene needs. Never throws. */
+export async function playerScene(doc: CameraDocument, scene: File | string | null, renderer: THREE.WebGLRenderer): Promise<PlayerScene> {
+  const ref = doc.scene;
+  if (ref.kind === 'sample') {
+    if (isSampleSceneId(ref.id)) return { content: buildSampleScene(ref.id), note: null };
+    return { content: buildEmptyStage(), note: `The shot was made for the sample scene "${ref.id}", which this player does not have.` };
+  }
+  if (ref.kind === 'none') return { content: buildEmptyStage(), note: null };
+  if (!scene) return { content: buildEmptyStage(), note: `The shot was made for the scene file "${ref.name}", which a link cannot carry; open the shot in the editor and open that file with Open scene….` };
+  try {
+    const file = await fileFrom(scene, ref.name);
+    const opened = await openGltfFiles([{ path: file.name, file }], renderer);
+    if (opened.sha256 !== ref.sha256) {
+      opened.content.dispose();
+      return { content: buildEmptyStage(), note: `The scene file "${file.name}" is not the one the shot was made for (its checksum differs).` };
+    }
+    return { content: opened.content, note: null };
+  } catch (error) {
+    return { content: buildEmptyStage(), note: `The scene "${ref.name}" could not be opened: ${errorMessage(error)}` };
+  }
+}

@@ -1,0 +1,144 @@
+/**
+ * The command-line renderer's page (`npm run render`, cli/render.ts; also the
+ * render benchmark): the editor's renderer without the editor. It builds the
+ * document's scene on its own THREE.Scene, samples the export frames with the
+ * wasm core and runs the same pipeline as the Render video dialog
+ * (FrameRenderer → sink → file), then hands the file over as a download.
+ * Driven through `window.__optflowcamRender`, not through UI clicks.
+ */
+import * as THREE from 'three';
+import { loadCore } from '../../headless/core/index';
+import type { CameraDocument } from '../../headless/model/document';
+import { errorMessage } from '../../headless/model/errors';
+import { parseDocumentText } from '../../headless/model/parseText';
+import { sampleExportFrames } from '../../headless/export/exportDocument';
+import { sampleCount } from '../../headless/core/layout';
+import { FrameRenderer } from '../render/frameRenderer';
+import { SHOT_BACKGROUND } from '../render/renderer';
+import { buildSampleScene } from '../render/scenes/index';
+import type { SceneContent } from '../render/scenes/sceneContent';
+import { buildEmptyStage } from '../render/sceneLoading/emptyStage';
+import { openGltfFiles } from '../render/sceneLoading/gltfScene';
+import { downloadBlob } from '../ui/download';
+import type { FrameSink } from '../render/shot/frameSink';
+import { MakingOfOverlay } from '../render/shot/makingOfOverlay';
+import type { RenderProgress } from '../../headless/renderOptions/progressMeter';
+import { createSink } from '../render/shot/renderRequest';
+import { renderFormat, type FrameRange, type FrameSize, type QualityId, type RenderFormatId } from '../../headless/renderOptions/renderOptions';
+import { renderShot } from '../render/shot/renderShot';
+
+export interface PageRenderInput {
+  /** The project file's text (parsed, migrated and validated here as everywhere: parseDocumentText). */
+  documentText: string;
+  format: RenderFormatId;
+  size: FrameSize;
+  quality: QualityId;
+  range: FrameRange;
+  showPaths: boolean;
+  /**
+   * The glTF scene to use instead of the document's: the scene file and the files it names
+   * (a .gltf's buffers and images), paths relative to the scene's folder, each fetched from `base` + path.
+   */
+  scene: { base: string; paths: string[] } | null;
+  /** Name of the download. */
+  fileName: string;
+  /**
+   * `download` (default): the file is downloaded. For the benchmark: `encode` makes the file
+   * and drops it; `render-only` renders and reads back every frame and writes nothing.
+   */
+  mode?: 'download' | 'encode' | 'render-only';
+}
+
+export interface PageRenderResult {
+  frames: number;
+  bytes: number;
+  seconds: number;
+}
+
+export interface RenderPageApi {
+  ready: Promise<void>;
+  render(input: PageRenderInput): Promise<PageRenderResult>;
+}
+
+declare global {
+  interface Window {
+    __optflowcamRender?: RenderPageApi;
+    /** Set by the driver (Playwright's exposeFunction) to follow the progress. */
+    __optflowcamRenderProgress?: (progress: RenderProgress) => void;
+  }
+}
+
+/** Takes frames and forgets them (the benchmark's render-only run). */
+class DiscardSink implements FrameSink {
+  async add(): Promise<void> {}
+  async finish(): Promise<Blob> {
+    return new Blob([]);
+  }
+  async cancel(): Promise<void> {}
+}
+
+async function sceneFor(doc: CameraDocument, override: PageRenderInput['scene'], renderer: FrameRenderer): Promise<SceneContent> {
+  if (override) {
+    const files = await Promise.all(
+      override.paths.map(async (path) => {
+        const response = await fetch(`${override.base}${path.split('/').map(encodeURIComponent).join('/')}`);
+        if (!response.ok) throw new Error(`could not read ${path} (HTTP ${response.status})`);
+        return { path, file: new File([await response.arrayBuffer()], path.split('/').pop()!) };
+      }),
+    );
+    return (await openGltfFiles(files, renderer.webgl)).content;
+  }
+  const scene = doc.scene;
+  if (scene.kind === 'sample') return buildSampleScene(scene.id);
+  if (scene.kind === 'file') throw new Error(`the document was made for the scene file "${scene.name}"; pass it with --scene`);
+  return buildEmptyStage();
+}
+
+async function render(input: PageRenderInput, core: Awaited<ReturnType<typeof loadCore>>): Promise<PageRenderResult> {
+  const parsed = parseDocumentText(input.documentText);
+  if (!parsed.ok) throw new Error(`not a valid camera document: ${parsed.reason}`);
+  const doc = parsed.document;
+  const frames = sampleExportFrames(doc, core);
+  if (input.range.last > sampleCount(frames) - 1) throw new Error(`the document has frames 0–${sampleCount(frames) - 1}`);
+  const renderer = new FrameRenderer();
+  let content: SceneContent | null = null;
+  const overlay = input.showPaths ? new MakingOfOverlay(frames, doc.keyframes, doc.settings.aspect) : null;
+  try {
+    content = await sceneFor(doc, input.scene, renderer);
+    const scene = new THREE.Scene();
+    scene.background = new THREE.Color(SHOT_BACKGROUND);
+    scene.add(content.root);
+    renderer.setSize(input.size.width, input.size.height);
+    const request = { format: renderFormat(input.format), size: input.size, quality: input.quality, range: input.range, showPaths: input.showPaths };
+    const mode = input.mode ?? 'download';
+    const sink = mode === 'render-only' ? new DiscardSink() : await createSink(request, doc.settings.fps);
+    const started = performance.now();
+    const file = await renderShot({ renderer, stage: { scene, clip: content, overlay }, frames, range: input.range, sink, onProgress: (p) => window.__optflowcamRenderProgress?.(p) });
+    const seconds = (performance.now() - started) / 1000;
+    if (mode === 'download') downloadBlob(input.fileName, file);
+    return { frames: input.range.last - input.range.first + 1, bytes: file.size, seconds };
+  } finally {
+    overlay?.dispose();
+    content?.dispose();
+    renderer.dispose();
+  }
+}
+
+const state = document.getElementById('state')!;
+const ready = loadCore();
+ready.then(
+  () => (state.textContent = 'Ready.'),
+  (error: unknown) => (state.textContent = `The wasm core did not load: ${errorMessage(error)}`),
+);
+window.__optflowcamRender = {
+  ready: ready.then(() => undefined),
+  render: async (input) => {
+    const core = await ready;
+    try {
+      return await render(input, core);
+    } catch (error) {
+      // Playwright passes only the message across; make it the whole story.
+      throw new Error(errorMessage(error));
+    }
+  },
+};

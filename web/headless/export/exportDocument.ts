@@ -1,0 +1,236 @@
+/**
+ * One entry point from a camera document to an export file, shared by the editor and the
+ * headless CLI: sample the path at every frame, then write the chosen format.
+ *
+ * Frames: frame i is at `first key time + i / fps`, for i = 0 … floor(duration·fps) (the
+ * model's `frameCount`); the last keyframe is exported only when it falls on a frame.
+ *
+ * Timing: frame times are *playback* times. `doc.settings.timing` (constant perceived speed,
+ * ease in/out; web/headless/analysis/timing.ts) maps each to the path time that is sampled, and the
+ * written time column is the playback time — so every export plays like the editor's preview.
+ * Keyframe timing without easing samples the frame times directly (the identity).
+ *
+ * Bounded work: the frame count is checked against {@link MAX_EXPORT_FRAMES} before
+ * anything is allocated (a valid 1e6 s path at 240 fps would otherwise need gigabytes),
+ * text formats come out in parts (`ExportResult.parts`, streamed by the CLI), and the
+ * samples are checked before writing: no export ever holds a non-finite number.
+ */
+import type { CameraDocument, Keyframe, Settings } from '../model/document';
+import { buildTimeWarp, samplePlayback } from '../analysis/timing';
+import type { Core } from '../core/index';
+import { checkFiniteSamples } from '../core/finiteSamples';
+import { errorMessage } from '../model/errors';
+import { bakedCsvParts, bakedJsonParts } from './baked';
+import { gltfPrecisionWarnings, writeEmbeddedGltf, writeGlb } from './gltf';
+import { gscParts, type GscOptions } from './gsc';
+import { sampleCount } from './pose';
+
+export type ExportFormat = 'glb' | 'gltf' | 'csv' | 'json' | 'gsc';
+export const EXPORT_FORMATS: readonly ExportFormat[] = ['glb', 'gltf', 'csv', 'json', 'gsc'];
+
+/**
+ * What exporting needs from the core facade (web/headless/core `Core`): `samplePath`, and
+ * `path` to measure the path (its arc length, by image-flow speed) for
+ * constant-speed timing (a sampler without it can export keyframe timing only).
+ */
+export interface PathSampler {
+  samplePath(keys: readonly Keyframe[], settings: Settings, times: Float64Array): Float64Array;
+  path?: Core['path'];
+}
+
+export interface ExportOptions {
+  /** Frames per second; default the document's `settings.fps`. */
+  fps?: number;
+  /** glTF only: subtract the last POI from all eyes (see gltf.ts). */
+  originShift?: boolean;
+  /** glTF only: a scene `.glb` to include with the camera (sceneMerge.ts). */
+  scene?: Uint8Array;
+  /** .gsc only: scene units → Gaia Sky internal units, origin, epoch. */
+  gsc?: Omit<GscOptions, 'fps'>;
+}
+
+export interface ExportResult {
+  /**
+   * The file's content in order, a fresh iteration each call: text formats as strings of a
+   * thousand frames each (made as they are read), .glb as one byte array. Write or join
+   * them (see {@link exportText}); never one giant string.
+   */
+  parts(): Iterable<string | Uint8Array>;
+  mimeType: string;
+  extension: ExportFormat;
+  frames: number;
+  fps: number;
+  warnings: string[];
+}
+
+const MIME: Record<ExportFormat, string> = {
+  glb: 'model/gltf-binary', gltf: 'model/gltf+json', csv: 'text/csv', json: 'application/json', gsc: 'text/plain',
+};
+
+/**
+ * Most frames one export writes (9 h 15 min at 30 fps, 69 min at 240 fps): about 36 MB of
+ * glTF, 330 MB of CSV. A longer export is refused before anything is sampled.
+ */
+export const MAX_EXPORT_FRAMES = 1_000_000;
+
+/** An export refused before any work because of its size; the message names the limit. */
+export class ExportLimitError extends RangeError {
+  override name = 'ExportLimitError';
+}
+
+/** Frames an export of `doc` at `fps` writes: floor(duration·fps) + 1, 0 with fewer than 2 keyframes. */
+export function exportFrameCount(doc: CameraDocument, fps: number): number {
+  const keys = doc.keyframes;
+  if (keys.length < 2) return 0;
+  // The tolerance keeps a last key that lies on a frame despite rounding (e.g. 0.1·30).
+  return Math.floor((keys[keys.length - 1]!.time - keys[0]!.time) * fps + 1e-9) + 1;
+}
+
+/** Why an export of `doc` at `fps` is refused for its size, or null when it fits. */
+export function exportLimitProblem(doc: CameraDocument, fps: number): string | null {
+  const frames = exportFrameCount(doc, fps);
+  if (frames <= MAX_EXPORT_FRAMES) return null;
+  const seconds = doc.keyframes[doc.keyframes.length - 1]!.time - doc.keyframes[0]!.time;
+  const count = (n: number) => n.toLocaleString('en-US');
+  return `this path is ${count(frames)} frames long (${count(seconds)} s at ${fps} fps), and an export holds at most ${count(MAX_EXPORT_FRAMES)} frames; lower the frame rate or shorten the path`;
+}
+
+/** Times of every frame, seconds (see module comment). Throws ExportLimitError beyond MAX_EXPORT_FRAMES. */
+export function frameTimes(doc: CameraDocument, fps: number): Float64Array {
+  const problem = exportLimitProblem(doc, fps);
+  if (problem) throw new ExportLimitError(problem);
+  const keys = doc.keyframes;
+  const count = exportFrameCount(doc, fps);
+  if (count === 0) return new Float64Array(0);
+  const first = keys[0]!.time;
+  const last = keys[keys.length - 1]!.time;
+  return Float64Array.from({ length: count }, (_, i) => Math.min(first + i / fps, last));
+}
+
+/** The path at every frame's playback time (layout SAMPLE_STRIDE, time field = playback time); only finite cameras. */
+function sampleFrames(doc: CameraDocument, core: PathSampler, fps: number): Float64Array {
+  const settings = { ...doc.settings, fps };
+  const times = frameTimes(doc, fps);
+  const { mode, ease } = settings.timing;
+  if (mode === 'keyframes' && ease === 'none') {
+    const samples = core.samplePath(doc.keyframes, settings, times);
+    checkFiniteSamples(samples, doc.keyframes);
+    return samples;
+  }
+  if (!core.path) {
+    if (mode === 'constant-speed') {
+      throw new RangeError('settings.timing.mode "constant-speed" needs the core to measure the path by its imageFlowSpeed (core.path); this sampler has none');
+    }
+    const warp = buildTimeWarp(null, doc.keyframes, settings);
+    const samples = samplePlayback(core, doc.keyframes, settings, warp, times);
+    checkFiniteSamples(samples, doc.keyframes, (u) => warp.pathTime(u));
+    return samples;
+  }
+  // One path in the core for the measurement and every frame.
+  const path = core.path(doc.keyframes, settings);
+  try {
+    const warp = buildTimeWarp(path, doc.keyframes, settings);
+    const samples = samplePlayback(path, doc.keyframes, settings, warp, times);
+    checkFiniteSamples(samples, doc.keyframes, (u) => warp.pathTime(u));
+    return samples;
+  } finally {
+    path.free();
+  }
+}
+
+/**
+ * The camera of every exported frame (layout SAMPLE_STRIDE, time field = playback time) at
+ * `fps` (default the document's): what every export writes and the video renderer draws.
+ * Bounded and finite: throws ExportLimitError (over MAX_EXPORT_FRAMES, before any work),
+ * NonFiniteCameraError (no valid camera somewhere), the core's CoreError, or RangeError.
+ */
+export function sampleExportFrames(doc: CameraDocument, core: PathSampler, fps = doc.settings.fps): Float64Array {
+  checkInput(doc, fps);
+  return sampleFrames(doc, core, fps);
+}
+
+function checkInput(doc: CameraDocument, fps: number): void {
+  if (!(fps > 0) || !Number.isFinite(fps)) throw new RangeError(`fps must be a positive number, got ${fps}`);
+  if (doc.keyframes.length < 2) throw new RangeError(`the document has ${doc.keyframes.length} keyframe(s); a path needs at least 2`);
+}
+
+/**
+ * Samples and writes. Throws with a message on unusable input: ExportLimitError (too many
+ * frames, before any work), NonFiniteCameraError (the path has no valid camera somewhere),
+ * the core's CoreError, RangeError.
+ */
+export function exportDocument(doc: CameraDocument, core: PathSampler, format: ExportFormat, options: ExportOptions = {}): ExportResult {
+  const fps = options.fps ?? doc.settings.fps;
+  const samples = sampleExportFrames(doc, core, fps);
+  const frames = sampleCount(samples);
+  const base = { mimeType: MIME[format], extension: format, frames, fps };
+  const gltfOptions = { aspect: doc.settings.aspect, originShift: options.originShift ?? false, ...(options.scene ? { scene: options.scene } : {}) };
+  switch (format) {
+    case 'glb': {
+      const r = writeGlb(samples, gltfOptions);
+      return { ...base, parts: () => [r.bytes], warnings: r.warnings };
+    }
+    case 'gltf': {
+      const r = writeEmbeddedGltf(samples, gltfOptions);
+      return { ...base, parts: () => [r.text], warnings: r.warnings };
+    }
+    case 'csv':
+      return { ...base, parts: () => bakedCsvParts(samples, fps), warnings: [] };
+    case 'json':
+      return { ...base, parts: () => bakedJsonParts(samples, fps), warnings: [] };
+    case 'gsc': {
+      const gsc = { ...options.gsc, fps };
+      // Options are checked now (the generator would only check them when first read).
+      gscParts(samples, gsc).next();
+      return { ...base, parts: () => gscParts(samples, gsc), warnings: [] };
+    }
+  }
+}
+
+/** The text of a text export (small paths and tests; a long export should be written part by part). */
+export function exportText(result: ExportResult): string {
+  let text = '';
+  for (const part of result.parts()) {
+    if (typeof part !== 'string') throw new TypeError(`a .${result.extension} export is binary, not text`);
+    text += part;
+  }
+  return text;
+}
+
+/** The whole file of `result` as bytes (text as UTF-8): for a file held in memory, e.g. one read back at once. */
+export function exportBytes(result: ExportResult): Uint8Array {
+  const encoder = new TextEncoder();
+  const chunks = [...result.parts()].map((p) => (typeof p === 'string' ? encoder.encode(p) : p));
+  if (chunks.length === 1) return chunks[0]!;
+  const out = new Uint8Array(chunks.reduce((n, c) => n + c.length, 0));
+  let at = 0;
+  for (const c of chunks) {
+    out.set(c, at);
+    at += c.length;
+  }
+  return out;
+}
+
+/** What the export dialog shows before writing anything: one sampling of the frames, bounded by MAX_EXPORT_FRAMES. */
+export interface ExportPreview {
+  frames: number;
+  fps: number;
+  /** Why this export is refused (size, a non-finite camera, the core), or null. */
+  problem: string | null;
+  /** glTF's float32 warning without and with the origin shift (null: precise enough). */
+  gltf: { plain: string | null; shifted: string | null };
+}
+
+/** Frame count, refusal reason and glTF precision of an export of `doc`, without writing it. Never throws. */
+export function previewExport(doc: CameraDocument, core: PathSampler, fps: number = doc.settings.fps): ExportPreview {
+  const frames = exportFrameCount(doc, fps);
+  const none = { plain: null, shifted: null };
+  try {
+    checkInput(doc, fps);
+    const limit = exportLimitProblem(doc, fps);
+    if (limit) return { frames, fps, problem: limit, gltf: none };
+    return { frames, fps, problem: null, gltf: gltfPrecisionWarnings(sampleFrames(doc, core, fps)) };
+  } catch (error) {
+    return { frames, fps, problem: errorMessage(error), gltf: none };
+  }
+}

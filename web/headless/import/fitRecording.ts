@@ -1,0 +1,62 @@
+/**
+ * A recording with its POIs → the fewest keyframes (core-rs/src/fit.rs, through the facade)
+ * → a normal camera document: one keyframe per chosen recorded camera, at its time, with
+ * its eye, POI, up and FOV; the recording's fps; the file's aspect when it has one.
+ */
+import { packRecorded, type KeyframeFit } from '../core/fit';
+import { createDocument, LIMITS, type CameraDocument, type Keyframe, type SceneRef, type Settings } from '../model/document';
+import type { PoiChoice } from './poi';
+import type { Recording } from './recording';
+import { add, scale, sub } from './vec';
+
+/** What fitting needs from the core facade (web/headless/core `Core`). */
+export interface KeyframeFitter {
+  fitKeyframes(recorded: Float64Array, settings: Pick<Settings, 'rho' | 'aspect'>, options: { tolerance: number; maxKeys: number }): KeyframeFit;
+}
+
+export interface FitRecordingOptions {
+  tolerance: number;
+  /** At most this many keyframes; default and ceiling: the document's limit (1000). */
+  maxKeys?: number;
+  /** The document's scene reference. */
+  scene: SceneRef;
+  /** Output aspect when the recording has none (e.g. the current document's). */
+  aspect: number;
+}
+
+export interface FittedRecording {
+  document: CameraDocument;
+  fit: KeyframeFit;
+}
+
+const DEG = 180 / Math.PI;
+
+/** The recording in the core's recorded-camera layout (POI + eye offset). */
+export function packRecording(rec: Recording, poi: PoiChoice): Float64Array {
+  return packRecorded(rec.frames.map((f, i) => ({ time: f.time, poi: poi.pois[i]!, offset: poi.offsets[i]!, up: f.up, vfov: f.vfov })));
+}
+
+/** The document's settings for a recording: its fps (within the document's limits) and aspect. */
+export function recordingSettings(rec: Recording, fallbackAspect: number): { fps: number; aspect: number } {
+  const fps = Math.min(LIMITS.fpsMax, Math.max(LIMITS.fpsMin, rec.fps));
+  const aspect = Math.min(LIMITS.aspectMax, Math.max(LIMITS.aspectMin, rec.aspect ?? fallbackAspect));
+  return { fps, aspect };
+}
+
+/** Fits and builds the document. Throws the core's error on cameras it rejects. */
+export function fitRecording(core: KeyframeFitter, rec: Recording, poi: PoiChoice, options: FitRecordingOptions, packed = packRecording(rec, poi)): FittedRecording {
+  const base = createDocument(options.scene);
+  const settings = { ...base.settings, ...recordingSettings(rec, options.aspect) };
+  const maxKeys = Math.min(LIMITS.maxKeyframes, Math.max(2, Math.floor(options.maxKeys ?? LIMITS.maxKeyframes)));
+  const fit = core.fitKeyframes(packed, settings, { tolerance: options.tolerance, maxKeys });
+  const keyframes: Keyframe[] = fit.keys.map((index, k) => {
+    const f = rec.frames[index]!;
+    const offset = poi.offsets[index]!;
+    // The fit may slide the POI along the view ray: `depth` times the chosen distance. The
+    // eye stays at POI + offset; the new POI is reached from the old one without forming the
+    // absolute eye, so the offset keeps its precision at any zoom.
+    const depth = fit.depths[k]!;
+    return { id: `k${k + 1}`, time: f.time, poi: add(poi.pois[index]!, scale(offset, 1 - depth)), eyeOffset: scale(offset, depth), up: f.up, fov: f.vfov * DEG, origin: 'user' };
+  });
+  return { document: { ...base, settings, keyframes }, fit };
+}
