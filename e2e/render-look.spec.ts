@@ -16,8 +16,8 @@ import { expect, test, type Page } from '@playwright/test';
 import { decodeFrame, probe, requireFfmpeg } from './media';
 import { decodePng, type Image } from './pixels';
 import { boxesGltf, lookDocument, serveScene, type Box } from './lookScene';
-import type { PageRenderInput } from '../web/app/renderVideo/page/renderPage';
-import type { RenderLook } from '../web/app/renderVideo/renderLook';
+import type { PageRenderInput } from '../web/browser/renderPage/renderPage';
+import type { RenderLook } from '../web/headless/renderOptions/renderLook';
 
 const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..');
 const OUT = join(ROOT, 'test-results', 'render-look');
