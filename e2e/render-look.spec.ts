@@ -1,6 +1,6 @@
 /**
  * Render for every screen (issue 21), through the renderer page the CLI drives
- * (web/app/renderVideo/page/): portrait video with the POI centred, transparent PNG and
+ * (web/browser/renderPage/): portrait video with the POI centred, transparent PNG and
  * VP9 WebM alpha, supersampling against an 8× reference, motion blur equal to the mean of
  * its sub-frames, and 360° video with spherical metadata and objects where their directions
  * say. The scenes are unlit boxes built by the test (e2e/lookScene.ts) at known places.
@@ -30,7 +30,7 @@ let page: Page;
 test.describe.configure({ mode: 'serial' });
 test.beforeAll(async ({ browser }) => {
   page = await browser.newPage({ acceptDownloads: true });
-  await page.goto('/web/app/renderVideo/page/index.html');
+  await page.goto('/web/browser/renderPage/index.html');
   await page.waitForFunction(() => window.__optflowcamRender !== undefined, undefined, { timeout: 120_000 });
   await page.evaluate(() => window.__optflowcamRender!.ready);
 });
