@@ -118,8 +118,9 @@ test('transparent background: PNG corners have alpha 0, the subject alpha 255; M
   for (const [x, y] of [[0, 0], [319, 0], [0, 179], [319, 179]] as const) expect(px(image!, x, y)[3], `corner ${x},${y}`).toBe(0);
   expect(px(image!, 160, 90)[3]).toBe(255);
   expect(isRed(px(image!, 160, 90))).toBe(true);
+  const scene = await serveScene(page, boxesGltf([RED]));
   const refused = page.evaluate((i) => window.__optflowcamRender!.render(i), {
-    documentText: ORBIT, format: 'mp4-avc', size: { width: 320, height: 180 }, quality: 'high', range: { first: 0, last: 0 }, showPaths: false, scene: null, fileName: 'x.mp4', look: { ...PLAIN, background: 'transparent' },
+    documentText: ORBIT, format: 'mp4-avc', size: { width: 320, height: 180 }, quality: 'high', range: { first: 0, last: 0 }, showPaths: false, scene, fileName: 'x.mp4', look: { ...PLAIN, background: 'transparent' },
   } satisfies PageRenderInput);
   await expect(refused).rejects.toThrow(/MP4 \(H\.264\) has no alpha channel, so it cannot be transparent; choose WebM \(VP9\) or PNG sequence/);
 });
@@ -153,6 +154,7 @@ test('supersampling: the edge pixels of a thin bar differ from 1× and lie betwe
     pngs((await render([bar], { documentText: doc, format: 'png-zip', size, range: { first: 0, last: 0 }, look: { ...PLAIN, supersample } }, name)).bytes)[0]!;
   const one = await still({ width: 160, height: 90 }, 1, 'bar-1x.zip');
   const two = await still({ width: 160, height: 90 }, 2, 'bar-2x.zip');
+  const four = await still({ width: 160, height: 90 }, 4, 'bar-4x.zip');
   const big = await still({ width: 1280, height: 720 }, 1, 'bar-8x-source.zip');
   // The 8× reference: 8 × 8 blocks of the big picture averaged in linear light.
   const reference = new Uint8Array(160 * 90 * 4);
@@ -161,21 +163,28 @@ test('supersampling: the edge pixels of a thin bar differ from 1× and lie betwe
     for (let j = 0; j < 8; j++) for (let i = 0; i < 8; i++) s += toLinear(big.rgba[4 * ((8 * y + j) * 1280 + 8 * x + i) + c]!);
     reference[4 * (y * 160 + x) + c] = toSrgb(s / 64);
   }
-  let edges = 0, between = 0, differs = 0, errorOne = 0, errorTwo = 0;
-  for (let i = 0; i < 160 * 90; i++) {
-    const [a, b, r] = [one.rgba[4 * i]!, two.rgba[4 * i]!, reference[4 * i]!];
-    if (Math.abs(a - r) <= 6) continue; // not an edge pixel of the bar (or already exact)
-    edges++;
-    if (a !== b) differs++;
-    if (b >= Math.min(a, r) - 2 && b <= Math.max(a, r) + 2) between++;
-    errorOne += Math.abs(a - r);
-    errorTwo += Math.abs(b - r);
+  // Edge pixels: where 1× is off the reference. The bar is half a pixel wide, so every pixel it touches is one.
+  const edges: number[] = [];
+  for (let i = 0; i < 160 * 90; i++) if (Math.abs(one.rgba[4 * i]! - reference[4 * i]!) > 6) edges.push(i);
+  const judge = (image: Image) => {
+    let differs = 0, between = 0, error = 0;
+    for (const i of edges) {
+      const [a, b, r] = [one.rgba[4 * i]!, image.rgba[4 * i]!, reference[4 * i]!];
+      if (a !== b) differs++;
+      if (b >= Math.min(a, r) - 2 && b <= Math.max(a, r) + 2) between++;
+      error += Math.abs(b - r);
+    }
+    return { differs: differs / edges.length, between: between / edges.length, error: error / edges.length };
+  };
+  const [j1, j2, j4] = [judge(one), judge(two), judge(four)];
+  console.log(`supersampling: ${edges.length} edge pixels; 2×: ${JSON.stringify(j2)}; 4×: ${JSON.stringify(j4)}; mean error 1× ${j1.error.toFixed(1)}`);
+  expect(edges.length).toBeGreaterThan(20);
+  for (const [name, j] of [['2×', j2], ['4×', j4]] as const) {
+    expect(j.differs, `${name}: share of edge pixels that differ from 1×`).toBeGreaterThan(0.75);
+    expect(j.between, `${name}: share of edge pixels between 1× and the 8× reference`).toBeGreaterThan(0.75);
   }
-  console.log(`supersampling: ${edges} edge pixels, ${differs} differ from 1×, ${between} between 1× and 8×; mean error 1× ${(errorOne / edges).toFixed(1)}, 2× ${(errorTwo / edges).toFixed(1)}`);
-  expect(edges).toBeGreaterThan(20);
-  expect(differs / edges).toBeGreaterThan(0.9);
-  expect(between / edges).toBeGreaterThan(0.9);
-  expect(errorTwo).toBeLessThan(errorOne);
+  expect(j2.error).toBeLessThan(0.6 * j1.error);
+  expect(j4.error).toBeLessThan(j2.error);
 });
 
 test('motion blur: a frame is the linear-light mean of its sub-frames rendered on their own; shutter 0 is no blur', async () => {
@@ -232,11 +241,15 @@ test('360° equirectangular: ffprobe shows spherical side data, and boxes appear
     writeFileSync(join(OUT, `${name}.frame0.rgba`), frame.rgba);
     const colourAt = (lon: number, lat: number) => px(frame, ...where(lon, lat));
     expect(isRed(colourAt(0, 0)), `POI at the centre: ${colourAt(0, 0)}`).toBe(true);
+    // Colours by dominance (tone mapping and 4:2:0 chroma move them): green, blue, yellow.
     const [gr, gg, gb] = colourAt(90, 0);
-    expect(gg! > 150 && gr! < 100 && gb! < 100, `green box at longitude +90°: ${colourAt(90, 0)}`).toBe(true);
+    expect(gg! > 150 && gg! > gr! + 60 && gg! > gb! + 60, `green box at longitude +90°: ${colourAt(90, 0)}`).toBe(true);
     const [br, bg, bb] = colourAt(0, 45);
-    expect(bb! > 150 && br! < 100 && bg! < 100, `blue box at latitude +45°: ${colourAt(0, 45)}`).toBe(true);
+    expect(bb! > 150 && bb! > br! + 60 && bb! > bg! + 60, `blue box at latitude +45°: ${colourAt(0, 45)}`).toBe(true);
     const [yr, yg, yb] = px(frame, 2, height / 2);
-    expect(yr! > 150 && yg! > 150 && yb! < 100, `yellow box behind, at the left edge: ${[yr, yg, yb]}`).toBe(true);
+    expect(yr! > 150 && yg! > 150 && yb! < yr! - 60, `yellow box behind, at the left edge: ${[yr, yg, yb]}`).toBe(true);
+    // Empty directions show the scene's background colour, as in a flat frame (SHOT_BACKGROUND #24272d).
+    const sky = colourAt(-90, -60);
+    expect(Math.abs(sky[0]! - 0x24) + Math.abs(sky[1]! - 0x27) + Math.abs(sky[2]! - 0x2d), `background ${sky}`).toBeLessThan(12);
   }
 });

@@ -1,9 +1,12 @@
 /**
  * 360° equirectangular pictures (mono, 2:1): the scene drawn into a cube of
  * six 90° views at the eye (three.js CubeCamera into a half-float cube target,
- * linear light, before tone mapping), then one full-screen pass that looks up
- * every output pixel's direction in the cube and applies the renderer's tone
- * mapping and sRGB output — so a 360° frame has the colours of a flat one.
+ * linear light, before tone mapping, over a transparent clear), then one
+ * full-screen pass that looks up every output pixel's direction in the cube,
+ * applies the renderer's tone mapping and sRGB output and lays the result over
+ * the scene's background colour as the flat frame's clear does — so a 360°
+ * frame has the colours of a flat one. A transparent frame keeps the alpha
+ * (premultiplied, as the canvas holds it).
  *
  * Directions (stated once, tested by the e2e render test): output pixel
  * (u, v) ∈ [0, 1]², u left to right, v top to bottom, has longitude
@@ -27,15 +30,22 @@ void main() {
 const FRAGMENT = /* glsl */ `
 uniform samplerCube cube;
 uniform mat3 basis;
+uniform bool opaqueBackground;
+uniform vec3 backgroundSrgb;
 varying vec2 vUv;
 #define PI 3.141592653589793
 void main() {
   float lon = (vUv.x - 0.5) * 2.0 * PI;
   float lat = (vUv.y - 0.5) * PI; // vUv.y runs bottom to top
   vec3 local = vec3(cos(lat) * sin(lon), sin(lat), cos(lat) * cos(lon)); // (right, up, forward)
-  gl_FragColor = textureCube(cube, basis * local);
+  vec4 texel = textureCube(cube, basis * local);
+  // The cube holds the objects over a transparent clear, premultiplied by the filtering.
+  gl_FragColor = vec4(texel.a > 0.0 ? texel.rgb / texel.a : vec3(0.0), 1.0);
   #include <tonemapping_fragment>
   #include <colorspace_fragment>
+  // Like a flat frame: the background colour is not tone-mapped, edges blend in the output space.
+  if (opaqueBackground) gl_FragColor = vec4(mix(backgroundSrgb, gl_FragColor.rgb, texel.a), 1.0);
+  else gl_FragColor = vec4(gl_FragColor.rgb * texel.a, texel.a);
 }`;
 
 /** Below this length the view direction counts as vertical (looking straight up or down). */
@@ -68,7 +78,7 @@ export class EquirectPass {
     this.target = new THREE.WebGLCubeRenderTarget(faceSize, { type: THREE.HalfFloatType, generateMipmaps: false, minFilter: THREE.LinearFilter, magFilter: THREE.LinearFilter });
     this.cubeCamera = new THREE.CubeCamera(0.1, 1000, this.target);
     this.material = new THREE.ShaderMaterial({
-      uniforms: { cube: { value: this.target.texture }, basis: { value: new THREE.Matrix3() } },
+      uniforms: { cube: { value: this.target.texture }, basis: { value: new THREE.Matrix3() }, opaqueBackground: { value: false }, backgroundSrgb: { value: new THREE.Vector3() } },
       vertexShader: VERTEX,
       fragmentShader: FRAGMENT,
       depthTest: false,
@@ -98,8 +108,26 @@ export class EquirectPass {
     }
     this.cubeCamera.position.copy(eye);
     this.cubeCamera.updateMatrixWorld(true);
-    this.cubeCamera.update(renderer, scene);
-    this.material.uniforms.basis!.value = equirectBasis(quaternion);
+    // A colour background is added by the pass (as a flat frame clears to it); other backgrounds (sky textures) are drawn in the cube.
+    const background = scene.background;
+    const colour = background instanceof THREE.Color ? background : null;
+    const uniforms = this.material.uniforms;
+    uniforms.opaqueBackground!.value = colour !== null;
+    if (colour) {
+      const srgb = colour.getRGB({ r: 0, g: 0, b: 0 }, THREE.SRGBColorSpace);
+      (uniforms.backgroundSrgb!.value as THREE.Vector3).set(srgb.r, srgb.g, srgb.b);
+    }
+    const clearColour = renderer.getClearColor(new THREE.Color());
+    const clearAlpha = renderer.getClearAlpha();
+    try {
+      if (colour) scene.background = null;
+      renderer.setClearColor(0x000000, 0);
+      this.cubeCamera.update(renderer, scene);
+    } finally {
+      scene.background = background;
+      renderer.setClearColor(clearColour, clearAlpha);
+    }
+    uniforms.basis!.value = equirectBasis(quaternion);
     renderer.setRenderTarget(null);
     renderer.render(this.passScene, this.passCamera);
   }
