@@ -24,6 +24,9 @@ test('Render video: portrait with a safe frame, transparent refuses MP4, the est
   if (await confirm.isVisible()) await confirm.click();
   await expect.poll(async () => (await editor.document()).keyframes.length).toBeGreaterThan(1);
   expect((await editor.document()).render).toBeUndefined();
+  const cameraView = editor.button('Camera view');
+  if ((await cameraView.getAttribute('aria-pressed')) !== 'true') await cameraView.click();
+  await expect(cameraView).toHaveAttribute('aria-pressed', 'true');
 
   await editor.button('Render video').click();
   const dialog = page.getByRole('dialog', { name: 'Render video' });
