@@ -1,13 +1,15 @@
 /**
  * Node entry of the share server (bundled by cli/build.mjs into cli/dist/serve.mjs and
- * started by cli/serve.mjs, after `npm run serve` has built the editor into dist/). Runs until
- * SIGINT/SIGTERM, then closes the server and the database cleanly.
+ * started by cli/serve.mjs, after `npm run serve` has built the editor into dist/). Prints a
+ * short banner, then one JSON line per request on stdout. Runs until SIGINT/SIGTERM, then
+ * lets uploads in flight finish (--shutdown-grace) and closes the storage cleanly.
  */
 import { existsSync } from 'node:fs';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { USAGE, parseServeArgs } from '../web/server/config';
 import { formatBytes } from '../web/server/problem';
+import { jsonLines } from '../web/server/requestLog';
 import { startShareServer } from '../web/server/server';
 
 /** The checkout, relative to the bundle in cli/dist/. */
@@ -15,7 +17,7 @@ const ROOT = fileURLToPath(new URL('../..', import.meta.url));
 
 /** Resolves with the exit code: 0 after a clean shutdown, 1 when the server cannot start, 2 for bad options. */
 export async function main(argv: readonly string[]): Promise<number> {
-  const parsed = parseServeArgs(argv, ROOT, process.cwd());
+  const parsed = parseServeArgs(argv, ROOT, process.cwd(), process.env);
   if (parsed.kind === 'help') {
     console.log(USAGE);
     return 0;
@@ -30,7 +32,7 @@ export async function main(argv: readonly string[]): Promise<number> {
   }
   let server;
   try {
-    server = await startShareServer(config, (line) => console.error(line));
+    server = await startShareServer(config, jsonLines(process.stdout));
   } catch (error) {
     console.error(`error: the share server cannot start: ${error instanceof Error ? error.message : String(error)}`);
     return 1;
@@ -38,13 +40,13 @@ export async function main(argv: readonly string[]): Promise<number> {
   const counts = await server.service.index.counts();
   const { limits } = config;
   console.log(`OptFlowCam editor with Publish: ${server.url}/`);
-  console.log(`  data: ${config.dataDir} (${counts.shots} shots, ${counts.scenes} scenes, ${formatBytes(counts.sceneBytes)})`);
+  console.log(`  shots: ${server.storage.index}; scenes: ${server.storage.blobs} (${counts.shots} shots, ${counts.scenes} scenes, ${formatBytes(counts.sceneBytes)})`);
   console.log(`  limits: scenes up to ${formatBytes(limits.maxSceneBytes)}, documents up to ${formatBytes(limits.maxDocumentBytes)}, ${limits.publish.perHour} publishes per client and hour`);
   if (config.host === '127.0.0.1' || config.host === 'localhost') console.log('  only this machine can connect; use --host 0.0.0.0 to serve a team');
   const running = server;
   return new Promise<number>((resolve) => {
     const stop = (signal: string) => {
-      console.log(`${signal}: closing the share server…`);
+      console.log(`${signal}: closing the share server (requests in flight get ${config.shutdownGraceMs / 1000} s)…`);
       void running.close().then(() => resolve(0));
     };
     process.once('SIGINT', () => stop('SIGINT'));

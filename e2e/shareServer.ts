@@ -28,7 +28,9 @@ export async function startE2eShareServer(patch: (config: ServerConfig) => void 
   config.staticDir = outDir;
   config.port = 0;
   patch(config);
-  const server = await startShareServer(config, (line) => console.error(line));
+  const server = await startShareServer(config, (record) => {
+    if (record.level !== 'info') console.error(JSON.stringify(record));
+  });
   return {
     ...server,
     config,

@@ -21,8 +21,8 @@ const HEADLESS: Record<string, readonly string[]> = {
   'web/export': ['fflate'],
   'web/gltf': [],
   'web/import': [],
-  // The share server runs on Node: its platform modules and the embedded database, never the DOM.
-  'web/server': ['better-sqlite3', 'node:crypto', 'node:fs', 'node:fs/promises', 'node:http', 'node:net', 'node:os', 'node:path'],
+  // The share server runs on Node: its platform modules, the embedded database and the clients of the shared backends (PostgreSQL, S3), never the DOM.
+  'web/server': ['@aws-sdk/client-s3', 'better-sqlite3', 'node:crypto', 'node:fs', 'node:fs/promises', 'node:http', 'node:net', 'node:os', 'node:path', 'pg'],
 };
 
 function sources(dir: string): string[] {

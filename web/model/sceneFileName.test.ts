@@ -39,4 +39,15 @@ describe('scene file names', () => {
     expect(isValidSceneFileName('a'.repeat(LIMITS.maxFileNameLength + 1))).toBe(false);
     expect(isValidSceneFileName('')).toBe(false);
   });
+
+  it('refuses C1 controls and bidirectional overrides, which the editor strips (U+0085, U+009B, U+202E)', () => {
+    for (const name of ['city\u0085.glb', 'city\u009b31m.glb', 'gpj\u202e.exe', 'a\u2066b.glb', 'a\u200fb.glb']) {
+      expect(isValidSceneFileName(name), JSON.stringify(name)).toBe(false);
+      expect(isValidSceneFileName(sanitizeSceneFileName(name)), JSON.stringify(name)).toBe(true);
+    }
+    const doc = { ...testDocument(), scene: { kind: 'file' as const, name: 'gpj\u202e.exe', sha256: 'a'.repeat(64) } };
+    const parsed = parseDocument(asJson(doc));
+    expect(parsed.ok).toBe(false);
+    expect(parsed.ok ? [] : parsed.issues.map((i) => i.path)).toEqual(['scene.name']);
+  });
 });

@@ -6,10 +6,16 @@
  */
 import { LIMITS } from './schema';
 
-/** Characters a stored name must not contain (C0 controls and DEL), so it can be shown safely. */
-const REFUSED = /[\u0000-\u001f\u007f]/;
-/** What cleaning removes: every control character (C0, DEL and C1). */
-const STRIPPED = /\p{Cc}/gu;
+/**
+ * Characters a stored name must not contain, so it can be shown safely: every control
+ * character (C0, DEL and C1, e.g. U+0085, U+009B) and the bidirectional controls that
+ * reorder what is shown (U+061C, U+200E/F, U+202A–U+202E, U+2066–U+2069: "gpj.exe" shown
+ * as "exe.jpg").
+ */
+const CONTROLS = '\\p{Cc}\\u061c\\u200e\\u200f\\u202a-\\u202e\\u2066-\\u2069';
+const REFUSED = new RegExp(`[${CONTROLS}]`, 'u');
+/** What cleaning removes: the same characters. */
+const STRIPPED = new RegExp(`[${CONTROLS}]`, 'gu');
 /** A name that is empty once cleaned is stored as this. */
 export const FALLBACK_SCENE_FILE_NAME = 'scene';
 /** Longest ending kept whole when a long name is cut (".glb", ".gltf", ".backup.glb"). */

@@ -261,7 +261,7 @@ function readFileName(raw: unknown, path: string, issues: Issue[]): string | und
   if (isValidSceneFileName(raw)) return raw;
   issues.push({
     path,
-    message: `Must be a file name of 1 to ${LIMITS.maxFileNameLength} characters without control characters; got ${describeValue(raw)}.`,
+    message: `Must be a file name of 1 to ${LIMITS.maxFileNameLength} characters without control or bidirectional-control characters; got ${describeValue(raw)}.`,
   });
   return undefined;
 }

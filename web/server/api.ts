@@ -2,6 +2,7 @@
  * The share API (all JSON except scene bytes; every route is same-origin only):
  *
  *   GET    /api/info                 service name, API version, limits (the editor's service check)
+ *   GET    /api/health               200 when the database and the scene store answer, else 503 (load balancers)
  *   HEAD   /api/scenes/<sha256>      200 when the server holds the scene (a publish skips the upload)
  *   PUT    /api/scenes/<sha256>      upload a scene (raw glTF/GLB bytes; the hash must match)
  *   GET    /api/scenes/<sha256>      the scene bytes (as an attachment, sandboxed)
@@ -12,8 +13,8 @@
 import type { IncomingMessage, ServerResponse } from 'node:http';
 import type { ServerLimits } from './config';
 import { SHA256_HEX_PATTERN, SHOT_ID_PATTERN } from './ids';
-import { bearerToken, declaredLength, readText, requireSameOrigin, sendEmpty, sendJson, SANDBOX_HEADERS, SECURITY_HEADERS } from './httpKit';
-import { Problem, formatBytes } from './problem';
+import { bearerToken, declaredLength, readText, requireSameOrigin, sendEmpty, sendJson, SANDBOX_HEADERS, SECURITY_HEADERS, type OriginPolicy } from './httpKit';
+import { Problem, UNAVAILABLE_RETRY_SECONDS, formatOverLimit } from './problem';
 import { RateLimiter } from './rateLimit';
 import { unknownShot, type ShotService } from './shotService';
 
@@ -27,10 +28,13 @@ export const shotPath = (id: string) => `/s/${id}`;
 
 export class ShareApi {
   private readonly limiters: Record<RequestKind, RateLimiter>;
+  /** Set when the server is shutting down: the health check then fails so load balancers move on. */
+  stopping = false;
 
   constructor(
     private readonly service: ShotService,
     private readonly limits: ServerLimits,
+    private readonly origins: OriginPolicy,
   ) {
     this.limiters = { read: new RateLimiter(limits.read), upload: new RateLimiter(limits.upload), publish: new RateLimiter(limits.publish) };
   }
@@ -42,6 +46,12 @@ export class ShareApi {
       this.allow(method, ['GET', 'HEAD']);
       this.limit('read', client);
       return sendJson(res, 200, { service: SERVICE_NAME, apiVersion: API_VERSION, limits: { maxSceneBytes: this.limits.maxSceneBytes, maxDocumentBytes: this.limits.maxDocumentBytes } });
+    }
+    if (path === '/api/health') {
+      this.allow(method, ['GET', 'HEAD']);
+      const health = await this.service.health();
+      const ok = health.database === 'ok' && health.store === 'ok' && !this.stopping;
+      return sendJson(res, ok ? 200 : 503, { status: this.stopping ? 'stopping' : ok ? 'ok' : 'unavailable', ...health }, ok ? {} : { 'Retry-After': String(UNAVAILABLE_RETRY_SECONDS) });
     }
     if (path === '/api/shots') {
       this.allow(method, ['POST']);
@@ -80,7 +90,7 @@ export class ShareApi {
   }
 
   private async putScene(req: IncomingMessage, res: ServerResponse, sha256: string, client: string): Promise<void> {
-    requireSameOrigin(req);
+    requireSameOrigin(req, this.origins);
     this.limit('upload', client);
     const stored = await this.service.putScene(sha256, req as AsyncIterable<Uint8Array>, declaredLength(req));
     sendJson(res, stored.created ? 201 : 200, { sha256, bytes: stored.bytes, format: stored.format, created: stored.created, url: `/api/scenes/${sha256}` });
@@ -114,12 +124,15 @@ export class ShareApi {
   }
 
   private async publish(req: IncomingMessage, res: ServerResponse, client: string): Promise<void> {
-    requireSameOrigin(req);
+    requireSameOrigin(req, this.origins);
     const type = req.headers['content-type'] ?? '';
     if (!/^application\/json\s*(;|$)/i.test(type)) throw new Problem(415, 'not-json', `A camera document must be sent as application/json (got ${type.slice(0, 60) || 'no Content-Type'}).`);
     this.limit('publish', client);
     const max = this.limits.maxDocumentBytes;
-    const text = await readText(req, max, (bytes) => new Problem(413, 'document-too-large', `The camera document is ${bytes === undefined ? `more than ${formatBytes(max)}` : formatBytes(bytes)}; this server accepts documents up to ${formatBytes(max)} (its --max-document).`, { maxBytes: max }));
+    const text = await readText(req, max, (bytes) => {
+      const shown = formatOverLimit(bytes, max);
+      return new Problem(413, 'document-too-large', `The camera document is ${shown.size}; this server accepts documents up to ${shown.max} (its --max-document).`, { maxBytes: max });
+    });
     const published = await this.service.publish(text);
     const url = shotPath(published.id);
     sendJson(
@@ -152,7 +165,7 @@ export class ShareApi {
   }
 
   private async deleteShot(req: IncomingMessage, res: ServerResponse, id: string, client: string): Promise<void> {
-    requireSameOrigin(req);
+    requireSameOrigin(req, this.origins);
     this.limit('publish', client);
     await this.service.deleteShot(id, bearerToken(req));
     sendEmpty(res, 204);

@@ -10,7 +10,7 @@ describe('npm run serve options', () => {
   test('--data, --port, --host, --max-upload, --max-document, --publish-limit, --trust-proxy', () => {
     const parsed = parseServeArgs(['--data', 'shots', '--port', '0', '--host', '0.0.0.0', '--max-upload', '50M', '--max-document', '512K', '--publish-limit', '10', '--trust-proxy'], '/repo', '/work');
     if (parsed.kind !== 'run') throw new Error(JSON.stringify(parsed));
-    expect(parsed.config).toMatchObject({ dataDir: '/work/shots', port: 0, host: '0.0.0.0', trustProxy: true });
+    expect(parsed.config).toMatchObject({ dataDir: '/work/shots', port: 0, host: '0.0.0.0', trustProxy: 1 });
     expect(parsed.config.limits).toMatchObject({ maxSceneBytes: 50 * 1024 * 1024, maxDocumentBytes: 512 * 1024, publish: { burst: 60, perHour: 10 } });
   });
 
@@ -20,6 +20,23 @@ describe('npm run serve options', () => {
     expect(parseServeArgs(['--data'], '/r', '/w')).toEqual({ kind: 'error', message: '--data needs a value.' });
     expect(parseServeArgs(['--colour'], '/r', '/w')).toEqual({ kind: 'error', message: 'Unknown option "--colour".' });
     expect(parseServeArgs(['--help'], '/r', '/w')).toEqual({ kind: 'help' });
+  });
+
+  test('--trust-proxy N, --public-url, --database, --blobs, --shutdown-grace and their environment variables', () => {
+    const parsed = parseServeArgs(['--trust-proxy', '2', '--public-url', 'https://Shots.Example.com/', '--database', 'postgres://u:p@db:5432/shots', '--blobs', 's3://scenes/team/a?endpoint=http://127.0.0.1:8333&region=eu-1', '--shutdown-grace', '5'], '/r', '/w');
+    if (parsed.kind !== 'run') throw new Error(JSON.stringify(parsed));
+    expect(parsed.config).toMatchObject({ trustProxy: 2, publicOrigins: ['https://shots.example.com'], database: 'postgres://u:p@db:5432/shots', shutdownGraceMs: 5000 });
+    expect(parsed.config.blobs).toEqual({ bucket: 'scenes', prefix: 'team/a/', endpoint: 'http://127.0.0.1:8333', region: 'eu-1' });
+    const env = { OPTFLOWCAM_DATABASE: 'postgresql://db/x', OPTFLOWCAM_BLOBS: 's3://b', OPTFLOWCAM_PUBLIC_URL: 'https://a.example, http://b.example:8080' };
+    const fromEnv = parseServeArgs([], '/r', '/w', env);
+    if (fromEnv.kind !== 'run') throw new Error(JSON.stringify(fromEnv));
+    expect(fromEnv.config).toMatchObject({ trustProxy: 0, database: 'postgresql://db/x', blobs: { bucket: 'b', prefix: '', endpoint: undefined, region: 'us-east-1' }, publicOrigins: ['https://a.example', 'http://b.example:8080'] });
+    expect(parseServeArgs(['--database', 'mysql://u:secret@h/db'], '/r', '/w')).toEqual({ kind: 'error', message: expect.stringContaining('"mysql://u:***@h/db"') });
+    expect(parseServeArgs(['--blobs', 'http://bucket'], '/r', '/w')).toMatchObject({ kind: 'error', message: expect.stringContaining('--blobs must be an s3://') });
+    expect(parseServeArgs(['--blobs', 's3://b?endpoint=ftp://x'], '/r', '/w')).toMatchObject({ kind: 'error', message: expect.stringContaining('endpoint must be an http://') });
+    expect(parseServeArgs(['--public-url', 'shots.example.com'], '/r', '/w')).toMatchObject({ kind: 'error', message: expect.stringContaining('--public-url must be an http://') });
+    expect(parseServeArgs(['--trust-proxy', '0'], '/r', '/w')).toMatchObject({ kind: 'error' });
+    expect(parseServeArgs(['--trust-proxy', '--port', '1'], '/r', '/w')).toMatchObject({ kind: 'run', config: { trustProxy: 1, port: 1 } });
   });
 
   test('sizes', () => {

@@ -33,18 +33,6 @@ class PendingFile implements PendingBlob {
     this.written += chunk.length;
   }
 
-  async read(offset: number, length: number): Promise<Uint8Array> {
-    const size = Math.max(0, Math.min(length, this.written - offset));
-    const buffer = Buffer.alloc(size);
-    let done = 0;
-    while (done < size) {
-      const { bytesRead } = await this.handle.read(buffer, done, size - done, offset + done);
-      if (bytesRead === 0) break;
-      done += bytesRead;
-    }
-    return buffer.subarray(0, done);
-  }
-
   async finish(): Promise<void> {
     await this.handle.sync();
   }
@@ -94,7 +82,7 @@ export class FileSceneBlobs implements SceneBlobs {
 
   async begin(): Promise<PendingBlob> {
     const path = join(this.tmpDir, `${randomBytes(12).toString('hex')}.part`);
-    return new PendingFile(path, await open(path, 'wx+'));
+    return new PendingFile(path, await open(path, 'wx'));
   }
 
   async commit(pending: PendingBlob, sha256: string): Promise<void> {
@@ -150,4 +138,10 @@ export class FileSceneBlobs implements SceneBlobs {
     }
     return removed;
   }
+
+  async ping(): Promise<void> {
+    await stat(this.scenesDir);
+  }
+
+  async close(): Promise<void> {}
 }

@@ -5,6 +5,7 @@
  * no response ever carries Access-Control-Allow-* headers).
  */
 import type { IncomingMessage, ServerResponse } from 'node:http';
+import { isIP } from 'node:net';
 import { Problem } from './problem';
 
 /** On every response. */
@@ -72,32 +73,78 @@ export async function readText(req: IncomingMessage, max: number, tooLarge: (byt
   }
 }
 
-/** The client's address (the first X-Forwarded-For entry when the server sits behind a trusted proxy). */
-export function clientAddress(req: IncomingMessage, trustProxy: boolean): string {
-  if (trustProxy) {
-    const forwarded = req.headers['x-forwarded-for'];
-    const first = (Array.isArray(forwarded) ? forwarded[0] : forwarded)?.split(',')[0]?.trim();
-    if (first) return first;
+/**
+ * The client's address. Behind `hops` trusted reverse proxies that each append the address
+ * they saw to X-Forwarded-For (nginx's `$proxy_add_x_forwarded_for`), the client is the entry
+ * the outermost trusted proxy added: `hops` from the right, counting the socket's peer (the
+ * nearest proxy) as the last. Entries left of it were written by the client and prove nothing.
+ */
+export function clientAddress(req: IncomingMessage, hops: number): string {
+  const peer = req.socket.remoteAddress ?? 'unknown';
+  if (hops <= 0) return peer;
+  const header = req.headers['x-forwarded-for'];
+  const entries = (Array.isArray(header) ? header.join(',') : (header ?? '')).split(',').map((e) => e.trim()).filter((e) => e !== '');
+  const chain = [...entries, peer];
+  return chain[Math.max(0, chain.length - 1 - hops)]!;
+}
+
+/** Who may send state-changing requests: the server's public origins, or (none given) its own address. */
+export interface OriginPolicy {
+  /** `--public-url` origins (scheme://host[:port]); empty: the Host header with the request's scheme, loopback or IP hosts only. */
+  publicOrigins: readonly string[];
+  /** Trusted proxy hops (`--trust-proxy`): X-Forwarded-Proto then says whether the client used https. */
+  trustProxy: number;
+}
+
+/** The origin of `url` (scheme, host, port; default ports dropped), or null when it is not a URL. */
+export function originOf(url: string): string | null {
+  try {
+    const { origin } = new URL(url);
+    return origin === 'null' ? null : origin;
+  } catch {
+    return null;
   }
-  return req.socket.remoteAddress ?? 'unknown';
+}
+
+/** Host names that cannot be a rebound DNS name: loopback names and IP literals. */
+function isAddressHost(hostname: string): boolean {
+  return hostname === 'localhost' || isIP(hostname.replace(/^\[|\]$/g, '')) !== 0;
+}
+
+/** The scheme the client used: http, or what the nearest trusted proxy says in X-Forwarded-Proto. */
+function requestScheme(req: IncomingMessage, trustProxy: number): string {
+  if (trustProxy <= 0) return 'http';
+  const header = req.headers['x-forwarded-proto'];
+  const last = (Array.isArray(header) ? header.join(',') : (header ?? '')).split(',').pop()?.trim().toLowerCase();
+  return last === 'https' ? 'https' : 'http';
 }
 
 /**
  * Refuses a state-changing request sent by a page of another origin. Browsers send Origin on
  * every cross-origin POST/PUT/DELETE; same-origin pages and tools such as curl are allowed.
+ * Scheme, host and port are compared. Without `--public-url` the origin must be this server
+ * as the request addressed it (Host) with the scheme it came in on, and the host must be an
+ * IP address or localhost: a page whose DNS name was rebound to this server (Origin = Host =
+ * `evil.example:port`) is refused.
  */
-export function requireSameOrigin(req: IncomingMessage): void {
+export function requireSameOrigin(req: IncomingMessage, policy: OriginPolicy): void {
   const origin = req.headers.origin;
   if (origin === undefined) return;
-  let host: string;
+  let parsed: URL | null = null;
   try {
-    host = new URL(origin).host;
+    parsed = new URL(origin);
   } catch {
-    host = '';
+    // refused below
   }
-  if (host === '' || host !== req.headers.host) {
-    throw new Problem(403, 'cross-origin', `Requests from other web sites are not accepted (Origin ${origin.slice(0, 100)}); publish from the editor this server serves.`);
+  const shown = origin.slice(0, 100);
+  const refuse = (why: string) => new Problem(403, 'cross-origin', `Requests from other web sites are not accepted (Origin ${shown}); ${why}`);
+  if (!parsed || parsed.origin === 'null') throw refuse('publish from the editor this server serves.');
+  if (policy.publicOrigins.length > 0) {
+    if (!policy.publicOrigins.includes(parsed.origin)) throw refuse(`this server is published as ${policy.publicOrigins.join(', ')} (its --public-url).`);
+    return;
   }
+  if (parsed.origin !== originOf(`${requestScheme(req, policy.trustProxy)}://${req.headers.host ?? ''}`)) throw refuse('publish from the editor this server serves.');
+  if (!isAddressHost(parsed.hostname)) throw refuse(`a server reached by name needs its --public-url (e.g. --public-url ${parsed.protocol}//${parsed.host}).`);
 }
 
 /** The bearer token of an Authorization header, if any. */

@@ -1,5 +1,5 @@
 import { describe, expect, test } from 'vitest';
-import { checkScene, type SceneCheck } from './sceneCheck';
+import { READ_WINDOW, SceneInspector, checkScene, type SceneCheck } from './sceneCheck';
 import { makeGlb } from './testing';
 
 function check(bytes: Uint8Array): Promise<SceneCheck> {
@@ -44,5 +44,28 @@ describe('checkScene', () => {
     const result = await check(makeGlb({ buffers: [{ byteLength: 4, uri: 'data:,AAAA' }, { byteLength: 4, uri: '../../etc/passwd' }] }));
     expect(result).toMatchObject({ ok: false, message: expect.stringContaining('"../../etc/passwd" (buffers[1].uri)') });
     expect(await check(text({ asset: { version: '2.0' }, images: [{ uri: 42 }] }))).toMatchObject({ ok: false, message: expect.stringContaining('(images[0].uri)') });
+  });
+});
+
+describe('checkScene memory', () => {
+  test('a .gltf with a large data: buffer is checked in windows of at most READ_WINDOW bytes (the probe sent 48 MiB)', async () => {
+    const payload = 'A'.repeat(8 * 1024 * 1024);
+    const bytes = text(`{"asset":{"version":"2.0"},"buffers":[{"byteLength":4,"uri":"data:application/octet-stream;base64,${payload}"}],"images":[{"uri":"wood.png"}]}`);
+    let largest = 0;
+    const result = await checkScene(async (offset, length) => {
+      largest = Math.max(largest, length);
+      return bytes.subarray(offset, offset + length);
+    }, bytes.length);
+    expect(result).toMatchObject({ ok: false, message: expect.stringContaining('"wood.png" (images[0].uri)') });
+    expect(largest).toBeLessThanOrEqual(READ_WINDOW);
+  });
+
+  test('the inspector fed chunk by chunk gives the same verdicts as whole reads', async () => {
+    const samples = [makeGlb(), makeGlb({ images: [{ uri: 'a.png' }] }, new Uint8Array(40)), text({ asset: { version: '2.0' } }), text('{"asset": '), text('[1]'), makeGlb().subarray(0, 16)];
+    for (const bytes of samples) {
+      const inspector = new SceneInspector();
+      for (let i = 0; i < bytes.length; i += 3) inspector.push(bytes.subarray(i, i + 3));
+      expect(inspector.finish(bytes.length)).toEqual(await check(bytes));
+    }
   });
 });

@@ -11,9 +11,8 @@ import { createHash } from 'node:crypto';
 import { parseDocument, type CameraDocument } from '../model/document';
 import { MAX_LISTED_ISSUES, summarizeIssues } from '../model/parseText';
 import { newDeleteToken, newShotId, tokenDigest, tokenMatches } from './ids';
-import { KeyedLock } from './keyedLock';
-import { Problem, formatBytes } from './problem';
-import { checkScene, type SceneFormat } from './sceneCheck';
+import { Problem, formatOverLimit } from './problem';
+import { SceneInspector, type SceneFormat } from './sceneCheck';
 import type { SceneBlobs, ShotIndex } from './storage';
 
 export interface ServiceLimits {
@@ -28,12 +27,13 @@ export interface PublishedShot {
   scene: { sha256: string; format: SceneFormat; bytes: number } | null;
 }
 
+/** A health check waits this long for each backend. */
+const HEALTH_TIMEOUT_MS = 2000;
+
 /** Attempts at a fresh random id before giving up (a clash of 96-bit ids does not happen in practice). */
 const ID_ATTEMPTS = 4;
 
 export class ShotService {
-  private readonly locks = new KeyedLock();
-
   constructor(
     readonly blobs: SceneBlobs,
     readonly index: ShotIndex,
@@ -42,39 +42,59 @@ export class ShotService {
     private readonly now: () => number = Date.now,
   ) {}
 
+  /** Whether the database and the scene store answer within HEALTH_TIMEOUT_MS: 'ok' or what went wrong. */
+  async health(): Promise<{ database: string; store: string }> {
+    const probe = async (ping: () => Promise<void>) => {
+      let timer: NodeJS.Timeout | undefined;
+      try {
+        await Promise.race([ping(), new Promise((_, reject) => (timer = setTimeout(() => reject(new Error(`no answer within ${HEALTH_TIMEOUT_MS} ms`)), HEALTH_TIMEOUT_MS)))]);
+        return 'ok';
+      } catch {
+        return 'unreachable';
+      } finally {
+        clearTimeout(timer);
+      }
+    };
+    const [database, store] = await Promise.all([probe(() => this.index.ping()), probe(() => this.blobs.ping())]);
+    return { database, store };
+  }
+
   /** True when the server holds the scene (a publish may then skip uploading it). */
   async hasScene(sha256: string): Promise<boolean> {
     return (await this.index.scene(sha256)) !== undefined;
   }
 
   /**
-   * Stores an upload as the scene `sha256`. The body is streamed to a temporary file while it
-   * is hashed and counted; it is refused when too large, when its hash is not `sha256`, or when
-   * it is not a self-contained glTF 2.0 scene. `created` is false when the scene was already
-   * stored (the upload is then discarded: one copy per content).
+   * Stores an upload as the scene `sha256`. The body is streamed to temporary storage while it
+   * is hashed, counted and checked (sceneCheck.ts, in constant memory); it is refused when too
+   * large, when its hash is not `sha256`, or when it is not a self-contained glTF 2.0 scene.
+   * `created` is false when the scene was already stored (the upload is then discarded: one
+   * copy per content, also when several servers receive it at once).
    */
-  async putScene(sha256: string, body: AsyncIterable<Uint8Array>, declaredBytes: number | undefined): Promise<{ created: boolean; bytes: number; format: SceneFormat }> {
+  async putScene(sha256: string, body: AsyncIterable<Uint8Array> | Iterable<Uint8Array>, declaredBytes: number | undefined): Promise<{ created: boolean; bytes: number; format: SceneFormat }> {
     const max = this.limits.maxSceneBytes;
-    if (declaredBytes !== undefined && declaredBytes > max) throw tooLarge(formatBytes(declaredBytes), max);
+    if (declaredBytes !== undefined && declaredBytes > max) throw tooLarge(declaredBytes, max);
     const pending = await this.blobs.begin();
     let committed = false;
     try {
       const hash = createHash('sha256');
+      const inspector = new SceneInspector();
       let size = 0;
       for await (const chunk of body) {
         size += chunk.length;
-        if (size > max) throw tooLarge(`more than ${formatBytes(max)}`, max);
+        if (size > max) throw tooLarge(undefined, max);
         hash.update(chunk);
+        inspector.push(chunk);
         await pending.write(chunk);
       }
       const digest = hash.digest('hex');
       if (digest !== sha256) {
         throw new Problem(400, 'hash-mismatch', `The uploaded bytes have SHA-256 ${digest}, not ${sha256} as the address says; the upload was damaged or the wrong file was sent.`);
       }
-      await pending.finish();
-      const check = await checkScene((offset, length) => pending.read(offset, length), size);
+      const check = inspector.finish(size);
       if (!check.ok) throw new Problem(check.reason === 'not-gltf' ? 415 : 422, 'invalid-scene', check.message);
-      return await this.locks.run(sha256, async () => {
+      await pending.finish();
+      return await this.index.lockScene(sha256, async () => {
         const existing = await this.index.scene(sha256);
         if (!existing) {
           await this.blobs.commit(pending, sha256);
@@ -84,7 +104,7 @@ export class ShotService {
         return { created: !existing, bytes: size, format: check.format };
       });
     } finally {
-      if (!committed) await pending.discard();
+      if (!committed) await pending.discard().catch(() => undefined);
     }
   }
 
@@ -168,7 +188,7 @@ export class ShotService {
     }
     for (const blob of await this.blobs.list()) {
       if (blob.modifiedAt >= before) continue;
-      const removed = await this.locks.run(blob.sha256, async () => {
+      const removed = await this.index.lockScene(blob.sha256, async () => {
         if (await this.index.scene(blob.sha256)) return false;
         await this.blobs.remove(blob.sha256);
         return true;
@@ -179,7 +199,7 @@ export class ShotService {
   }
 
   private collectScene(sha256: string, before: number): Promise<boolean> {
-    return this.locks.run(sha256, async () => {
+    return this.index.lockScene(sha256, async () => {
       if (!(await this.index.forgetScene(sha256, before))) return false;
       await this.blobs.remove(sha256);
       return true;
@@ -191,6 +211,8 @@ export function unknownShot(id: string): Problem {
   return new Problem(404, 'unknown-shot', `There is no published shot "${id.slice(0, 40)}" on this server (the link is wrong, or the shot was deleted).`);
 }
 
-function tooLarge(size: string, max: number): Problem {
-  return new Problem(413, 'scene-too-large', `The scene is ${size}; this server accepts scenes up to ${formatBytes(max)} (its --max-upload).`, { maxBytes: max });
+/** 413 for a scene of `bytes` (undefined: streamed without a length, found over `max` while reading). */
+function tooLarge(bytes: number | undefined, max: number): Problem {
+  const shown = formatOverLimit(bytes, max);
+  return new Problem(413, 'scene-too-large', `The scene is ${shown.size}; this server accepts scenes up to ${shown.max} (its --max-upload).`, { maxBytes: max });
 }

@@ -1,11 +1,10 @@
 /**
  * The shot index in one SQLite file, `<data>/shots.sqlite` (better-sqlite3): write-ahead log
  * with `synchronous = FULL`, so a committed shot survives a crash or power loss; foreign keys
- * on, so a shot can only reference a scene row that exists. `<data>/server.lock`, a second
- * SQLite file held in exclusive locking mode for the server's lifetime, makes a second server
- * on the same data directory fail at start instead of racing this one, while the index itself
- * stays readable for online backups (sqlite3 .backup, better-sqlite3's backup()). The OS
- * releases the lock when the process ends, however it ends.
+ * on, so a shot can only reference a scene row that exists. One server owns the file: the
+ * caller holds the data directory's lock (dataLock.ts) while it is open, so the scene locks
+ * are in-process ({@link KeyedLock}). The index stays readable for online backups (sqlite3
+ * .backup, better-sqlite3's backup()).
  *
  * better-sqlite3 is synchronous; each method is one statement or one transaction and returns
  * a settled promise to fit the {@link ShotIndex} interface a networked database implements.
@@ -13,6 +12,7 @@
 import Database from 'better-sqlite3';
 import { join } from 'node:path';
 import type { SceneFormat } from './sceneCheck';
+import { KeyedLock } from './keyedLock';
 import type { SceneRecord, ShotIndex, ShotRecord } from './storage';
 
 const SCHEMA_VERSION = 1;
@@ -50,32 +50,14 @@ interface ShotRow {
 }
 
 export const INDEX_FILE = 'shots.sqlite';
-export const LOCK_FILE = 'server.lock';
-
-/** Takes the data directory's lock, or throws a message saying another server has it. */
-function lockDataDir(dataDir: string): Database.Database {
-  const path = join(dataDir, LOCK_FILE);
-  // No busy wait: the only other holder of the lock would be another server.
-  const lock = new Database(path, { timeout: 0 });
-  try {
-    lock.pragma('locking_mode = EXCLUSIVE');
-    lock.exec('CREATE TABLE IF NOT EXISTS held (pid INTEGER); BEGIN EXCLUSIVE; DELETE FROM held; INSERT INTO held VALUES (' + process.pid + '); COMMIT;');
-    return lock;
-  } catch (error) {
-    lock.close();
-    if ((error as { code?: string }).code === 'SQLITE_BUSY') throw new Error(`The data directory ${dataDir} is in use by another share server (${path} is locked).`);
-    throw error;
-  }
-}
-
 export class SqliteShotIndex implements ShotIndex {
-  private readonly lock: Database.Database;
   private readonly db: Database.Database;
   private readonly statements;
+  private readonly locks = new KeyedLock();
 
+  /** Opens (or creates) the index of `dataDir`, whose lock (dataLock.ts) the caller holds. */
   constructor(dataDir: string) {
     const path = join(dataDir, INDEX_FILE);
-    this.lock = lockDataDir(dataDir);
     // A backup reading the index may hold it for a moment.
     this.db = new Database(path, { timeout: 5000 });
     this.db.pragma('journal_mode = WAL');
@@ -84,7 +66,6 @@ export class SqliteShotIndex implements ShotIndex {
     const version = this.db.pragma('user_version', { simple: true }) as number;
     if (version > SCHEMA_VERSION) {
       this.db.close();
-      this.lock.close();
       throw new Error(`${path} was written by a newer share server (schema ${version}; this one reads ${SCHEMA_VERSION}). Upgrade the server; the data is untouched.`);
     }
     this.db.exec(SCHEMA);
@@ -145,8 +126,15 @@ export class SqliteShotIndex implements ShotIndex {
     return { shots: row.shots, scenes: row.scenes, sceneBytes: row.sceneBytes ?? 0 };
   }
 
+  lockScene<T>(sha256: string, task: () => Promise<T>): Promise<T> {
+    return this.locks.run(sha256, task);
+  }
+
+  async ping(): Promise<void> {
+    this.db.prepare('SELECT 1').get();
+  }
+
   async close(): Promise<void> {
     if (this.db.open) this.db.close();
-    if (this.lock.open) this.lock.close();
   }
 }

@@ -1,17 +1,27 @@
 /**
  * The share server's storage, as two small interfaces so each half can be replaced on its own
- * when a team outgrows one machine (README "Running the share server for a team"):
+ * (README "Several servers: PostgreSQL and an S3 store"):
  *
  * - {@link SceneBlobs}: scene files addressed by their SHA-256 (the same scene uploaded twice
- *   is stored once). Embedded: files under `<data>/scenes/` (fileBlobs.ts). Replacement: an
- *   S3-compatible bucket with the hash as object key (upload to a temporary key, then copy).
+ *   is stored once). Embedded: files under `<data>/scenes/` (fileBlobs.ts). Shared: an
+ *   S3-compatible bucket with the hash as object key, uploaded to a temporary key, then
+ *   copied (s3Blobs.ts).
  * - {@link ShotIndex}: the published shots and which scenes exist. Embedded: SQLite
- *   (sqliteIndex.ts). Replacement: a server database with the same two tables.
+ *   (sqliteIndex.ts). Shared: PostgreSQL with the same two tables (pgIndex.ts).
  *
  * Durability contract (both halves): a call resolves only once its effect survives a crash
  * (fsync / committed transaction); a crash before that leaves nothing visible. A scene's bytes
  * are committed before its index row, and a shot row only references a scene row, so the
  * index never points at bytes that are not there.
+ *
+ * Several servers may share one index and one store: every decision that must not race
+ * (commit a scene or reuse the stored one; forget an unused scene and delete its bytes) runs
+ * under {@link ShotIndex.lockScene}, a lock the index holds for all of them (PostgreSQL
+ * advisory locks), and the index's own constraints do the rest (unique ids, a shot's foreign
+ * key to its scene). Nothing relies on memory shared inside one process.
+ *
+ * A backend that cannot be reached throws a 503 {@link Problem} with Retry-After (problem.ts
+ * `unavailable`), never a half-done change.
  */
 import type { SceneFormat } from './sceneCheck';
 
@@ -37,8 +47,6 @@ export interface ShotRecord {
 /** An upload being written: bytes go to a temporary place until {@link SceneBlobs.commit}. */
 export interface PendingBlob {
   write(chunk: Uint8Array): Promise<void>;
-  /** Reads back `length` bytes at `offset` of what was written (for the content check). */
-  read(offset: number, length: number): Promise<Uint8Array>;
   /** Flushes to stable storage and closes; the bytes may then be committed. */
   finish(): Promise<void>;
   /** Removes the temporary bytes (after a failure or when the scene already exists). */
@@ -56,6 +64,9 @@ export interface SceneBlobs {
   list(): Promise<{ sha256: string; modifiedAt: number }[]>;
   /** Deletes temporary uploads last touched before `before` (left by a crash or a dropped connection). */
   discardStale(before: number): Promise<number>;
+  /** Resolves when the store answers (GET /api/health). */
+  ping(): Promise<void>;
+  close(): Promise<void>;
 }
 
 export interface ShotIndex {
@@ -71,5 +82,9 @@ export interface ShotIndex {
   /** Deletes the scene row if no shot uses it and it was claimed before `before`; true when deleted. */
   forgetScene(sha256: string, before: number): Promise<boolean>;
   counts(): Promise<{ shots: number; scenes: number; sceneBytes: number }>;
+  /** Runs `task` holding scene `sha256`'s lock, exclusive across every server on this index. */
+  lockScene<T>(sha256: string, task: () => Promise<T>): Promise<T>;
+  /** Resolves when the database answers (GET /api/health). */
+  ping(): Promise<void>;
   close(): Promise<void>;
 }

@@ -5,6 +5,7 @@ import { request as httpRequest, type IncomingHttpHeaders } from 'node:http';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { defaultConfig, type ServerConfig } from './config';
+import type { Log } from './requestLog';
 import { startShareServer, type RunningServer } from './server';
 
 const pad4 = (n: number) => (n + 3) & ~3;
@@ -62,7 +63,7 @@ export interface TestServer extends RunningServer {
 export const TEST_INDEX_HTML = '<!doctype html><html><head><title>test editor</title></head></html>';
 
 /** A share server on a free port over a fresh temporary data directory. */
-export async function startTestServer(patch: (config: ServerConfig) => void = () => undefined): Promise<TestServer> {
+export async function startTestServer(patch: (config: ServerConfig) => void = () => undefined, log?: Log): Promise<TestServer> {
   const base = await mkdtemp(join(tmpdir(), 'optflowcam-share-'));
   const staticDir = join(base, 'dist');
   await mkdir(staticDir);
@@ -74,7 +75,7 @@ export async function startTestServer(patch: (config: ServerConfig) => void = ()
   config.port = 0;
   patch(config);
   const open = async (c: ServerConfig): Promise<TestServer> => {
-    const running = await startShareServer(c);
+    const running = await startShareServer(c, log);
     const server: TestServer = {
       ...running,
       dataDir: c.dataDir,

@@ -6,6 +6,7 @@
  */
 import { decodeShareFragment, isShareFragment } from '../../export/share';
 import { loadPublishedShot, shotIdFromPath } from '../publish/publishedShot';
+import { ShareApiError } from '../publish/shareApi';
 import { UserFacingError } from '../errorCard';
 import { startPlayer, type PlayerHandle, type PlayerOptions } from './startPlayer';
 
@@ -13,7 +14,11 @@ import { startPlayer, type PlayerHandle, type PlayerOptions } from './startPlaye
 async function shotFromLocation(): Promise<PlayerOptions> {
   const id = shotIdFromPath(window.location.pathname);
   if (id) {
-    const shot = await loadPublishedShot(id);
+    const shot = await loadPublishedShot(id).catch((error: unknown) => {
+      if (!(error instanceof ShareApiError)) throw error;
+      if (error.status === 404) throw new UserFacingError('This shot does not exist (or was deleted)', `There is no published shot "${id}" on this server.`, 'Check the link, or ask its sender for a new one.');
+      throw new UserFacingError('The shot could not be opened', error.message, 'Reload the page to try again.');
+    });
     return { document: shot.document, scene: shot.sceneFile, editorUrl: `${window.location.origin}/s/${id}` };
   }
   const hash = window.location.hash;
