@@ -18,14 +18,19 @@ export interface E2eShareServer extends RunningServer {
   dispose(): Promise<void>;
 }
 
-export async function startE2eShareServer(patch: (config: ServerConfig) => void = () => undefined): Promise<E2eShareServer> {
+/** Builds the editor with vite into a temporary folder; its base folder (holding dist/). */
+function buildEditor(): string {
   const base = mkdtempSync(join(tmpdir(), 'optflowcam-e2e-share-'));
   const outDir = join(base, 'dist');
   const built = spawnSync(process.execPath, [join(ROOT, 'node_modules', 'vite', 'bin', 'vite.js'), 'build', '--outDir', outDir, '--emptyOutDir', '--logLevel', 'error'], { cwd: ROOT, encoding: 'utf8' });
   if (built.status !== 0) throw new Error(`vite build failed (exit ${built.status}):\n${built.stdout}\n${built.stderr}`);
+  return base;
+}
+
+async function startOn(base: string, patch: (config: ServerConfig) => void, own: boolean): Promise<E2eShareServer> {
   const config = defaultConfig(ROOT);
   config.dataDir = join(base, 'data');
-  config.staticDir = outDir;
+  config.staticDir = join(base, 'dist');
   config.port = 0;
   patch(config);
   const server = await startShareServer(config, (record) => {
@@ -36,7 +41,22 @@ export async function startE2eShareServer(patch: (config: ServerConfig) => void 
     config,
     dispose: async () => {
       await server.close();
-      rmSync(base, { recursive: true, force: true });
+      if (own) rmSync(base, { recursive: true, force: true });
     },
   };
+}
+
+export async function startE2eShareServer(patch: (config: ServerConfig) => void = () => undefined): Promise<E2eShareServer> {
+  return startOn(buildEditor(), patch, true);
+}
+
+/**
+ * `count` share servers serving one build of the editor, each configured by `patch` (e.g. the
+ * same PostgreSQL and S3 store); disposing the last removes the build.
+ */
+export async function startE2eShareServers(count: number, patch: (config: ServerConfig, i: number) => void): Promise<E2eShareServer[]> {
+  const base = buildEditor();
+  const servers: E2eShareServer[] = [];
+  for (let i = 0; i < count; i++) servers.push(await startOn(base, (c) => patch(c, i), i === count - 1));
+  return servers;
 }

@@ -4,8 +4,10 @@
 //   wasm through the TypeScript facade in Node, and three.js CatmullRomCurve3 (scripts/bench/facade.ts);
 //   the editor's re-sampling per pointer move in headless Chromium (scripts/bench/editor.mjs);
 //   the video renderer in headless Chromium (scripts/bench/render.mjs): frames per second, MB;
-//   a publish + open round trip of a 5 MB scene through the share server (scripts/bench/publish.ts).
-// The last line printed is one JSON object: milliseconds, except keys ending in _fps / _mb and ratios.
+//   a publish + open round trip of a 5 MB scene through the share server (scripts/bench/publish.ts),
+//   the same on PostgreSQL + an S3 store and the publish throughput of two servers (scripts/bench/publishShared.ts).
+// The last line printed is one JSON object: milliseconds, except keys ending in _fps / _mb, ratios
+// and publish_throughput_2servers (publishes per second).
 import { spawnSync } from 'node:child_process';
 import { existsSync, readFileSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
@@ -70,13 +72,15 @@ if (existsSync(join(root, 'scripts', 'bench', 'editor.mjs'))) {
 
 console.error('bench: publish + open of a 5 MB scene through the share server…');
 Object.assign(results, await runBundled('publish'));
+console.error('bench: the share server on PostgreSQL + SeaweedFS (S3): round trip, two servers under 20 clients…');
+Object.assign(results, await runBundled('publishShared'));
 console.error('bench: video renderer in headless Chromium (a few minutes)…');
 Object.assign(results, JSON.parse(run('node', ['scripts/bench/render.mjs']).trim().split('\n').pop()));
 results.ratio_render_vs_render_only_720p = results.render_720p_fps / results.render_only_720p_fps;
 
 const ratio = results.wasm_spline_6key_200 / results.threejs_catmullrom_eye_poi_6key_200;
 results.ratio_wasm_vs_threejs_6key_200 = ratio;
-const unit = (k) => (k.startsWith('ratio') ? '' : k.endsWith('_fps') ? ' fps' : k.endsWith('_mb') ? ' MB' : ' ms');
+const unit = (k) => (k.startsWith('ratio') ? '' : k.endsWith('_fps') ? ' fps' : k.endsWith('_mb') ? ' MB' : k === 'publish_throughput_2servers' ? ' publishes/s' : ' ms');
 const rows = Object.entries(results).map(([k, v]) => `  ${k.padEnd(40)} ${v.toFixed(4)}${unit(k)}`);
 console.log(`medians of ≥ 21 warm repetitions (render_*: scripts/bench/render.mjs):\n${rows.join("\n")}`);
 console.log(JSON.stringify(results));

@@ -120,8 +120,8 @@ export function request(server: { port: number }, method: string, path: string, 
 }
 
 /** Uploads a scene under its hash. */
-export function putScene(server: { port: number }, bytes: Uint8Array, sha256 = sha256Hex(bytes)): Promise<RawResponse> {
-  return request(server, 'PUT', `/api/scenes/${sha256}`, { body: bytes, headers: { 'Content-Type': 'model/gltf-binary' } });
+export function putScene(server: { port: number }, bytes: Uint8Array, sha256 = sha256Hex(bytes), headers: Record<string, string> = {}): Promise<RawResponse> {
+  return request(server, 'PUT', `/api/scenes/${sha256}`, { body: bytes, headers: { 'Content-Type': 'model/gltf-binary', ...headers } });
 }
 
 /** Publishes a document (an object, sent as JSON, or raw text). */

@@ -6,6 +6,10 @@
  * checks port + 10000, which SeaweedFS takes for gRPC.
  */
 import { createServer } from 'node:net';
+import { fileURLToPath } from 'node:url';
+
+/** The checkout (OPTFLOWCAM_ROOT when this module runs bundled elsewhere, as in npm run bench). */
+export const REPO_ROOT = process.env.OPTFLOWCAM_ROOT ?? fileURLToPath(new URL('../../..', import.meta.url));
 
 const taken = new Set<number>();
 

@@ -5,11 +5,11 @@
  * or PATH; as root they run as the `postgres` user (PostgreSQL refuses to run as root).
  * Without them the tests skip with what to install (CI=true: they fail; .ci/run installs it).
  */
-import { spawnSync } from 'node:child_process';
+import { execFile, spawnSync } from 'node:child_process';
+import { promisify } from 'node:util';
 import { chmodSync, chownSync, existsSync, mkdtempSync, readdirSync, rmSync } from 'node:fs';
-import { userInfo } from 'node:os';
+import { tmpdir, userInfo } from 'node:os';
 import { join } from 'node:path';
-import { tmpdir } from 'node:os';
 import { freePorts } from './ports';
 
 export const POSTGRES_INSTALL_HINT = 'PostgreSQL is not installed (Debian/Ubuntu: apt-get install postgresql; or set OPTFLOWCAM_PG_BIN to the folder with initdb and pg_ctl)';
@@ -32,16 +32,29 @@ export interface TestPostgres {
   url: string;
   port: number;
   /** pg_ctl stop (mode fast: running transactions are rolled back, connections cut). */
-  stop(): void;
-  start(): void;
-  /** pg_ctl restart -m fast. */
-  restart(): void;
+  stop(): Promise<void>;
+  start(): Promise<void>;
+  /** pg_ctl restart -m fast (asynchronous: requests keep arriving while it is down). */
+  restart(): Promise<void>;
   dispose(): void;
 }
 
+function command(bin: string, args: string[], asPostgres: boolean): [string, string[]] {
+  return asPostgres ? ['runuser', ['-u', 'postgres', '--', bin, ...args]] : [bin, args];
+}
+
 function runAsOwner(bin: string, args: string[], asPostgres: boolean): void {
-  const run = asPostgres ? spawnSync('runuser', ['-u', 'postgres', '--', bin, ...args], { encoding: 'utf8' }) : spawnSync(bin, args, { encoding: 'utf8' });
+  const run = spawnSync(...command(bin, args, asPostgres), { encoding: 'utf8' });
   if (run.status !== 0) throw new Error(`${bin} ${args.join(' ')} failed (exit ${run.status}):\n${run.stdout}\n${run.stderr}`);
+}
+
+async function runAsOwnerAsync(bin: string, args: string[], asPostgres: boolean): Promise<void> {
+  try {
+    await promisify(execFile)(...command(bin, args, asPostgres));
+  } catch (error) {
+    const e = error as { code?: number; stdout?: string; stderr?: string };
+    throw new Error(`${bin} ${args.join(' ')} failed (exit ${e.code}):\n${e.stdout}\n${e.stderr}`);
+  }
 }
 
 export async function startPostgres(): Promise<TestPostgres> {
@@ -60,25 +73,26 @@ export async function startPostgres(): Promise<TestPostgres> {
   const [port] = await freePorts(1);
   runAsOwner(join(bin, 'initdb'), ['-D', data, '-U', 'optflowcam', '-A', 'trust', '-E', 'UTF8', '--no-sync', '--no-instructions'], asPostgres);
   const options = `-p ${port} -k ${base} -c listen_addresses=127.0.0.1 -c fsync=off -c max_connections=200`;
-  const ctl = (...args: string[]) => runAsOwner(join(bin, 'pg_ctl'), ['-D', data, '-l', join(base, 'server.log'), '-w', '-t', '60', ...args], asPostgres);
-  ctl('-o', options, 'start');
+  const ctlArgs = (...args: string[]) => ['-D', data, '-l', join(base, 'server.log'), '-w', '-t', '60', ...args];
+  const ctl = (...args: string[]) => runAsOwnerAsync(join(bin, 'pg_ctl'), ctlArgs(...args), asPostgres);
+  await ctl('-o', options, 'start');
   let running = true;
   return {
     url: `postgres://optflowcam@127.0.0.1:${port}/postgres`,
     port: port!,
-    stop: () => {
-      ctl('-m', 'fast', 'stop');
+    stop: async () => {
+      await ctl('-m', 'fast', 'stop');
       running = false;
     },
-    start: () => {
-      ctl('-o', options, 'start');
+    start: async () => {
+      await ctl('-o', options, 'start');
       running = true;
     },
     restart: () => ctl('-m', 'fast', '-o', options, 'restart'),
     dispose: () => {
       if (running) {
         try {
-          ctl('-m', 'immediate', 'stop');
+          runAsOwner(join(bin, 'pg_ctl'), ctlArgs('-m', 'immediate', 'stop'), asPostgres);
         } catch {
           // already gone
         }

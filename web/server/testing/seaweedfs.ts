@@ -11,12 +11,11 @@ import { spawn, type ChildProcess } from 'node:child_process';
 import { existsSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { delimiter, join } from 'node:path';
-import { fileURLToPath } from 'node:url';
 import type { S3Location } from '../backendUrls';
-import { freePorts, waitFor } from './ports';
+import { REPO_ROOT, freePorts, waitFor } from './ports';
 
-const VERSION_FILE = fileURLToPath(new URL('../../../.ci/seaweedfs-version', import.meta.url));
-export const SEAWEEDFS_VERSION = readFileSync(VERSION_FILE, 'utf8').trim();
+/** The pinned version, read from .ci/seaweedfs-version (which .ci/run builds). */
+export const SEAWEEDFS_VERSION = readFileSync(join(REPO_ROOT, '.ci', 'seaweedfs-version'), 'utf8').trim();
 export const SEAWEEDFS_INSTALL_HINT = `SeaweedFS is not installed (its weed binary: .ci/run builds it into /var/cache/optflowcam/seaweedfs-${SEAWEEDFS_VERSION}/weed; or put weed on PATH, or set OPTFLOWCAM_WEED)`;
 
 /** The credentials of the store's one identity (set as AWS_ACCESS_KEY_ID / AWS_SECRET_ACCESS_KEY for the servers). */
