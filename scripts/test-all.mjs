@@ -6,7 +6,7 @@
 //   4. vitest (web/ and cli/ unit tests, the core through wasm)
 //   5. Playwright e2e in headless Chromium
 import { spawnSync } from 'node:child_process';
-import { existsSync } from 'node:fs';
+import { existsSync, readFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
@@ -30,6 +30,8 @@ const missing = [
   !(runs('ffprobe') && runs('ffmpeg')) && 'ffmpeg (apt-get install ffmpeg): the rendered-video decoder checks',
   !runs('blender', '--version') && 'Blender 3.4+ (apt-get install blender python3-numpy): the Blender import of our glTF export',
   !bpyPythons.some((p) => existsSync(p)) && 'Blender 5 as bpy (python3.11 -m venv /opt/optflowcam-bpy && /opt/optflowcam-bpy/bin/pip install bpy): the Blender camera import test',
+  !existsSync('/usr/lib/postgresql') && !runs('initdb', '--version') && 'PostgreSQL (apt-get install postgresql): the share server on a shared database',
+  !(process.env.OPTFLOWCAM_WEED || existsSync(`/var/cache/optflowcam/seaweedfs-${readFileSync(join(root, '.ci', 'seaweedfs-version'), 'utf8').trim()}/weed`) || runs('weed', 'version')) && 'SeaweedFS (.ci/run builds it into /var/cache/optflowcam/): the share server on an S3 store',
 ].filter(Boolean);
 const inCi = process.env.CI === 'true' || process.env.CI === '1';
 const missingNote = missing.map((m) => `    - ${m}`).join('\n');
