@@ -11,10 +11,10 @@ import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { EditorPage } from './fixtures';
 import { startE2eShareServers, type E2eShareServer } from './shareServer';
-import { HAS_POSTGRES, HAS_SEAWEEDFS, freshDatabase, startSharedServices, type SharedServices } from '../web/server/testing/backends';
-import { IN_CI } from '../web/server/testing/ports';
-import { POSTGRES_INSTALL_HINT } from '../web/server/testing/postgres';
-import { SEAWEEDFS_INSTALL_HINT } from '../web/server/testing/seaweedfs';
+import { HAS_POSTGRES, HAS_SEAWEEDFS, freshDatabase, startSharedServices, type SharedServices } from '../server/testing/backends';
+import { IN_CI } from '../server/testing/ports';
+import { POSTGRES_INSTALL_HINT } from '../server/testing/postgres';
+import { SEAWEEDFS_INSTALL_HINT } from '../server/testing/seaweedfs';
 
 const FIXTURES = fileURLToPath(new URL('fixtures', import.meta.url));
 /** The cube's lit orange as the viewport shows it (centre pixel measured in scenes.spec.ts). */

@@ -9,8 +9,8 @@
 import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { defaultConfig } from '../../web/server/config';
-import { startShareServer } from '../../web/server/server';
+import { defaultConfig } from '../../server/config';
+import { startShareServer } from '../../server/server';
 import { medianRoundTrip } from './publishRoundTrip';
 
 const dataRoot = mkdtempSync(join(tmpdir(), 'optflowcam-bench-share-'));

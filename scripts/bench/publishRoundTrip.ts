@@ -7,8 +7,8 @@
  */
 import { createHash } from 'node:crypto';
 import { performance } from 'node:perf_hooks';
-import { testDocument } from '../../web/model/testing';
-import { sizedGlb } from '../../web/server/testing';
+import { testDocument } from '../../web/headless/model/testing';
+import { sizedGlb } from '../../server/testing';
 
 const SCENE_BYTES = 5 * 1000 * 1000;
 const WARMUP = 3;
