@@ -42,7 +42,9 @@ export async function main(argv: readonly string[]): Promise<number> {
   console.log(`OptFlowCam editor with Publish: ${server.url}/`);
   console.log(`  shots: ${server.storage.index}; scenes: ${server.storage.blobs} (${counts.shots} shots, ${counts.scenes} scenes, ${formatBytes(counts.sceneBytes)})`);
   console.log(`  limits: scenes up to ${formatBytes(limits.maxSceneBytes)}, documents up to ${formatBytes(limits.maxDocumentBytes)}, ${limits.publish.perHour} publishes per client and hour`);
+  if (config.database !== null) console.log('  rate limits count per server process (README "Several servers")');
   if (config.host === '127.0.0.1' || config.host === 'localhost') console.log('  only this machine can connect; use --host 0.0.0.0 to serve a team');
+  console.log('  health: GET /api/health; one JSON line per request follows');
   const running = server;
   return new Promise<number>((resolve) => {
     const stop = (signal: string) => {
