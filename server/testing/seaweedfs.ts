@@ -67,6 +67,9 @@ export async function startSeaweed(bucket = 'optflowcam-test'): Promise<TestSeaw
     `-s3.port=${s3}`,
     `-s3.port.grpc=${s3 + 10000}`,
     `-s3.config=${config}`,
+    // Its Iceberg and Lance catalog servers would take fixed ports (8181, 9101).
+    '-s3.port.iceberg=0',
+    '-s3.port.lance=0',
   ];
   const endpoint = `http://127.0.0.1:${s3}`;
   const client = new S3Client({ region: 'us-east-1', endpoint, forcePathStyle: true, credentials: TEST_S3_CREDENTIALS, maxAttempts: 1 });
