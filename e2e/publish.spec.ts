@@ -241,3 +241,11 @@ function withPadding(glb: Buffer, extra: number): Buffer {
   const bin = glb.subarray(binStart + 8, binStart + 8 + glb.readUInt32LE(binStart));
   return makeGlb(json, Buffer.concat([bin, Buffer.alloc(extra, 7)]));
 }
+
+test('a player link to a shot that does not exist (or was deleted) says so, not "could not start"', async ({ page }, testInfo) => {
+  await page.goto(`${server.url}/s/AAAAAAAAAAAAAAAA?player`);
+  await expect(page.getByRole('heading', { name: 'This shot does not exist (or was deleted)' })).toBeVisible();
+  await expect(page.getByRole('alert')).toContainText('There is no published shot "AAAAAAAAAAAAAAAA" on this server.');
+  await expect(page.getByText('could not start')).toHaveCount(0);
+  await page.screenshot({ path: testInfo.outputPath('missing-shot-player.png') });
+});

@@ -2,7 +2,7 @@
  * Publish across several share servers (issue 22): two servers on one PostgreSQL and one
  * S3 store (SeaweedFS), as behind a load balancer. The editor publishes its own glTF on one;
  * a fresh browser context opens the link on the other and gets the same keyframes and the
- * scene rendered. Also: a player link to a shot that does not exist says so.
+ * scene rendered.
  * Needs PostgreSQL and SeaweedFS (skipped with what to install outside CI; CI fails).
  */
 import { test, expect, type Page } from '@playwright/test';
@@ -84,11 +84,4 @@ test('Publish on one server; a fresh browser opens the link on the other with th
   } finally {
     await context.close();
   }
-});
-
-test('a player link to a shot that does not exist says so', async ({ page }, testInfo) => {
-  await page.goto(`${servers[1]!.url}/s/AAAAAAAAAAAAAAAA?player`);
-  await expect(page.getByRole('heading', { name: 'This shot does not exist (or was deleted)' })).toBeVisible();
-  await expect(page.getByText('could not start')).toHaveCount(0);
-  await page.screenshot({ path: testInfo.outputPath('missing-shot-player.png') });
 });

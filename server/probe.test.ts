@@ -3,7 +3,7 @@
  * that fails without its fix: rate limits behind a proxy, the Origin check, log flooding by
  * aborted uploads, stale `.part` files, C1/bidi controls in scene names and size messages
  * that round the size and the limit to the same text. (The .gltf memory bound is in
- * sceneCheck.test.ts; the player's message for a missing shot in e2e/publishShared.spec.ts.)
+ * sceneCheck.test.ts; the player's message for a missing shot in e2e/publish.spec.ts.)
  */
 import { existsSync, writeFileSync } from 'node:fs';
 import type { IncomingMessage } from 'node:http';
