@@ -1,5 +1,5 @@
-// Bundles a command-line entry (cli/<entry>.ts and the TypeScript it imports from web/; main =
-// the exporter, serve = the share server) into cli/dist/<name>.mjs with vite's SSR build: node_modules dependencies (fflate, …) stay
+// Bundles a command's entry (cli/<command>/main.ts and the TypeScript it imports from web/ and
+// server/) into cli/dist/<command>.mjs with vite's SSR build: node_modules dependencies (fflate, …) stay
 // external imports. Next to the bundle, <name>.inputs.json lists every source file the
 // bundler read (rollup's own module list), so staleness is decided from what the bundle
 // really contains, never from a hand-kept folder list.
@@ -11,18 +11,21 @@ import { fileURLToPath } from 'node:url';
 export const ROOT = resolve(dirname(fileURLToPath(import.meta.url)), '..');
 export const OUT_DIR = resolve(ROOT, 'cli/dist');
 
-/** The command-line bundles: name → entry module. */
-export const ENTRIES = Object.freeze({ main: 'cli/main.ts', render: 'cli/render.ts', serve: 'cli/serve.ts', import: 'cli/importMain.ts' });
+/** The commands (`node cli/run.mjs <command>`, one npm script each) and what each one is. */
+export const COMMANDS = Object.freeze({ export: 'exporter', import: 'importer', render: "renderer's command line", serve: 'share server' });
+
+/** The entry module of `command`'s bundle. */
+export const entryOf = (command) => `cli/${command}/main.ts`;
 
 /** Paths of bundle `name` in `outDir`: the bundle and its list of inputs. */
 export function bundlePaths(name, outDir = OUT_DIR) {
   return { bundle: resolve(outDir, `${name}.mjs`), inputs: resolve(outDir, `${name}.inputs.json`) };
 }
 
-/** Builds bundle `name` (a key of ENTRIES) into `outDir` and records its inputs. */
-export async function buildCli(name = 'main', outDir = OUT_DIR) {
-  const entry = ENTRIES[name];
-  if (!entry) throw new Error(`unknown command-line bundle "${name}"`);
+/** Builds the bundle of command `name` (a key of COMMANDS) into `outDir` and records its inputs. */
+export async function buildCli(name, outDir = OUT_DIR) {
+  if (!Object.hasOwn(COMMANDS, name)) throw new Error(`unknown command "${name}"`);
+  const entry = entryOf(name);
   const inputs = new Set();
   await build({
     configFile: false,
@@ -58,7 +61,7 @@ export async function buildCli(name = 'main', outDir = OUT_DIR) {
  * missing, its list of inputs is missing or unreadable, or an input is newer than the
  * bundle or gone.
  */
-export function staleReason(name = 'main', outDir = OUT_DIR) {
+export function staleReason(name, outDir = OUT_DIR) {
   const { bundle, inputs } = bundlePaths(name, outDir);
   if (!existsSync(bundle)) return 'not built yet';
   let files;
@@ -78,11 +81,11 @@ export function staleReason(name = 'main', outDir = OUT_DIR) {
 }
 
 /** Rebuilds bundle `name` when stale; returns the bundle's path. */
-export async function ensureCli(name = 'main', outDir = OUT_DIR) {
+export async function ensureCli(name, outDir = OUT_DIR) {
   if (staleReason(name, outDir) !== null) await buildCli(name, outDir);
   return bundlePaths(name, outDir).bundle;
 }
 
 if (process.argv[1] && resolve(process.argv[1]) === fileURLToPath(import.meta.url)) {
-  for (const name of Object.keys(ENTRIES)) await buildCli(name);
+  for (const name of Object.keys(COMMANDS)) await buildCli(name);
 }

@@ -15,25 +15,25 @@ afterAll(() => rmSync(outDir, { recursive: true, force: true }));
 
 describe('command-line bundle staleness', () => {
   it('lists what it bundled and is rebuilt when one of those sources changes', async () => {
-    expect(staleReason('main', outDir)).toBe('not built yet');
-    await buildCli('main', outDir);
-    const { files } = JSON.parse(readFileSync(bundlePaths('main', outDir).inputs, 'utf8')) as { files: string[] };
-    for (const source of ['cli/main.ts', 'web/headless/export/exportDocument.ts', 'web/headless/analysis/timing.ts', 'web/headless/model/validate.ts']) {
+    expect(staleReason('export', outDir)).toBe('not built yet');
+    await buildCli('export', outDir);
+    const { files } = JSON.parse(readFileSync(bundlePaths('export', outDir).inputs, 'utf8')) as { files: string[] };
+    for (const source of ['cli/export/main.ts', 'web/headless/export/exportDocument.ts', 'web/headless/analysis/timing.ts', 'web/headless/model/validate.ts']) {
       expect(files).toContain(source);
     }
     expect(files.every((f) => !f.includes('node_modules')), 'packages stay external').toBe(true);
-    expect(staleReason('main', outDir)).toBeNull();
+    expect(staleReason('export', outDir)).toBeNull();
 
     // An edit to the time warp (its mtime moves past the bundle's) makes the bundle stale.
     const source = resolve(ROOT, 'web/headless/analysis/timing.ts');
     const { atime, mtime } = statSync(source);
-    const later = new Date(statSync(bundlePaths('main', outDir).bundle).mtimeMs + 5000);
+    const later = new Date(statSync(bundlePaths('export', outDir).bundle).mtimeMs + 5000);
     try {
       utimesSync(source, later, later);
-      expect(staleReason('main', outDir)).toBe('web/headless/analysis/timing.ts changed');
+      expect(staleReason('export', outDir)).toBe('web/headless/analysis/timing.ts changed');
     } finally {
       utimesSync(source, atime, mtime);
     }
-    expect(staleReason('main', outDir)).toBeNull();
+    expect(staleReason('export', outDir)).toBeNull();
   });
 });

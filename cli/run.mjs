@@ -1,25 +1,21 @@
-// `npm run export -- …` / `npm run import -- …`: `node cli/run.mjs [--bundle NAME] args…`
-// rebuilds cli/dist/NAME.mjs (default "main", the exporter; "import", the importer; see
-// ENTRIES in cli/build.mjs) when any source it bundles changed, then runs it.
+// The one launcher of the command-line tools: `node cli/run.mjs <command> args…`
+// (`npm run export|import|render|serve -- …`). Rebuilds cli/dist/<command>.mjs, the bundle of
+// cli/<command>/main.ts (see COMMANDS in cli/build.mjs), when any source it bundles changed,
+// then runs its main(argv); the exit code is what main returns (or resolves to).
 import { pathToFileURL } from 'node:url';
-import { ENTRIES, ensureCli } from './build.mjs';
+import { COMMANDS, ensureCli } from './build.mjs';
 
-let argv = process.argv.slice(2);
-let name = 'main';
-if (argv[0] === '--bundle') {
-  name = argv[1] ?? '';
-  argv = argv.slice(2);
-}
-if (!Object.hasOwn(ENTRIES, name)) {
-  console.error(`error: unknown command-line bundle "${name}" (known: ${Object.keys(ENTRIES).join(', ')})`);
+const [command = '', ...argv] = process.argv.slice(2);
+if (!Object.hasOwn(COMMANDS, command)) {
+  console.error(`error: ${command ? `unknown command "${command}"` : 'no command given'} (known: ${Object.keys(COMMANDS).join(', ')}); usage: node cli/run.mjs <command> [options…]`);
   process.exit(1);
 }
 let bundle;
 try {
-  bundle = await ensureCli(name);
+  bundle = await ensureCli(command);
 } catch (e) {
-  console.error(`error: cannot build the command-line tool: ${e instanceof Error ? e.message : e}`);
+  console.error(`error: cannot build the ${COMMANDS[command]}: ${e instanceof Error ? e.message : e}`);
   process.exit(1);
 }
 const { main } = await import(pathToFileURL(bundle).href);
-process.exitCode = main(argv);
+process.exitCode = await main(argv);

@@ -19,10 +19,10 @@ interface Run {
   stderr: string;
 }
 
-/** Runs `npm run render -- …`'s command (node cli/render.mjs) and collects its output. */
+/** Runs `npm run render -- …`'s command (node cli/run.mjs render) and collects its output. */
 function render(args: string[]): Promise<Run> {
   return new Promise((resolve, reject) => {
-    const child = spawn(process.execPath, ['cli/render.mjs', ...args], { cwd: ROOT, stdio: ['ignore', 'pipe', 'pipe'] });
+    const child = spawn(process.execPath, ['cli/run.mjs', 'render', ...args], { cwd: ROOT, stdio: ['ignore', 'pipe', 'pipe'] });
     let stdout = '';
     let stderr = '';
     child.stdout.on('data', (d) => (stdout += d));

@@ -1,13 +1,7 @@
 /**
- * The share API (all JSON except scene bytes; every route is same-origin only):
- *
- *   GET    /api/info                 service name, API version, limits (the editor's service check)
- *   HEAD   /api/scenes/<sha256>      200 when the server holds the scene (a publish skips the upload)
- *   PUT    /api/scenes/<sha256>      upload a scene (raw glTF/GLB bytes; the hash must match)
- *   GET    /api/scenes/<sha256>      the scene bytes (as an attachment, sandboxed)
- *   POST   /api/shots                publish a camera document → id, link, delete token
- *   GET    /api/shots/<id>           a published shot: document and scene reference
- *   DELETE /api/shots/<id>           delete (Authorization: Bearer <delete token>)
+ * The share server's API (routes, names and answers declared in
+ * web/headless/publish/shareServerApi.ts, which the editor's client imports too): the
+ * routes under /api/, with rate limits and same-origin checks.
  */
 import type { IncomingMessage, ServerResponse } from 'node:http';
 import type { ServerLimits } from './config';
@@ -16,14 +10,22 @@ import { bearerToken, declaredLength, readText, requireSameOrigin, sendEmpty, se
 import { Problem, formatBytes } from './problem';
 import { RateLimiter } from './rateLimit';
 import { unknownShot, type ShotService } from './shotService';
-
-export const SERVICE_NAME = 'optflowcam-share';
-export const API_VERSION = 1;
+import {
+  API_INFO_PATH,
+  API_SHOTS_PATH,
+  apiScenePath,
+  apiShotPath,
+  playerPath,
+  SHARE_API_VERSION,
+  SHARE_SERVICE_NAME,
+  shotPath,
+  type PublishResult,
+  type SceneUploadResponse,
+  type ShareServiceInfo,
+  type ShotResponse,
+} from '../web/headless/publish/shareServerApi';
 
 export type RequestKind = 'read' | 'upload' | 'publish';
-
-/** Where the editor opens a shot, and its player view. */
-export const shotPath = (id: string) => `/s/${id}`;
 
 export class ShareApi {
   private readonly limiters: Record<RequestKind, RateLimiter>;
@@ -38,12 +40,12 @@ export class ShareApi {
   /** Handles a request under /api/. `client` identifies the sender for rate limits. */
   async handle(req: IncomingMessage, res: ServerResponse, path: string, client: string): Promise<void> {
     const method = req.method ?? 'GET';
-    if (path === '/api/info') {
+    if (path === API_INFO_PATH) {
       this.allow(method, ['GET', 'HEAD']);
       this.limit('read', client);
-      return sendJson(res, 200, { service: SERVICE_NAME, apiVersion: API_VERSION, limits: { maxSceneBytes: this.limits.maxSceneBytes, maxDocumentBytes: this.limits.maxDocumentBytes } });
+      return sendJson(res, 200, { service: SHARE_SERVICE_NAME, apiVersion: SHARE_API_VERSION, limits: { maxSceneBytes: this.limits.maxSceneBytes, maxDocumentBytes: this.limits.maxDocumentBytes } } satisfies ShareServiceInfo);
     }
-    if (path === '/api/shots') {
+    if (path === API_SHOTS_PATH) {
       this.allow(method, ['POST']);
       return this.publish(req, res, client);
     }
@@ -83,7 +85,7 @@ export class ShareApi {
     requireSameOrigin(req);
     this.limit('upload', client);
     const stored = await this.service.putScene(sha256, req as AsyncIterable<Uint8Array>, declaredLength(req));
-    sendJson(res, stored.created ? 201 : 200, { sha256, bytes: stored.bytes, format: stored.format, created: stored.created, url: `/api/scenes/${sha256}` });
+    sendJson(res, stored.created ? 201 : 200, { sha256, bytes: stored.bytes, format: stored.format, created: stored.created, url: apiScenePath(sha256) } satisfies SceneUploadResponse);
   }
 
   private async getScene(req: IncomingMessage, res: ServerResponse, sha256: string): Promise<void> {
@@ -129,11 +131,11 @@ export class ShareApi {
         id: published.id,
         createdAt: new Date(published.createdAt).toISOString(),
         url,
-        playerUrl: `${url}?player`,
+        playerUrl: playerPath(published.id),
         deleteToken: published.deleteToken,
         deleteUrl: `${url}#delete=${published.deleteToken}`,
-      },
-      { Location: `/api/shots/${published.id}` },
+      } satisfies PublishResult,
+      { Location: apiShotPath(published.id) },
     );
   }
 
@@ -145,10 +147,10 @@ export class ShareApi {
       id,
       createdAt: new Date(shot.createdAt).toISOString(),
       url,
-      playerUrl: `${url}?player`,
+      playerUrl: playerPath(id),
       document: shot.document,
-      scene: shot.scene && { ...shot.scene, url: `/api/scenes/${shot.scene.sha256}` },
-    });
+      scene: shot.scene && { ...shot.scene, url: apiScenePath(shot.scene.sha256) },
+    } satisfies ShotResponse);
   }
 
   private async deleteShot(req: IncomingMessage, res: ServerResponse, id: string, client: string): Promise<void> {

@@ -6,6 +6,7 @@
  */
 import type { IncomingMessage, ServerResponse } from 'node:http';
 import { Problem } from './problem';
+import type { ProblemResponse } from '../web/headless/publish/shareServerApi';
 
 /** On every response. */
 export const SECURITY_HEADERS: Readonly<Record<string, string>> = {
@@ -37,7 +38,7 @@ export function sendProblem(res: ServerResponse, problem: Problem, closeConnecti
   const headers: Record<string, string> = { ...problem.headers };
   // The request body may be unread (refused early): close rather than read it to the end.
   if (closeConnection) headers.Connection = 'close';
-  sendJson(res, problem.status, { error: { code: problem.code, message: problem.message, ...problem.extra } }, headers);
+  sendJson(res, problem.status, { error: { code: problem.code, message: problem.message, ...problem.extra } } satisfies ProblemResponse, headers);
 }
 
 /** A response with no body (HEAD answers, 204, 304). */

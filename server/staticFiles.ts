@@ -10,6 +10,7 @@ import { readFile, stat } from 'node:fs/promises';
 import type { IncomingMessage, ServerResponse } from 'node:http';
 import { extname, join } from 'node:path';
 import { DECODER_URL_PATH, KTX2_WORKER_POLICY, KTX2_WORKER_URL } from '../web/headless/gltf/decoderFiles';
+import { SHARE_API_MARKER } from '../web/headless/publish/shareServerApi';
 import { SECURITY_HEADERS } from './httpKit';
 import { SHOT_ID_PATTERN } from './ids';
 import { Problem } from './problem';
@@ -38,8 +39,7 @@ const OWN_POLICY: Readonly<Record<string, string>> = { [`/${DECODER_URL_PATH}${K
 /** vite puts content-hashed bundles here: cacheable forever. */
 const IMMUTABLE_PREFIX = '/assets/';
 
-/** Read by web/browser/share/shareApi.ts (SHARE_API_META). */
-export const SHARE_API_MARKER = '<meta name="optflowcam-share-api" content="/api/">';
+export { SHARE_API_MARKER };
 
 export type ShotExists = (id: string) => Promise<boolean>;
 

@@ -10,7 +10,8 @@
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { CatmullRomCurve3, Vector3 } from 'three';
-import { loadCoreSync, type CorePath } from '../../web/headless/core/index';
+import type { CorePath } from '../../web/headless/core/index';
+import { loadNodeCore } from '../../cli/checkout';
 import { buildTimeWarp, evenTimes, samplePlayback } from '../../web/headless/analysis/timing';
 import { keyframesFromVectors, type VectorCamera } from '../../web/headless/core/vectorKeys';
 import { eyeOf, type DocumentSettings, type Keyframe, type Settings, type Timing } from '../../web/headless/model/document';
@@ -19,8 +20,9 @@ import { tour } from "./keys.mjs";
 // @ts-expect-error -- plain ESM helpers
 import { medianMs } from './timing.mjs';
 
+// The checkout whose core is measured (scripts/bench.mjs sets it; an A/B run points it at another build).
 const root = process.env.OPTFLOWCAM_ROOT ?? process.cwd();
-const core = loadCoreSync(readFileSync(join(root, 'web/headless/core/pkg/optflowcam_core_bg.wasm')));
+const core = loadNodeCore(root);
 const settings: Settings = { method: 'optflowcam', parametrization: 'centripetal', rho: Math.SQRT2, fps: 30, aspect: 16 / 9 };
 
 function times(keys: Keyframe[], count: number): Float64Array {

@@ -10,7 +10,8 @@
  */
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { DEFAULT_FIT_TOLERANCE, loadCoreSync } from '../../web/headless/core/index';
+import { DEFAULT_FIT_TOLERANCE } from '../../web/headless/core/index';
+import { loadNodeCore } from '../../cli/checkout';
 import { exportBytes, exportDocument } from '../../web/headless/export/exportDocument';
 import { parseDocument } from '../../web/headless/model/document';
 import { packRecording } from '../../web/headless/import/fitRecording';
@@ -21,8 +22,9 @@ import { orthonormalView } from '../../web/headless/import/vec';
 // @ts-expect-error -- plain ESM helpers
 import { medianMs } from './timing.mjs';
 
+// The checkout whose core is measured (scripts/bench.mjs sets it; an A/B run points it at another build).
 const root = process.env.OPTFLOWCAM_ROOT ?? process.cwd();
-const core = loadCoreSync(readFileSync(join(root, 'web/headless/core/pkg/optflowcam_core_bg.wasm')));
+const core = loadNodeCore(root);
 const FRAMES = 1500;
 const settings = { rho: Math.SQRT2, aspect: 16 / 9 };
 const options = { tolerance: DEFAULT_FIT_TOLERANCE, maxKeys: 1000 };

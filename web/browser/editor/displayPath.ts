@@ -20,6 +20,7 @@
  * so they are kept whenever those are.
  */
 import type { CameraDocument, Keyframe, Timing } from '../../headless/model/document';
+import type { HistoryReason } from '../../headless/model/history';
 import type { Core, CorePath, Gap, PathChange } from '../../headless/core/index';
 import { sampleTime, SAMPLE_STRIDE } from '../../headless/core/layout';
 import { buildTimeWarp, evenTimes, samplePlayback, type TimeWarp } from '../../headless/analysis/timing';
@@ -40,8 +41,6 @@ interface BuiltWarp {
   /** Path time of each display sample (not kept for the identity, whose times are the core's uniform grid). */
   pathTimes: Float64Array | null;
 }
-
-type Reason = 'apply' | 'update' | 'commit' | 'cancel' | 'undo' | 'redo' | 'replace';
 
 export class DisplayPath {
   /** Display samples (SAMPLE_STRIDE each) at equal playback steps, time field = playback time; null without a path. */
@@ -70,7 +69,7 @@ export class DisplayPath {
    * Brings path, warp, samples and gaps to `doc` (`count` display samples).
    * Throws the core's CoreError (the path is then dropped).
    */
-  update(doc: CameraDocument, reason: Reason, count: number): void {
+  update(doc: CameraDocument, reason: HistoryReason, count: number): void {
     this.version++;
     if (doc.keyframes.length < 2) return this.clear();
     try {
@@ -142,7 +141,7 @@ export class DisplayPath {
    * a new one. A constant-speed warp is kept during a drag (marked stale), for its
    * cancel (the path is back to what it was measured on), and while nothing moved.
    */
-  private warpFor(doc: CameraDocument, reason: Reason, count: number, change: PathChange | null | undefined): BuiltWarp {
+  private warpFor(doc: CameraDocument, reason: HistoryReason, count: number, change: PathChange | null | undefined): BuiltWarp {
     const built = this.built;
     const keyTimes = doc.keyframes.map((k) => k.time);
     const timing = doc.settings.timing;

@@ -20,7 +20,7 @@
  */
 
 import { keyframeLabels, sortedByTime, type CameraDocument, type Keyframe } from '../../headless/model/document';
-import { History } from '../../headless/model/history';
+import { History, type HistoryReason } from '../../headless/model/history';
 import { duration } from '../../headless/model/time';
 import type { Preferences } from '../../headless/model/preferences';
 import { CoreError, type Core, type CorePath, type Gap } from '../../headless/core/index';
@@ -33,7 +33,6 @@ import type { PathCollision } from './viewport/collisions';
 
 export type GizmoHandle = 'eye' | 'poi';
 export type StatusTone = 'info' | 'success' | 'warning' | 'error';
-export type HistoryReason = 'apply' | 'update' | 'commit' | 'cancel' | 'undo' | 'redo' | 'replace';
 
 /** State that is neither saved nor undoable. */
 export interface EphemeralState {

@@ -1,5 +1,5 @@
 /**
- * The command-line renderer's page (`npm run render`, cli/render.ts; also the
+ * The command-line renderer's page (`npm run render`, cli/render/main.ts; also the
  * render benchmark): the editor's renderer without the editor. It builds the
  * document's scene on its own THREE.Scene, samples the export frames with the
  * wasm core and runs the same pipeline as the Render video dialog
@@ -23,42 +23,10 @@ import { downloadBlob } from '../ui/download';
 import type { FrameSink } from '../render/shot/frameSink';
 import { MakingOfOverlay } from '../render/shot/makingOfOverlay';
 import type { RenderProgress } from '../../headless/renderOptions/progressMeter';
-import { createSink } from '../render/shot/renderRequest';
-import { renderFormat, type FrameRange, type FrameSize, type QualityId, type RenderFormatId } from '../../headless/renderOptions/renderOptions';
+import { createSink } from '../render/shot/createSink';
+import { renderFormat } from '../../headless/renderOptions/renderOptions';
+import type { PageRenderInput, PageRenderResult, RenderPageApi } from '../../headless/renderOptions/renderPageApi';
 import { renderShot } from '../render/shot/renderShot';
-
-export interface PageRenderInput {
-  /** The project file's text (parsed, migrated and validated here as everywhere: parseDocumentText). */
-  documentText: string;
-  format: RenderFormatId;
-  size: FrameSize;
-  quality: QualityId;
-  range: FrameRange;
-  showPaths: boolean;
-  /**
-   * The glTF scene to use instead of the document's: the scene file and the files it names
-   * (a .gltf's buffers and images), paths relative to the scene's folder, each fetched from `base` + path.
-   */
-  scene: { base: string; paths: string[] } | null;
-  /** Name of the download. */
-  fileName: string;
-  /**
-   * `download` (default): the file is downloaded. For the benchmark: `encode` makes the file
-   * and drops it; `render-only` renders and reads back every frame and writes nothing.
-   */
-  mode?: 'download' | 'encode' | 'render-only';
-}
-
-export interface PageRenderResult {
-  frames: number;
-  bytes: number;
-  seconds: number;
-}
-
-export interface RenderPageApi {
-  ready: Promise<void>;
-  render(input: PageRenderInput): Promise<PageRenderResult>;
-}
 
 declare global {
   interface Window {

@@ -6,7 +6,7 @@
  */
 import { parseDocument, type CameraDocument } from '../../headless/model/document';
 import { sha256Hex } from '../render/sceneLoading/gltfScene';
-import { fetchScene, fetchShot, ShareApiError, type Progress } from './shareApi';
+import { fetchScene, fetchShot, ShareApiError, type Progress } from './shareClient';
 
 export interface LoadedShot {
   id: string;

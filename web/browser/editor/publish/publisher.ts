@@ -10,7 +10,7 @@ import type { Editor } from '../editor';
 import type { SceneController } from '../sceneController';
 import { errorMessage } from '../../../headless/model/errors';
 import { PublishDialog } from './publishDialog';
-import { detectShareService, hasScene, publishDocument, ShareApiError, uploadScene, type PublishResult, type ShareServiceInfo } from '../../share/shareApi';
+import { detectShareService, hasScene, publishDocument, ShareApiError, uploadScene, type PublishResult, type ShareServiceInfo } from '../../share/shareClient';
 
 export const NO_SERVICE_REASON = 'Publishing needs the share server: start the editor with npm run serve (this page was started without it, e.g. by npm start).';
 const CHECKING_REASON = 'Looking for the share server…';

@@ -11,7 +11,7 @@ import { confirmDialog } from '../dialogs/confirmDialog';
 import { errorMessage } from '../../../headless/model/errors';
 import { loadPublishedShot, shotIdFromPath } from '../../share/publishedShot';
 import type { Publisher } from './publisher';
-import { deleteShot, fetchShot } from '../../share/shareApi';
+import { deleteShot, fetchShot } from '../../share/shareClient';
 
 const DELETE_PREFIX = '#delete=';
 

@@ -12,7 +12,8 @@ import type { Editor } from '../editor';
 import type { Viewport } from '../viewport/viewport';
 import { MakingOfOverlay } from '../../render/shot/makingOfOverlay';
 import { PngEncoder } from '../../render/shot/pngZipSink';
-import { createSink, type RenderRequest } from '../../render/shot/renderRequest';
+import type { RenderRequest } from '../../../headless/renderOptions/renderRequest';
+import { createSink } from '../../render/shot/createSink';
 import { renderShot } from '../../render/shot/renderShot';
 import type { RenderProgress } from '../../../headless/renderOptions/progressMeter';
 

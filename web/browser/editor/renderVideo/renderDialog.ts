@@ -21,7 +21,7 @@ import type { EditorShots } from './editorShots';
 import { formatAvailability } from '../../render/shot/encoderSupport';
 import { describeProgress, formatDuration, type RenderProgress } from '../../../headless/renderOptions/progressMeter';
 import { RenderForm } from './renderForm';
-import type { RenderRequest } from '../../render/shot/renderRequest';
+import type { RenderRequest } from '../../../headless/renderOptions/renderRequest';
 import { isCancelled } from '../../render/shot/renderShot';
 import { rangeLength } from '../../../headless/renderOptions/renderOptions';
 import { sampleCount } from '../../../headless/core/layout';

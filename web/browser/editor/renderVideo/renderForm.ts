@@ -6,7 +6,7 @@
  */
 import { el } from '../../ui/dom';
 import type { FormatAvailability } from '../../render/shot/encoderSupport';
-import type { RenderRequest } from '../../render/shot/renderRequest';
+import type { RenderRequest } from '../../../headless/renderOptions/renderRequest';
 import {
   bitrateFor, DEFAULT_QUALITY, DEFAULT_RESOLUTION_HEIGHT, formatBitrate, formatSize, QUALITY_PRESETS, rangeLength, rangeProblem, sizeAtAspect, type FrameRange, type QualityId, type RenderFormatId, type ResolutionHeight,
 } from '../../../headless/renderOptions/renderOptions';

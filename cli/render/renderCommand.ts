@@ -8,13 +8,13 @@
  * the scene, write the output, start the browser, or the browser cannot
  * encode); 2 invalid project or options.
  */
-import { errorMessage } from '../web/headless/model/errors';
-import { readProject } from './projectFile';
-import { sampleExportFrames, type PathSampler } from '../web/headless/export/exportDocument';
-import { sampleCount } from '../web/headless/core/layout';
-import { formatSize } from '../web/headless/renderOptions/renderOptions';
-import { describeProgress, formatDuration, type RenderProgress } from '../web/headless/renderOptions/progressMeter';
-import type { PageRenderInput } from '../web/browser/renderPage/renderPage';
+import { errorMessage } from '../../web/headless/model/errors';
+import { readProject } from '../projectFile';
+import { sampleExportFrames, type PathSampler } from '../../web/headless/export/exportDocument';
+import { sampleCount } from '../../web/headless/core/layout';
+import { formatSize } from '../../web/headless/renderOptions/renderOptions';
+import { describeProgress, formatDuration, type RenderProgress } from '../../web/headless/renderOptions/progressMeter';
+import type { PageRenderInput } from '../../web/headless/renderOptions/renderPageApi';
 import { parseRenderArgs, RENDER_USAGE, RenderUsageError, resolveRender } from './renderArgs';
 
 export const EXIT_OK = 0;

@@ -1,15 +1,13 @@
 /**
- * Node entry of `npm run render` (bundled by cli/build.mjs into cli/dist/render.mjs and
- * started by cli/render.mjs): wires the file system, the wasm core (to check the path
+ * `npm run render` (bundled by cli/build.mjs into cli/dist/render.mjs and
+ * started by `node cli/run.mjs render`): wires the file system, the wasm core (to check the path
  * before a browser starts) and the headless-Chromium driver into runRender.
  */
 import { accessSync, closeSync, constants, existsSync, openSync, readFileSync, statSync } from 'node:fs';
 import { dirname, resolve } from 'node:path';
-import { loadCoreSync } from '../web/headless/core/index';
-import { openSession, renderInBrowser, ROOT, type RenderSession } from './renderBrowser';
+import { loadNodeCore } from '../checkout';
+import { openSession, renderInBrowser, type RenderSession } from './renderBrowser';
 import { runRender } from './renderCommand';
-
-const WASM = resolve(ROOT, 'web/headless/core/pkg/optflowcam_core_bg.wasm');
 
 // The render benchmark (scripts/bench/render.mjs) serves and opens the same page.
 export { launchBrowser, serveApp } from './renderBrowser';
@@ -39,7 +37,7 @@ export async function main(argv: readonly string[]): Promise<number> {
       readText: (path) => readFileSync(path, 'utf8'),
       checkReadable: (path) => closeSync(openSync(path, 'r')),
       checkWritable,
-      loadCore: () => loadCoreSync(readFileSync(WASM)),
+      loadCore: () => loadNodeCore(),
       render: async (job, progress) => {
         session = await openSession();
         try {

@@ -1,13 +1,12 @@
-import { readFileSync } from 'node:fs';
 import { describe, expect, test } from 'vitest';
-import { loadCoreSync } from '../web/headless/core/index';
-import { exportBytes, exportDocument } from '../web/headless/export/exportDocument';
-import { parseDocumentText } from '../web/headless/model/parseText';
-import { editorLikeDocument } from '../web/headless/export/testing/documents';
-import { EXIT_INVALID, EXIT_IO, EXIT_OK } from './args';
+import { loadNodeCore } from '../checkout';
+import { exportBytes, exportDocument } from '../../web/headless/export/exportDocument';
+import { parseDocumentText } from '../../web/headless/model/parseText';
+import { editorLikeDocument } from '../../web/headless/export/testing/documents';
+import { EXIT_INVALID, EXIT_IO, EXIT_OK } from '../args';
 import { runImport, type ImportIo } from './importCommand';
 
-const core = loadCoreSync(readFileSync(new URL('../web/headless/core/pkg/optflowcam_core_bg.wasm', import.meta.url)));
+const core = loadNodeCore();
 // Keyframes on frames (a recording can return keyframes only where it has samples).
 const source = editorLikeDocument(4);
 const doc = { ...source, keyframes: source.keyframes.map((k) => ({ ...k, time: Math.round(k.time * 30) / 30 })) };

@@ -10,17 +10,17 @@
 import { createServer as createNetServer } from 'node:net';
 import { basename, dirname, join, resolve } from 'node:path';
 import { readFileSync, renameSync, rmSync } from 'node:fs';
-import { fileURLToPath } from 'node:url';
 import { createServer, type ViteDevServer } from 'vite';
 import { chromium, type Browser } from '@playwright/test';
 // @ts-expect-error -- plain ESM helper shared with the e2e tests (playwright.config.ts)
-import { CHROMIUM_ARGS, findChromium } from '../scripts/chromium.mjs';
-import type { RenderProgress } from '../web/headless/renderOptions/progressMeter';
-import type { PageRenderInput, PageRenderResult } from '../web/browser/renderPage/renderPage';
+import { CHROMIUM_ARGS, findChromium } from '../../scripts/chromium.mjs';
+import type { RenderProgress } from '../../web/headless/renderOptions/progressMeter';
+import type { PageRenderInput, PageRenderResult } from '../../web/headless/renderOptions/renderPageApi';
 import type { BrowserJob } from './renderCommand';
+import { checkoutRoot } from '../checkout';
 
-/** The repository root (this file is bundled into cli/dist/). */
-export const ROOT = resolve(dirname(fileURLToPath(import.meta.url)), '..', '..');
+/** The repository root. */
+export const ROOT = checkoutRoot();
 const PAGE = '/web/browser/renderPage/index.html';
 const SCENE_ROUTE = '/__optflowcam-render/scene/';
 

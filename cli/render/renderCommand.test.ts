@@ -3,8 +3,8 @@
  * hands over. The browser part is a test double here; e2e/render-cli.spec.ts runs the real one.
  */
 import { describe, expect, it } from 'vitest';
-import { loadTestCore, sceneDocument } from '../web/headless/analysis/testing';
-import type { PathSampler } from '../web/headless/export/exportDocument';
+import { loadTestCore, sceneDocument } from '../../web/headless/analysis/testing';
+import type { PathSampler } from '../../web/headless/export/exportDocument';
 import { EXIT_FAILURE, EXIT_INVALID, EXIT_OK, runRender, type BrowserJob, type RenderIo } from './renderCommand';
 
 const core = loadTestCore();

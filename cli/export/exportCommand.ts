@@ -1,7 +1,7 @@
 /**
  * `npm run export -- <project.json> --format glb|gltf|csv|json|gsc [--out file] [--fps N]
  * [--origin-shift] [--unit-scale N] [--force]`: the headless exporter. I/O is injected so the
- * command is testable; cli/main.ts wires Node's file system and the wasm core.
+ * command is testable; cli/export/main.ts wires Node's file system and the wasm core.
  *
  * Input is checked before any work: numbers are plain decimals (`0x10`, `1e`, `Infinity`
  * are refused) within the document's ranges (web/headless/model LIMITS for --fps); `--out` naming the
@@ -13,14 +13,14 @@
  * 2 invalid input (bad arguments, invalid or oversized document, keyframes the core rejects,
  * a path with no valid camera somewhere, an export over MAX_EXPORT_FRAMES).
  */
-import { errorMessage } from '../web/headless/model/errors';
-import { LIMITS } from '../web/headless/model/schema';
-import { readProject } from './projectFile';
-import { EXIT_INVALID, EXIT_IO, EXIT_OK, coreOrExplained, eachArg, parsedOrExplained, positiveNumber, UsageError } from './args';
-import { EXPORT_FORMATS, exportDocument, type ExportFormat, type PathSampler } from '../web/headless/export/exportDocument';
-import { UNIT_SCALE_MAX, UNIT_SCALE_MIN } from '../web/headless/export/gsc';
+import { errorMessage } from '../../web/headless/model/errors';
+import { LIMITS } from '../../web/headless/model/schema';
+import { readProject } from '../projectFile';
+import { EXIT_INVALID, EXIT_IO, EXIT_OK, coreOrExplained, eachArg, parsedOrExplained, positiveNumber, UsageError } from '../args';
+import { EXPORT_FORMATS, exportDocument, type ExportFormat, type PathSampler } from '../../web/headless/export/exportDocument';
+import { UNIT_SCALE_MAX, UNIT_SCALE_MIN } from '../../web/headless/export/gsc';
 
-export { EXIT_INVALID, EXIT_IO, EXIT_OK } from './args';
+export { EXIT_INVALID, EXIT_IO, EXIT_OK } from '../args';
 
 export interface CliIo {
   /** Size of the file in bytes (throws when it cannot be read). */

@@ -1,6 +1,6 @@
 /**
- * Node entry of the headless exporter (bundled by cli/build.mjs into cli/dist/main.mjs and
- * started by cli/run.mjs). Wires the real file system and the wasm core into runExport.
+ * `npm run export`: the headless exporter (bundled by cli/build.mjs into cli/dist/export.mjs and
+ * started by `node cli/run.mjs export`). Wires the real file system and the wasm core into runExport.
  *
  * The output is written part by part to a temporary file next to the target, which then
  * replaces the target: a failed or interrupted export never leaves a half-written file
@@ -8,12 +8,8 @@
  */
 import { closeSync, existsSync, openSync, readFileSync, realpathSync, renameSync, rmSync, statSync, writeSync } from 'node:fs';
 import { dirname, join, basename, resolve } from 'node:path';
-import { fileURLToPath } from 'node:url';
-import { loadCoreSync } from '../web/headless/core/index';
+import { loadNodeCore } from '../checkout';
 import { runExport, type CliIo } from './exportCommand';
-
-/** The core's wasm, relative to the bundle in cli/dist/ (built by `node scripts/build-core.mjs`). */
-const WASM = fileURLToPath(new URL('../../web/headless/core/pkg/optflowcam_core_bg.wasm', import.meta.url));
 
 /** `path` resolved, with links followed when it exists (so a link to the project counts as the project). */
 function canonical(path: string): string {
@@ -45,14 +41,14 @@ export function writeParts(path: string, parts: Iterable<string | Uint8Array>): 
   }
 }
 
-/** The exporter's I/O on Node's file system, with the core loaded from `wasmPath`. */
-export function nodeIo(wasmPath: string = WASM): CliIo {
+/** The exporter's I/O on Node's file system, with the core of the checkout at `root` (default: this one). */
+export function nodeIo(root?: string): CliIo {
   return {
     fileSize: (path) => statSync(path).size,
     readText: (path) => readFileSync(path, 'utf8'),
     writeFile: writeParts,
     samePath: (a, b) => canonical(a) === canonical(b),
-    loadCore: () => loadCoreSync(readFileSync(wasmPath)),
+    loadCore: () => loadNodeCore(root),
     out: (line) => console.log(line),
     err: (line) => console.error(line),
   };

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { createDocument, type CameraDocument } from '../web/headless/model/document';
+import { createDocument, type CameraDocument } from '../../web/headless/model/document';
 import { parseRenderArgs, RenderUsageError, resolveRender } from './renderArgs';
 
 const sample = (aspect = 16 / 9): CameraDocument => {

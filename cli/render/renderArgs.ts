@@ -4,12 +4,12 @@
  * (RenderUsageError → exit code 2). What needs the document (its aspect,
  * frame count and scene) is settled by `resolveRender`.
  */
-import type { CameraDocument } from '../web/headless/model/document';
-import type { VideoCodecId } from '../web/headless/renderOptions/codecLevels';
+import type { CameraDocument } from '../../web/headless/model/document';
+import type { VideoCodecId } from '../../web/headless/renderOptions/codecLevels';
 import {
   DEFAULT_QUALITY, DEFAULT_RESOLUTION_HEIGHT, QUALITY_PRESETS, RESOLUTION_HEIGHTS, rangeProblem, sizeAtAspect, videoFormatFor,
   type FrameRange, type FrameSize, type QualityId, type RenderFormat, renderFormat,
-} from '../web/headless/renderOptions/renderOptions';
+} from '../../web/headless/renderOptions/renderOptions';
 
 export const RENDER_USAGE =
   'usage: npm run render -- <project.json> [--out file.mp4|.webm|.zip] [--size WxH|360p|720p|1080p|1440p|2160p] [--format mp4|webm|png-zip] ' +

@@ -7,19 +7,18 @@ import { mkdtempSync, readdirSync, readFileSync, rmSync, symlinkSync, writeFileS
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { afterAll, describe, expect, it } from 'vitest';
-import { editorLikeDocument } from '../web/headless/export/testing/documents';
-import { parseBakedCsv } from '../web/headless/export/baked';
+import { editorLikeDocument } from '../../web/headless/export/testing/documents';
+import { parseBakedCsv } from '../../web/headless/export/baked';
 import { EXIT_INVALID, EXIT_OK, runExport } from './exportCommand';
 import { nodeIo, writeParts } from './main';
 
 const dir = mkdtempSync(join(tmpdir(), 'optflowcam-cli-io-'));
 afterAll(() => rmSync(dir, { recursive: true, force: true }));
-const WASM = join(__dirname, '..', 'web', 'headless', 'core', 'pkg', 'optflowcam_core_bg.wasm');
 
 function io() {
   const err: string[] = [];
   const out: string[] = [];
-  return { io: { ...nodeIo(WASM), err: (l: string) => err.push(l), out: (l: string) => out.push(l) }, err, out };
+  return { io: { ...nodeIo(), err: (l: string) => err.push(l), out: (l: string) => out.push(l) }, err, out };
 }
 
 describe('export CLI on the file system', () => {

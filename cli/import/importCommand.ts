@@ -4,19 +4,19 @@
  * camera animation, Gaia Sky .gsc, our baked CSV/JSON) → the fewest keyframes within the
  * tolerance → a project document. No scene is loaded here, so the POI comes from the file
  * (CSV/JSON) or from where the view rays converge (web/headless/import/poi.ts). I/O is injected so
- * the command is testable; cli/importMain.ts wires Node's file system and the wasm core.
+ * the command is testable; cli/import/main.ts wires Node's file system and the wasm core.
  *
  * Exit codes: 0 written; 1 I/O (cannot read the file, load the core or write the output);
  * 2 invalid input (bad arguments, a file that is no recorded camera path).
  */
-import { DEFAULT_FIT_TOLERANCE } from '../web/headless/core/fit';
-import { LIMITS } from '../web/headless/model/document';
-import { errorMessage } from '../web/headless/model/errors';
-import { documentFileText } from '../web/headless/model/parseText';
-import { fitRecording, type KeyframeFitter } from '../web/headless/import/fitRecording';
-import { openRecording } from '../web/headless/import/openRecording';
-import { choosePoi } from '../web/headless/import/poi';
-import { EXIT_INVALID, EXIT_IO, EXIT_OK, coreOrExplained, eachArg, parsedOrExplained, positiveNumber, readOrExplained, UsageError, wholeNumber } from './args';
+import { DEFAULT_FIT_TOLERANCE } from '../../web/headless/core/fit';
+import { LIMITS } from '../../web/headless/model/document';
+import { errorMessage } from '../../web/headless/model/errors';
+import { documentFileText } from '../../web/headless/model/parseText';
+import { fitRecording, type KeyframeFitter } from '../../web/headless/import/fitRecording';
+import { openRecording } from '../../web/headless/import/openRecording';
+import { choosePoi } from '../../web/headless/import/poi';
+import { EXIT_INVALID, EXIT_IO, EXIT_OK, coreOrExplained, eachArg, parsedOrExplained, positiveNumber, readOrExplained, UsageError, wholeNumber } from '../args';
 
 export interface ImportIo {
   readBytes(path: string): Uint8Array;

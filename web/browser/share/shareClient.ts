@@ -1,36 +1,26 @@
 /**
- * The browser's side of the share server's API (server/api.ts), same-origin only: the
+ * The browser's client of the share server's API (declared in
+ * web/headless/publish/shareServerApi.ts, served by server/api.ts), same-origin only: the
  * service check, scene existence and upload (XMLHttpRequest, for upload progress), publishing,
  * reading a shot and its scene (with download progress), deleting with the token. Every
  * failure becomes a {@link ShareApiError} whose message is the server's sentence, or says the
  * server could not be reached.
  */
+import {
+  API_INFO_PATH,
+  API_SHOTS_PATH,
+  apiScenePath,
+  apiShotPath,
+  SHARE_API_META_NAME,
+  SHARE_API_VERSION,
+  SHARE_SERVICE_NAME,
+  type ProblemResponse,
+  type PublishResult,
+  type ShareServiceInfo,
+  type ShotResponse,
+} from '../../headless/publish/shareServerApi';
 
-/** What `GET /api/info` answers when the page is served by `npm run serve`. */
-export interface ShareServiceInfo {
-  service: 'optflowcam-share';
-  apiVersion: number;
-  limits: { maxSceneBytes: number; maxDocumentBytes: number };
-}
-
-export interface PublishResult {
-  id: string;
-  createdAt: string;
-  url: string;
-  playerUrl: string;
-  deleteToken: string;
-  deleteUrl: string;
-}
-
-export interface ShotResponse {
-  id: string;
-  createdAt: string;
-  url: string;
-  playerUrl: string;
-  /** Untrusted: validate with parseDocument. */
-  document: unknown;
-  scene: { sha256: string; format: 'glb' | 'gltf'; bytes: number; url: string } | null;
-}
+export type { PublishResult, ShareServiceInfo, ShotResponse };
 
 export type Progress = (done: number, total: number) => void;
 
@@ -45,11 +35,8 @@ export class ShareApiError extends Error {
   }
 }
 
-const SERVICE_NAME = 'optflowcam-share';
-const API_VERSION = 1;
-
 /** The share server marks the index.html it serves with this meta tag (server/staticFiles.ts). */
-const SHARE_API_META = 'meta[name="optflowcam-share-api"]';
+const SHARE_API_META = `meta[name="${SHARE_API_META_NAME}"]`;
 
 /**
  * The share service behind this page, or null (static hosting, `npm start`, vite dev). Pages
@@ -58,10 +45,10 @@ const SHARE_API_META = 'meta[name="optflowcam-share-api"]';
 export async function detectShareService(): Promise<ShareServiceInfo | null> {
   if (!document.querySelector(SHARE_API_META)) return null;
   try {
-    const response = await fetch('/api/info', { headers: { Accept: 'application/json' }, cache: 'no-store' });
+    const response = await fetch(API_INFO_PATH, { headers: { Accept: 'application/json' }, cache: 'no-store' });
     if (!response.ok || !(response.headers.get('content-type') ?? '').startsWith('application/json')) return null;
     const info = (await response.json()) as Partial<ShareServiceInfo>;
-    if (info.service !== SERVICE_NAME || info.apiVersion !== API_VERSION) return null;
+    if (info.service !== SHARE_SERVICE_NAME || info.apiVersion !== SHARE_API_VERSION) return null;
     const limits = info.limits;
     if (!limits || !(limits.maxSceneBytes > 0) || !(limits.maxDocumentBytes > 0)) return null;
     return info as ShareServiceInfo;
@@ -74,7 +61,7 @@ async function errorOf(response: Response): Promise<ShareApiError> {
   let message = `The share server answered ${response.status} ${response.statusText}.`;
   let code = 'http-error';
   try {
-    const body = (await response.json()) as { error?: { message?: unknown; code?: unknown } };
+    const body = (await response.json()) as Partial<ProblemResponse>;
     if (typeof body.error?.message === 'string') message = body.error.message;
     if (typeof body.error?.code === 'string') code = body.error.code;
   } catch {
@@ -97,7 +84,7 @@ async function call(url: string, init: RequestInit): Promise<Response> {
 
 export async function hasScene(sha256: string): Promise<boolean> {
   try {
-    await call(`/api/scenes/${sha256}`, { method: 'HEAD' });
+    await call(apiScenePath(sha256), { method: 'HEAD' });
     return true;
   } catch (error) {
     if (error instanceof ShareApiError && error.status === 404) return false;
@@ -109,7 +96,7 @@ export async function hasScene(sha256: string): Promise<boolean> {
 export function uploadScene(file: Blob, sha256: string, onProgress: Progress, signal: AbortSignal): Promise<void> {
   return new Promise((resolve, reject) => {
     const xhr = new XMLHttpRequest();
-    xhr.open('PUT', `/api/scenes/${sha256}`);
+    xhr.open('PUT', apiScenePath(sha256));
     xhr.setRequestHeader('Content-Type', 'application/octet-stream');
     xhr.upload.onprogress = (event) => onProgress(event.loaded, event.lengthComputable ? event.total : file.size);
     xhr.onload = () => {
@@ -125,12 +112,12 @@ export function uploadScene(file: Blob, sha256: string, onProgress: Progress, si
 }
 
 export async function publishDocument(json: string, signal: AbortSignal): Promise<PublishResult> {
-  const response = await call('/api/shots', { method: 'POST', headers: { 'Content-Type': 'application/json' }, body: json, signal });
+  const response = await call(API_SHOTS_PATH, { method: 'POST', headers: { 'Content-Type': 'application/json' }, body: json, signal });
   return (await response.json()) as PublishResult;
 }
 
 export async function fetchShot(id: string): Promise<ShotResponse> {
-  const response = await call(`/api/shots/${encodeURIComponent(id)}`, { headers: { Accept: 'application/json' } });
+  const response = await call(apiShotPath(id), { headers: { Accept: 'application/json' } });
   return (await response.json()) as ShotResponse;
 }
 
@@ -154,5 +141,5 @@ export async function fetchScene(url: string, expectedBytes: number, onProgress:
 }
 
 export async function deleteShot(id: string, token: string): Promise<void> {
-  await call(`/api/shots/${encodeURIComponent(id)}`, { method: 'DELETE', headers: { Authorization: `Bearer ${token}` } });
+  await call(apiShotPath(id), { method: 'DELETE', headers: { Authorization: `Bearer ${token}` } });
 }

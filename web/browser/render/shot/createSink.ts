@@ -1,21 +1,9 @@
-/**
- * One render as asked for by the dialog or the command line — format, size,
- * quality, frames, overlays — and the sink that writes it.
- */
+/** The sink that writes one render request (web/headless/renderOptions/renderRequest.ts): a PNG ZIP or a video file. */
 import type { FrameSink } from './frameSink';
 import { PngZipSink } from './pngZipSink';
-import { bitrateFor, rangeLength, type FrameRange, type FrameSize, type QualityId, type RenderFormat } from '../../../headless/renderOptions/renderOptions';
+import { bitrateFor, rangeLength } from '../../../headless/renderOptions/renderOptions';
+import type { RenderRequest } from '../../../headless/renderOptions/renderRequest';
 import { VideoSink } from './videoSink';
-
-export interface RenderRequest {
-  format: RenderFormat;
-  size: FrameSize;
-  quality: QualityId;
-  /** Document frames to render, both ends included. */
-  range: FrameRange;
-  /** Draw the eye/POI paths and the keyframe glyphs into the shot. */
-  showPaths: boolean;
-}
 
 /** The sink for `request` at `fps`; rejects with a message when the browser cannot encode it. */
 export async function createSink(request: RenderRequest, fps: number): Promise<FrameSink> {

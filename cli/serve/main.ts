@@ -1,17 +1,16 @@
 /**
- * Node entry of the share server (bundled by cli/build.mjs into cli/dist/serve.mjs and
- * started by cli/serve.mjs, after `npm run serve` has built the editor into dist/). Runs until
+ * `npm run serve`: the share server (bundled by cli/build.mjs into cli/dist/serve.mjs and
+ * started by `node cli/run.mjs serve`, after `npm run serve` has built the editor into dist/). Runs until
  * SIGINT/SIGTERM, then closes the server and the database cleanly.
  */
 import { existsSync } from 'node:fs';
 import { join } from 'node:path';
-import { fileURLToPath } from 'node:url';
-import { USAGE, parseServeArgs } from '../server/config';
-import { formatBytes } from '../server/problem';
-import { startShareServer } from '../server/server';
+import { USAGE, parseServeArgs } from '../../server/config';
+import { formatBytes } from '../../server/problem';
+import { startShareServer } from '../../server/server';
+import { checkoutRoot } from '../checkout';
 
-/** The checkout, relative to the bundle in cli/dist/. */
-const ROOT = fileURLToPath(new URL('../..', import.meta.url));
+const ROOT = checkoutRoot();
 
 /** Resolves with the exit code: 0 after a clean shutdown, 1 when the server cannot start, 2 for bad options. */
 export async function main(argv: readonly string[]): Promise<number> {

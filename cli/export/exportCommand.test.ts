@@ -1,12 +1,12 @@
 import { normalize } from 'node:path';
 import { describe, expect, test } from 'vitest';
 import * as THREE from 'three';
-import { eyeOf, type Keyframe, type Settings } from '../web/headless/model/document';
-import type { PathSampler } from '../web/headless/export/exportDocument';
-import { parseBakedCsv } from '../web/headless/export/baked';
-import { parseGsc } from '../web/headless/export/gsc';
-import { at } from '../web/headless/export/testing/access';
-import { editorLikeDocument } from '../web/headless/export/testing/documents';
+import { eyeOf, type Keyframe, type Settings } from '../../web/headless/model/document';
+import type { PathSampler } from '../../web/headless/export/exportDocument';
+import { parseBakedCsv } from '../../web/headless/export/baked';
+import { parseGsc } from '../../web/headless/export/gsc';
+import { at } from '../../web/headless/export/testing/access';
+import { editorLikeDocument } from '../../web/headless/export/testing/documents';
 import { EXIT_INVALID, EXIT_IO, EXIT_OK, runExport, type CliIo } from './exportCommand';
 
 /** Test double for the wasm core: piecewise-linear eye/POI/FOV with a three.js look-at rotation. */

@@ -1,0 +1,39 @@
+/**
+ * The contract between `npm run render` (cli/renderBrowser.ts, the render benchmark) and the
+ * page it drives in headless Chromium (web/browser/renderPage/): what a render asks for, what
+ * it answers, and the page's `window.__optflowcamRender`.
+ */
+import type { FrameRange, FrameSize, QualityId, RenderFormatId } from './renderOptions';
+
+export interface PageRenderInput {
+  /** The project file's text (parsed, migrated and validated here as everywhere: parseDocumentText). */
+  documentText: string;
+  format: RenderFormatId;
+  size: FrameSize;
+  quality: QualityId;
+  range: FrameRange;
+  showPaths: boolean;
+  /**
+   * The glTF scene to use instead of the document's: the scene file and the files it names
+   * (a .gltf's buffers and images), paths relative to the scene's folder, each fetched from `base` + path.
+   */
+  scene: { base: string; paths: string[] } | null;
+  /** Name of the download. */
+  fileName: string;
+  /**
+   * `download` (default): the file is downloaded. For the benchmark: `encode` makes the file
+   * and drops it; `render-only` renders and reads back every frame and writes nothing.
+   */
+  mode?: 'download' | 'encode' | 'render-only';
+}
+
+export interface PageRenderResult {
+  frames: number;
+  bytes: number;
+  seconds: number;
+}
+
+export interface RenderPageApi {
+  ready: Promise<void>;
+  render(input: PageRenderInput): Promise<PageRenderResult>;
+}
