@@ -1,5 +1,7 @@
 #!/usr/bin/env node
-// Builds the Rust core to WebAssembly and generates its bindings in web/headless/core/pkg/.
+// Builds the Rust core's wasm API (the crate core-wasm/, over core-rs/) to WebAssembly and
+// generates its bindings in web/headless/core/pkg/ (the shipped module), and the same with the
+// `test-exports` feature (the reference-vector exports for the facade's tests) in pkg-test/.
 // Installs what a fresh machine lacks: the wasm32 target and wasm-bindgen-cli at
 // exactly the version pinned in Cargo.lock. A machine without Rust gets one line
 // saying what to install.
@@ -9,9 +11,14 @@ import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
-const pkgDir = join(root, 'web', 'headless', 'core', 'pkg');
-const wasmFile = join(root, 'target', 'wasm32-unknown-unknown', 'release', 'optflowcam_core.wasm');
 const TARGET = 'wasm32-unknown-unknown';
+/** The shipped module, and the test build (its own cargo profile, so neither build overwrites the other). */
+const BUILDS = [
+  { pkgDir: join(root, 'web', 'headless', 'core', 'pkg'), profile: 'release', features: [] },
+  { pkgDir: join(root, 'web', 'headless', 'core', 'pkg-test'), profile: 'release-test-exports', features: ['--features', 'test-exports'] },
+];
+/** The generated files keep the names the facade imports (optflowcam_core.js, optflowcam_core_bg.wasm). */
+const OUT_NAME = 'optflowcam_core';
 const quiet = process.argv.includes('--quiet');
 
 function fail(message) {
@@ -58,23 +65,24 @@ if (!cli || !cli.includes(pinned)) {
 // WebAssembly SIMD (every current browser; Node 16.4+): the spline evaluates two
 // samples per instruction (core-rs/src/lanes.rs). Only the wasm target gets the flag.
 const SIMD = '-C target-feature=+simd128';
-run('cargo', ['build', '-p', 'optflowcam-core', '--target', TARGET, '--release', '--quiet'], {
-  ...process.env,
-  CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUSTFLAGS: SIMD,
-});
-
-const js = join(pkgDir, 'optflowcam_core.js');
-const stale = !existsSync(js) || statSync(js).mtimeMs < statSync(wasmFile).mtimeMs;
-if (stale) {
-  run('wasm-bindgen', ['--target', 'web', '--out-dir', pkgDir, wasmFile]);
+for (const { pkgDir, profile, features } of BUILDS) {
+  run('cargo', ['build', '-p', 'optflowcam-core-wasm', '--target', TARGET, '--profile', profile, ...features, '--quiet'], {
+    ...process.env,
+    CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUSTFLAGS: SIMD,
+  });
+  const wasmFile = join(root, 'target', TARGET, profile, 'optflowcam_core_wasm.wasm');
+  const js = join(pkgDir, `${OUT_NAME}.js`);
+  const stale = !existsSync(js) || statSync(js).mtimeMs < statSync(wasmFile).mtimeMs;
+  if (!stale) continue;
+  run('wasm-bindgen', ['--target', 'web', '--out-dir', pkgDir, '--out-name', OUT_NAME, wasmFile]);
   // binaryen's wasm-opt (npm package; Debian's breaks wasm-bindgen output): about 8% fewer
   // instructions per sample, measured with callgrind on the sampling benchmark.
   const wasmOpt = join(root, 'node_modules', '.bin', 'wasm-opt');
   if (existsSync(wasmOpt)) {
-    const out = join(pkgDir, 'optflowcam_core_bg.wasm');
+    const out = join(pkgDir, `${OUT_NAME}_bg.wasm`);
     run(wasmOpt, ['-O3', '--enable-simd', out, '-o', out]);
   } else {
     console.log('build-core: wasm-opt not installed (npm install), keeping the unoptimised module');
   }
 }
-if (!quiet) console.log(`build-core: wasm core ready in ${pkgDir.replace(root + '/', '')}`);
+if (!quiet) console.log(`build-core: wasm core ready in ${BUILDS.map((b) => b.pkgDir.replace(root + '/', '')).join(' and ')}`);

@@ -7,19 +7,16 @@
 //! once in [`camera`]. Everything is `f64` and scale invariant: there are no
 //! absolute thresholds in scene units.
 //!
-//! The wasm-bindgen API (one call per path, flat `Float64Array`s) is in
-//! [`wasm`].
+//! The wasm-bindgen API (the path and fit handles, flat `Float64Array`s) is
+//! the crate `optflowcam-core-wasm` (core-wasm/); this crate has no
+//! wasm-bindgen in its dependency tree.
 
 mod arc_length;
 mod baselines;
 pub mod camera;
 mod fit;
-mod fit_depths;
-mod fitter;
-mod gap_search;
 mod gaps;
 mod geodesic;
-mod kinks;
 mod lane_math;
 mod lanes;
 pub mod input;
@@ -33,15 +30,12 @@ mod speed;
 mod spline;
 mod user_error;
 mod zoom_pan;
-pub mod wasm;
-pub mod wasm_fit;
-pub mod wasm_path;
 
 pub use arc_length::{measure_arc_length, ArcLengthTable, BASE_INTERVALS, MAX_NODES, MAX_REFINE_ROUNDS, MAX_REFINE_SPLIT, REFINE_SPEED_RATIO};
 pub use baselines::{linear_eye_poi, transformation, EuclideanCatmullRom};
 pub use camera::{focal_from_vfov, rotation_error, Camera};
 pub use fit::{deviation, fit_keyframes, Fit, FitOptions, Key, RecordedCamera, DEFAULT_TOLERANCE};
-pub use gap_search::{scan_steps, segment_gap_times, MAX_SCAN_STEPS, MIN_SCAN_STEPS, SCAN_STEP_TURN};
+pub use gaps::search::{scan_steps, segment_gap_times, MAX_SCAN_STEPS, MIN_SCAN_STEPS, SCAN_STEP_TURN};
 pub use gaps::{find_gaps, repair_gaps, segment_gaps, Gap, GapCache, GapLevel, Insertion, Repair, Side};
 pub use geodesic::{distance, Geodesic, PAPER_RHO};
 pub use knots::{parametrized_knots, KnotError, Parametrization};

@@ -6,7 +6,7 @@ import type { Keyframe, Settings, Vec3 } from '../model/document';
 import { DEFAULT_SETTINGS, keyframeFromView } from '../model/document';
 import { keyframesFromVectors } from './vectorKeys';
 import { CoreError, coreLoadFailure, loadCoreSync, MSR_STRIDE, SAMPLE, SAMPLE_STRIDE, type Core } from './index';
-import { loadCases, strictMisses, VECTORS, type VCamera, type VCase } from './testing';
+import { loadCases, loadReferenceExports, strictMisses, VECTORS, type ReferenceExports, type VCamera, type VCase } from './testing';
 
 const ROOT = join(__dirname, '..', '..', '..');
 
@@ -15,14 +15,17 @@ function msr(cams: VCamera[]): Float64Array {
 }
 
 let core: Core;
+/** The reference-vector exports of the core's test build (the shipped module has none). */
+let ref: ReferenceExports;
 beforeAll(() => {
   core = loadCoreSync(readFileSync(join(ROOT, 'web', 'headless', 'core', 'pkg', 'optflowcam_core_bg.wasm')));
+  ref = loadReferenceExports();
 });
 
 function wasmSamples(c: VCase): Float64Array {
   const ts = Float64Array.from((c.expected.samples ?? []).map((s) => s.t));
-  if (c.kind === 'geodesic') return core.geodesicMsr(msr([c.c0!]), msr([c.c1!]), ts, Math.SQRT2).cameras;
-  return core.splineMsr(Float64Array.from(c.knots!), msr(c.keys!), ts, Math.SQRT2);
+  if (c.kind === 'geodesic') return ref.geodesicMsr(msr([c.c0!]), msr([c.c1!]), ts, Math.SQRT2).cameras;
+  return ref.splineMsr(Float64Array.from(c.knots!), msr(c.keys!), ts, Math.SQRT2);
 }
 
 describe('reference vectors through the wasm build (strict tier)', () => {
@@ -40,7 +43,7 @@ describe('reference vectors through the wasm build (strict tier)', () => {
       expect(misses).toEqual([]);
       if (c.kind === 'geodesic' && c.expected.distance !== undefined) {
         const ts = new Float64Array(0);
-        const d = core.geodesicMsr(msr([c.c0!]), msr([c.c1!]), ts, Math.SQRT2).distance;
+        const d = ref.geodesicMsr(msr([c.c0!]), msr([c.c1!]), ts, Math.SQRT2).distance;
         expect(Math.abs(d - c.expected.distance)).toBeLessThanOrEqual(tol.dist_rel * c.expected.distance + tol.dist_abs);
       }
     });
@@ -60,7 +63,7 @@ describe('wasm equals native', () => {
     expect(Object.keys(native).length).toBe(cases.length);
     for (const c of cases) {
       const n = native[c.id]!;
-      const w = c.kind === 'geodesic' ? [core.geodesicMsr(msr([c.c0!]), msr([c.c1!]), new Float64Array(0), Math.SQRT2).distance, ...wasmSamples(c)] : Array.from(wasmSamples(c));
+      const w = c.kind === 'geodesic' ? [ref.geodesicMsr(msr([c.c0!]), msr([c.c1!]), new Float64Array(0), Math.SQRT2).distance, ...wasmSamples(c)] : Array.from(wasmSamples(c));
       expect(w.length, c.id).toBe(n.length);
       let worst = 0;
       w.forEach((v, i) => {

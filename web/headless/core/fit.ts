@@ -1,5 +1,5 @@
 /**
- * Keyframe fitting through the wasm core (core-rs/src/fit.rs, API in wasm_fit.rs): part of
+ * Keyframe fitting through the wasm core (core-rs/src/fit/, API FitHandle in core-wasm/src/fit.rs): part of
  * the facade, called through `Core.fitKeyframes` / `Core.cameraDeviations`.
  *
  * Recorded cameras in, `RECORDED_STRIDE` numbers each: time (s), POI xyz, eye offset xyz
@@ -21,7 +21,7 @@ export const FIT_HEADER = 4;
 export const RECORDED = Object.freeze({ time: 0, poi: 1, offset: 4, up: 7, vfov: 10 });
 
 /**
- * Default fitting tolerance, metric units (core-rs/src/fit.rs `DEFAULT_TOLERANCE`): on a
+ * Default fitting tolerance, metric units (core-rs/src/fit/mod.rs `DEFAULT_TOLERANCE`): on a
  * 1920-pixel-wide frame a pan of 0.48 px, a zoom moving the edge 0.48 px, a turn moving the
  * centre about 1 px.
  */
@@ -70,16 +70,19 @@ export function packRecorded(cameras: readonly RecordedCameraView[]): Float64Arr
   return out;
 }
 
-/** Checks that the wasm module's fit layout is this facade's. */
-export function checkFitLayout(): string | null {
-  const layout = Array.from(wasm.fit_layout());
-  const expected = [RECORDED_STRIDE, FIT_HEADER];
-  return layout.join() === expected.join() ? null : `the wasm core's fit layout ${layout.join()} does not match this editor's ${expected.join()}`;
+/** Runs `query` on a fit handle of `recorded` (validated once) and frees it: build → query → free. */
+function withRecording<T>(recorded: Float64Array, settings: Pick<Settings, 'rho' | 'aspect'>, query: (handle: wasm.FitHandle) => T): T {
+  const handle = new wasm.FitHandle(recorded, settings.rho, settings.aspect);
+  try {
+    return query(handle);
+  } finally {
+    handle.free();
+  }
 }
 
-/** Fits keyframes (wasm call; throws the core's Error on bad input). */
+/** Fits keyframes (wasm call; throws the core's Failure, naming the recorded camera, on bad input). */
 export function fitKeyframes(recorded: Float64Array, settings: Pick<Settings, 'rho' | 'aspect'>, options: FitOptions): KeyframeFit {
-  const out = wasm.fit_keyframes(recorded, settings.rho, settings.aspect, options.tolerance, options.maxKeys);
+  const out = withRecording(recorded, settings, (handle) => handle.fit(options.tolerance, options.maxKeys));
   const count = out[0]!;
   return {
     keys: Array.from(out.subarray(FIT_HEADER, FIT_HEADER + count)),
@@ -93,5 +96,5 @@ export function fitKeyframes(recorded: Float64Array, settings: Pick<Settings, 'r
 
 /** Deviation of each camera of `a` from the same camera of `b` (both RECORDED_STRIDE), metric units. */
 export function cameraDeviations(a: Float64Array, b: Float64Array, settings: Pick<Settings, 'rho' | 'aspect'>): Float64Array {
-  return wasm.camera_deviations(a, b, settings.rho, settings.aspect);
+  return withRecording(a, settings, (handle) => handle.deviations_from(b));
 }

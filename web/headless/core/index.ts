@@ -1,8 +1,10 @@
 /**
  * The TypeScript facade over the wasm core. It owns the module: nothing outside
- * web/headless/core imports `./pkg`. One-shot calls take the keyframes each time; a
- * CorePath (`core.path`) holds a path in the core for repeated queries and
- * in-place edits. Flat `Float64Array`s in and out.
+ * web/headless/core imports `./pkg`. The core has one shape for calls: a handle built
+ * from the data, queried, freed. A CorePath (`core.path`) holds a path for repeated
+ * queries and in-place edits; the one-shot calls (`samplePath`, `findGaps`, …) build a
+ * path handle, query it once and free it; fitting does the same with a fit handle.
+ * Flat `Float64Array`s in and out.
  *
  * Conventions: times in seconds, FOV in the document is vertical degrees
  * (radians across the boundary), world right-handed Y-up, the camera looks
@@ -13,7 +15,7 @@ import type { Keyframe, Parametrization, Settings } from '../model/document';
 import { errorMessage } from '../model/errors';
 import { call, CoreError } from './coreError';
 import { GAP_STRIDE, KEY_STRIDE, MSR_STRIDE, SAMPLE_STRIDE } from './layout';
-import { cameraDeviations, checkFitLayout, fitKeyframes, type FitOptions, type KeyframeFit } from './fit';
+import { cameraDeviations, FIT_HEADER, fitKeyframes, RECORDED_STRIDE, type FitOptions, type KeyframeFit } from './fit';
 import { CorePath } from './path';
 import { ALPHA, METHOD_CODE, packKeys, unpackFix, unpackGaps, type Gap, type GapFix } from './records';
 
@@ -55,44 +57,49 @@ export interface Core {
   fixGaps(keys: readonly Keyframe[], settings: Settings): GapFix;
   /** Image-flow speed (paper metric, Eq. 22) per sample of a samplePath result, metric units per second. */
   imageFlowSpeed(samples: Float64Array): Float64Array;
-  /** Reference-vector access on paper cameras (m xyz, s, R row-major per camera). */
-  splineMsr(knots: Float64Array, cameras: Float64Array, times: Float64Array, rho: number): Float64Array;
-  geodesicMsr(c0: Float64Array, c1: Float64Array, ts: Float64Array, rho: number): { distance: number; cameras: Float64Array };
   /** Fewest keyframes at recorded cameras (RECORDED_STRIDE) whose spline stays within the tolerance (web/headless/core/fit.ts). */
   fitKeyframes(recorded: Float64Array, settings: Pick<Settings, 'rho' | 'aspect'>, options: FitOptions): KeyframeFit;
   /** Deviation (metric units, as the fit measures it) of each camera of `a` from the same camera of `b`. */
   cameraDeviations(a: Float64Array, b: Float64Array, settings: Pick<Settings, 'rho' | 'aspect'>): Float64Array;
 }
 
+/** The strides the facade reads, in the order of the core's `layout()`: the one layout check. */
+export const LAYOUT = Object.freeze([KEY_STRIDE, SAMPLE_STRIDE, GAP_STRIDE, MSR_STRIDE, RECORDED_STRIDE, FIT_HEADER]);
+
+/** Why `layout` (the module's `layout()`) is not this facade's, or null when it is. */
+export function layoutMismatch(layout: readonly number[]): string | null {
+  return layout.join() === LAYOUT.join() ? null : `the wasm core's layout ${layout.join()} does not match this editor's ${LAYOUT.join()}; rebuild it (npm run prepare-core)`;
+}
+
+/** Runs `query` on a path handle of `keys` built for it alone, then frees it: build → query → free. */
+function once<T>(what: string, keys: readonly Keyframe[], method: number, s: Pick<Settings, 'rho' | 'aspect'>, query: (handle: wasm.PathHandle) => T): T {
+  return call(what, () => {
+    const handle = new wasm.PathHandle(packKeys(keys), method, s.rho, s.aspect);
+    try {
+      return query(handle);
+    } finally {
+      handle.free();
+    }
+  });
+}
+
 function makeCore(): Core {
-  const layout = Array.from(wasm.layout());
-  const expected = [KEY_STRIDE, SAMPLE_STRIDE, GAP_STRIDE, MSR_STRIDE];
-  if (layout.join() !== expected.join()) {
-    throw new CoreError(`the wasm core's layout ${layout.join()} does not match this editor's ${expected.join()}; rebuild it (npm run prepare-core)`);
-  }
-  const fitLayout = checkFitLayout();
-  if (fitLayout) throw new CoreError(`${fitLayout}; rebuild it (npm run prepare-core)`);
+  const mismatch = layoutMismatch(Array.from(wasm.layout()));
+  if (mismatch) throw new CoreError(mismatch);
+  // Gaps and their repair, and the distance-based times, are the OptFlowCam spline's, whatever the document's method.
+  const spline = METHOD_CODE.optflowcam;
   return {
     validationLimits: () => {
       const [maxKeyframes, maxTime, fovMin, fovMax, maxAbsCoordinate, samePointRelative, minVectorLength, upParallelSine] = Array.from(wasm.validation_limits());
       return { maxKeyframes: maxKeyframes!, maxTime: maxTime!, fovMin: fovMin!, fovMax: fovMax!, maxAbsCoordinate: maxAbsCoordinate!, samePointRelative: samePointRelative!, minVectorLength: minVectorLength!, upParallelSine: upParallelSine! };
     },
     path: (keys, s) => new CorePath(keys, s),
-    samplePath: (keys, s, times) =>
-      call('Sampling the path', () => wasm.sample_path(packKeys(keys), METHOD_CODE[s.method], s.rho, s.aspect, times)),
-    sampleUniform: (keys, s, count) =>
-      call('Sampling the path', () => wasm.sample_uniform(packKeys(keys), METHOD_CODE[s.method], s.rho, s.aspect, count)),
-    redistributeTimes: (keys, s, p) =>
-      call('Redistributing times', () => Array.from(wasm.redistribute_times(packKeys(keys), s.rho, s.aspect, ALPHA[p]))),
-    findGaps: (keys, s) => call('Finding gaps', () => unpackGaps(wasm.find_gaps(packKeys(keys), s.rho, s.aspect))),
-    fixGaps: (keys, s) => call('Fixing gaps', () => unpackFix(wasm.fix_gaps(packKeys(keys), s.rho, s.aspect))),
+    samplePath: (keys, s, times) => once('Sampling the path', keys, METHOD_CODE[s.method], s, (h) => h.sample_at(times)),
+    sampleUniform: (keys, s, count) => once('Sampling the path', keys, METHOD_CODE[s.method], s, (h) => h.sample_uniform(count, 0, count - 1)),
+    redistributeTimes: (keys, s, p) => once('Redistributing times', keys, spline, s, (h) => Array.from(h.redistribute_times(ALPHA[p]))),
+    findGaps: (keys, s) => once('Finding gaps', keys, spline, s, (h) => unpackGaps(h.gaps())),
+    fixGaps: (keys, s) => once('Fixing gaps', keys, spline, s, (h) => unpackFix(h.fix_gaps())),
     imageFlowSpeed: (samples) => call('Measuring speed', () => wasm.image_flow_speed(samples)),
-    splineMsr: (knots, cameras, times, rho) => call('Spline', () => wasm.spline_msr(knots, cameras, times, rho)),
-    geodesicMsr: (c0, c1, ts, rho) =>
-      call('Geodesic', () => {
-        const a = wasm.geodesic_msr(c0, c1, ts, rho);
-        return { distance: a[0]!, cameras: a.subarray(1) };
-      }),
     fitKeyframes: (recorded, s, options) => call('Fitting keyframes', () => fitKeyframes(recorded, s, options)),
     cameraDeviations: (a, b, s) => call('Comparing cameras', () => cameraDeviations(a, b, s)),
   };

@@ -1,5 +1,5 @@
 /**
- * Flat array layouts of the wasm boundary (mirrors core-rs/src/wasm.rs), and the
+ * Flat array layouts of the wasm boundary (mirrors core-wasm/src/lib.rs), and the
  * one reader of the sample layout: every module that reads samples goes through
  * `SAMPLE` / the functions below, never through hand-written offsets.
  *

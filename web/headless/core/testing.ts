@@ -6,9 +6,31 @@
  */
 import { readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
+import * as reference from './pkg-test/optflowcam_core.js';
 
 const ROOT = join(__dirname, '..', '..', '..');
 export const VECTORS = process.env.OPTFLOWCAM_VECTORS ?? join(ROOT, 'core-rs', 'tests', 'vectors');
+
+/**
+ * The reference-vector exports on paper cameras (m xyz, s, R row-major per camera): only in
+ * the test build of the core (the `test-exports` feature, web/headless/core/pkg-test/, made by
+ * scripts/build-core.mjs next to the shipped pkg/), never in the shipped module.
+ */
+export interface ReferenceExports {
+  splineMsr(knots: Float64Array, cameras: Float64Array, times: Float64Array, rho: number): Float64Array;
+  geodesicMsr(c0: Float64Array, c1: Float64Array, ts: Float64Array, rho: number): { distance: number; cameras: Float64Array };
+}
+
+export function loadReferenceExports(): ReferenceExports {
+  reference.initSync({ module: readFileSync(join(ROOT, 'web', 'headless', 'core', 'pkg-test', 'optflowcam_core_bg.wasm')) });
+  return {
+    splineMsr: (knots, cameras, times, rho) => reference.spline_msr(knots, cameras, times, rho),
+    geodesicMsr: (c0, c1, ts, rho) => {
+      const a = reference.geodesic_msr(c0, c1, ts, rho);
+      return { distance: a[0]!, cameras: a.subarray(1) };
+    },
+  };
+}
 
 export interface VCamera { m: number[]; s: number; R: number[][]; eye?: number[] }
 export interface VSample extends VCamera { t: number }

@@ -1,5 +1,5 @@
 /**
- * A recording with its POIs → the fewest keyframes (core-rs/src/fit.rs, through the facade)
+ * A recording with its POIs → the fewest keyframes (core-rs/src/fit/mod.rs, through the facade)
  * → a normal camera document: one keyframe per chosen recorded camera, at its time, with
  * its eye, POI, up and FOV; the recording's fps; the file's aspect when it has one.
  */

@@ -2,7 +2,7 @@
  * The point of interest of each recorded camera — what a recording does not say.
  *
  * Any POI on the view ray shows the same image, and the fit measures deviations to the
- * nearest of them (core-rs/src/fit.rs), so the POI only shapes the keyframes: where the
+ * nearest of them (core-rs/src/fit/mod.rs), so the POI only shapes the keyframes: where the
  * user will find each keyframe's POI and how the spline between them zooms. The rules, in
  * order of preference:
  *

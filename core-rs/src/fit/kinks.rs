@@ -19,7 +19,7 @@
 //! the original), and costs nothing on recordings without kinks: candidates
 //! that are not needed are removed by the fit's removal pass.
 
-use crate::fit::{view_chart, RecordedCamera, VIEW_CHART as CHART};
+use super::{view_chart, RecordedCamera, VIEW_CHART as CHART};
 
 /// A spike counts when it is this many times the median of its neighbourhood.
 const SPIKE_RATIO: f64 = 8.0;

@@ -30,7 +30,7 @@
 //! points: two jumps that nearly cancel). A typical segment (a few radians of
 //! turn) takes 12 scan points, all levels together, instead of 3 × 96.
 
-use crate::gaps::GapLevel;
+use super::GapLevel;
 use crate::rotation::relative;
 use crate::spline::CatmullRom;
 

@@ -11,8 +11,8 @@
 //! differences, one keyframe at a time (a keyframe moves only its four
 //! segments), and the damped normal equations are solved by Cholesky.
 
-use crate::fit::{view_chart, Key, VIEW_CHART};
-use crate::fitter::{segments_of, Fitter, MAX_LN_DEPTH};
+use super::fitter::{segments_of, Fitter, MAX_LN_DEPTH};
+use super::{view_chart, Key, VIEW_CHART};
 use crate::path::scalar_catmull_rom;
 use std::ops::Range;
 
@@ -33,7 +33,7 @@ pub(crate) const MAX_KEYS: usize = 300;
 const SCAN_STEP: f64 = 0.5;
 const SCAN_PASSES: usize = 2;
 /// How far (samples) a seed may slide: a kink whose third derivative also jumps is only
-/// located to about a sample (`crate::kinks`).
+/// located to about a sample (`super::kinks`).
 const SLIDE: usize = 2;
 /// Rounds of scan and joint fit for the seeds, and the most seeds they are run for.
 const SETTLE_ROUNDS: usize = 3;

@@ -8,15 +8,15 @@
 //! depends on keyframes `j − 1 ..= j + 2`).
 
 use crate::camera::Camera;
-use crate::fit::{deviation, Fit, FitOptions, Key, RecordedCamera};
+use super::kinks::kink_candidates;
+use super::{deviation, Fit, FitOptions, Key, RecordedCamera};
 use crate::gaps::find_gaps;
-use crate::kinks::kink_candidates;
 use crate::path::scalar_catmull_rom;
 use crate::spline::CatmullRom;
 use std::ops::RangeInclusive;
 
 /// Kinks of the recording smaller than this fraction of the tolerance (`T ≈ |Δc''|·h²`, see
-/// `crate::kinks`) are not worth a keyframe: smoothing over a kink across a segment of
+/// `super::kinks`) are not worth a keyframe: smoothing over a kink across a segment of
 /// length `L` costs about `|Δc''|·L²/8 = T·(L/h)²/8`, below the tolerance for segments up
 /// to 30 steps long when `T < tolerance/112`.
 const KINK_FLOOR: f64 = 1e-2;

@@ -12,7 +12,7 @@
 //!
 //! # Detection
 //!
-//! The gaps are the roots of `w(t)`, found per segment (`crate::gap_search`:
+//! The gaps are the roots of `w(t)`, found per segment (`search`:
 //! one scan of all three levels' rotations, bisection to full `f64`
 //! precision). There is no tolerance in scene units and nothing fires on
 //! smooth paths, however fast they decelerate (the add-on's length rule does).
@@ -27,8 +27,10 @@
 //! segment and pass). Each pass inserts into the same spline in place and
 //! searches only the segments around the insertions again.
 
+pub(crate) mod search;
+
 use crate::camera::Camera;
-use crate::gap_search::{scan_steps, segment_gap_times, MIN_SCAN_STEPS};
+use search::{scan_steps, segment_gap_times, MIN_SCAN_STEPS};
 use crate::limits::out_of_range;
 use crate::rotation::angle_between;
 use crate::spline::CatmullRom;

@@ -33,10 +33,10 @@
 //! because the spline through the keyframes depends on the POIs.
 //!
 //! 0. **Seeds**: the first and last samples, and every sample where the
-//!    recording's second derivative jumps (`crate::kinks`): the keyframes of a
+//!    recording's second derivative jumps (`kinks`): the keyframes of a
 //!    recorded spline (ours, or Blender's F-curves) are found there. Their
 //!    depths are settled by a coarse scan and a joint Levenberg–Marquardt fit
-//!    (`crate::fit_depths`): for a recording of an OptFlowCam path this finds
+//!    (`depths`): for a recording of an OptFlowCam path this finds
 //!    the original POIs, and the original keyframes reproduce it exactly.
 //! 1. **Greedy insertion**: while the worst deviation exceeds the tolerance,
 //!    its sample becomes a keyframe, its POI distance interpolated from its
@@ -62,6 +62,10 @@
 //! Recorded cameras come as POI, eye offset (`eye − POI`), up and vertical FOV,
 //! so that a camera a nanometre from its POI at 10¹⁶ m keeps its precision:
 //! `s = |offset|/f` and `a = −offset/|offset|` never subtract large numbers.
+
+mod depths;
+mod fitter;
+mod kinks;
 
 use crate::camera::{focal_from_vfov, Camera};
 use crate::rotation::{angle_between, to_positive_hemisphere};
@@ -90,7 +94,7 @@ pub struct RecordedCamera {
 impl RecordedCamera {
     /// A camera from its POI, eye offset `eye − poi`, up and vertical FOV (rad).
     ///
-    /// Preconditions (checked where user data enters, `crate::wasm_fit`):
+    /// Preconditions (checked where user data enters, core-wasm/src/fit.rs):
     /// `offset ≠ 0`, `up ∦ offset`, `vfov ∈ (0, π)`, `aspect > 0`.
     #[must_use]
     pub fn new(time: f64, poi: DVec3, offset: DVec3, up: DVec3, vfov: f64, aspect: f64) -> Self {
@@ -221,7 +225,7 @@ impl Fit {
 #[must_use]
 pub fn fit_keyframes(recorded: &[RecordedCamera], options: FitOptions) -> Fit {
     debug_assert!(recorded.len() >= 2 && options.tolerance > 0.0 && options.max_keys >= 2);
-    crate::fitter::fit(recorded, options)
+    fitter::fit(recorded, options)
 }
 
 #[cfg(test)]

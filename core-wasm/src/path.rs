@@ -2,7 +2,8 @@
 //! handles): a camera path built once per document change — keyframes
 //! validated once, knots, the spline's level-1 geodesics — then queried and
 //! edited in place, with flat `Float64Array`s in and out (layouts as in
-//! [`crate::wasm`]).
+//! the crate docs). The facade's one-shot calls (`samplePath`, `findGaps`, …) are
+//! this handle built, queried once and freed.
 //!
 //! # Lifecycle
 //!
@@ -15,13 +16,9 @@
 //! (wasm-bindgen's FinalizationRegistry frees a forgotten one). A failed edit
 //! leaves the handle as it was.
 
-use crate::arc_length::measure_arc_length;
-use crate::gaps::GapCache;
-use crate::input::{parse_key_at, MAX_KEYS, MAX_SAMPLES};
-use crate::path::{CameraPath, Change, Method, SAMPLE_STRIDE};
-use crate::speed::speed_of_samples;
-use crate::user_error::UserError;
-use crate::wasm::{check_times, err, path_from, push_gap, redistributed, repair_output, uniform_times, Failure};
+use crate::{check_times, err, path_from, push_gap, redistributed, repair_output, uniform_times, Failure};
+use optflowcam_core::input::{parse_key_at, MAX_KEYS, MAX_SAMPLES};
+use optflowcam_core::{measure_arc_length, speed_of_samples, CameraPath, Change, GapCache, Method, UserError, SAMPLE_STRIDE};
 use wasm_bindgen::prelude::*;
 
 /// A camera path held by the core for queries and in-place edits.
@@ -34,10 +31,10 @@ pub struct PathHandle {
 
 #[wasm_bindgen]
 impl PathHandle {
-    /// Validates `keys` ([`crate::input`] layout) and settings and builds the path.
+    /// Validates `keys` (`optflowcam_core::input` layout) and settings and builds the path.
     ///
     /// # Errors
-    /// As `sample_path`: the keyframe and the problem.
+    /// Bad keyframes or settings: the keyframe and the problem.
     #[wasm_bindgen(constructor)]
     pub fn new(keys: &[f64], method: u32, rho: f64, aspect: f64) -> Result<PathHandle, Failure> {
         let (user, path) = path_from(keys, method, rho, aspect)?;
@@ -64,13 +61,16 @@ impl PathHandle {
     }
 
     /// Samples `first..=last` of `count` equally spaced from the first to the
-    /// last keyframe time, both included (the same times as `sample_uniform`).
+    /// last keyframe time, both included.
     ///
     /// # Errors
     /// A count below 2 or above the limit, a range outside it, or a path that leaves `f64`.
     pub fn sample_uniform(&self, count: u32, first: u32, last: u32) -> Result<Vec<f64>, Failure> {
         let (count, first, last) = (count as usize, first as usize, last as usize);
-        if !(2..=MAX_SAMPLES).contains(&count) || first > last || last >= count {
+        if !(2..=MAX_SAMPLES).contains(&count) {
+            return Err(err(format!("sample count must be between 2 and {MAX_SAMPLES}, got {count}")));
+        }
+        if first > last || last >= count {
             return Err(err(format!("uniform samples {first}..={last} of {count} are not a range of 2 to {MAX_SAMPLES} samples")));
         }
         let mut out = Vec::with_capacity((last - first + 1) * SAMPLE_STRIDE);
@@ -79,7 +79,7 @@ impl PathHandle {
     }
 
     /// Image-flow speed (Eq. 22) of the path sampled at `times` (sorted), as
-    /// `image_flow_speed` of those samples.
+    /// [`crate::image_flow_speed`] of those samples.
     ///
     /// # Errors
     /// As [`Self::sample_at`].
@@ -87,7 +87,7 @@ impl PathHandle {
         Ok(speed_of_samples(&self.sample_at(times)?))
     }
 
-    /// The metric arc-length table (`crate::arc_length`): `[n, times (n),
+    /// The metric arc-length table (`optflowcam_core::measure_arc_length`): `[n, times (n),
     /// lengths (n), chord speeds (n − 1), start speeds (n − 1), end speeds (n − 1)]`.
     ///
     /// # Errors
@@ -116,7 +116,7 @@ impl PathHandle {
         Ok(out)
     }
 
-    /// The repair of the gaps, laid out as `fix_gaps` (the path is not changed;
+    /// The repair of the gaps (layout: `crate::repair_output`; the path is not changed:
     /// the caller adds the keyframes to its document and builds the new path).
     ///
     /// # Errors
@@ -128,15 +128,16 @@ impl PathHandle {
         repair_output(&self.path)
     }
 
-    /// Keyframe times spaced by geodesic distance (as `redistribute_times`).
+    /// New keyframe times with spacing `∝ dist^alpha` by geodesic distance (0 uniform,
+    /// ½ centripetal, 1 chordal), keeping the first and last times.
     ///
     /// # Errors
-    /// As `redistribute_times`.
+    /// `alpha` outside `[0, 1]`, or neighbours at distance 0 with `alpha > 0`.
     pub fn redistribute_times(&self, alpha: f64) -> Result<Vec<f64>, Failure> {
         redistributed(&self.path, alpha)
     }
 
-    /// Replaces keyframe `index` with `key` (one [`crate::input`] record, its
+    /// Replaces keyframe `index` with `key` (one `optflowcam_core::input` record, its
     /// time strictly between its neighbours'). Returns `[start, end, everything]`.
     ///
     /// # Errors
