@@ -1,5 +1,5 @@
 /**
- * A share server in a child process, as `npm run serve` runs it (`node cli/serve.mjs`, which
+ * A share server in a child process, as `npm run serve` runs it (`node cli/run.mjs serve`, which
  * rebuilds the cli/dist/serve.mjs bundle when stale — start the first server alone so two do
  * not build it at once), for the tests that need several servers and `kill -9`. Its stdout
  * (the banner, then one JSON line per request) is collected.
@@ -25,7 +25,7 @@ export interface ServerProcess {
 
 /** Starts `npm run serve -- <args>` (without the editor build) on `port`; resolves once it listens. */
 export async function spawnServer(port: number, args: readonly string[], env: Record<string, string> = {}): Promise<ServerProcess> {
-  const child = spawn(process.execPath, [join(REPO_ROOT, 'cli', 'serve.mjs'), '--port', String(port), '--host', '127.0.0.1', ...args], { cwd: REPO_ROOT, env: { ...process.env, ...env }, stdio: ['ignore', 'pipe', 'pipe'] });
+  const child = spawn(process.execPath, [join(REPO_ROOT, 'cli', 'run.mjs'), 'serve', '--port', String(port), '--host', '127.0.0.1', ...args], { cwd: REPO_ROOT, env: { ...process.env, ...env }, stdio: ['ignore', 'pipe', 'pipe'] });
   let out = '';
   child.stdout!.on('data', (b: Buffer) => (out += b.toString()));
   child.stderr!.on('data', (b: Buffer) => (out += b.toString()));

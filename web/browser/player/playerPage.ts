@@ -6,7 +6,7 @@
  */
 import { decodeShareFragment, isShareFragment } from '../../headless/export/share';
 import { loadPublishedShot, shotIdFromPath } from '../share/publishedShot';
-import { ShareApiError } from '../share/shareApi';
+import { ShareApiError } from '../share/shareClient';
 import { UserFacingError } from '../ui/errorCard';
 import { startPlayer, type PlayerHandle, type PlayerOptions } from './startPlayer';
 
