@@ -58,16 +58,6 @@ export function parsedOrExplained<T>(parse: () => T, usage: string, err: (line: 
   }
 }
 
-/** Runs `read` on `path`; a failure is printed ("cannot read …") and gives null. */
-export function readOrExplained<T>(path: string, read: (path: string) => T, err: (line: string) => void): T | null {
-  try {
-    return read(path);
-  } catch (e) {
-    err(`error: cannot read ${path}: ${errorMessage(e)}`);
-    return null;
-  }
-}
-
 /** Loads the wasm core; a failure is printed with how to build it and gives null. */
 export function coreOrExplained<T>(load: () => T, err: (line: string) => void): T | null {
   try {

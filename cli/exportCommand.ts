@@ -1,6 +1,8 @@
 /**
- * `npm run export -- <project.json> --format glb|gltf|csv|json|gsc [--out file] [--fps N]
- * [--origin-shift] [--unit-scale N] [--force]`: the headless exporter. I/O is injected so the
+ * `npm run export -- <project.json> --format glb|gltf|csv|json|gsc|nerfstudio [--out file] [--fps N]
+ * [--origin-shift] [--unit-scale N] [--render-height PX] [--force]`: the headless exporter.
+ * `--format nerfstudio` writes nerfstudio's camera_path.json (web/export/nerfstudio.ts) for
+ * `ns-render camera-path`; `--render-height` sets its render_height (default 1080). I/O is injected so the
  * command is testable; cli/main.ts wires Node's file system and the wasm core.
  *
  * Input is checked before any work: numbers are plain decimals (`0x10`, `1e`, `Infinity`
@@ -16,7 +18,7 @@
 import { errorMessage } from '../web/model/errors';
 import { LIMITS } from '../web/model/schema';
 import { readProject } from './projectFile';
-import { EXIT_INVALID, EXIT_IO, EXIT_OK, coreOrExplained, eachArg, parsedOrExplained, positiveNumber, UsageError } from './args';
+import { EXIT_INVALID, EXIT_IO, EXIT_OK, coreOrExplained, eachArg, parsedOrExplained, positiveNumber, UsageError, wholeNumber } from './args';
 import { EXPORT_FORMATS, exportDocument, type ExportFormat, type PathSampler } from '../web/export/exportDocument';
 import { UNIT_SCALE_MAX, UNIT_SCALE_MIN } from '../web/export/gsc';
 
@@ -36,7 +38,7 @@ export interface CliIo {
 }
 
 export const USAGE =
-  'usage: npm run export -- <project.json> --format glb|gltf|csv|json|gsc [--out file] [--fps N] [--origin-shift] [--unit-scale N] [--force]';
+  'usage: npm run export -- <project.json> --format glb|gltf|csv|json|gsc|nerfstudio [--out file] [--fps N] [--origin-shift] [--unit-scale N] [--render-height PX] [--force]';
 
 interface Args {
   input: string;
@@ -45,6 +47,7 @@ interface Args {
   fps?: number;
   originShift: boolean;
   unitScale?: number;
+  renderHeight?: number;
   force: boolean;
 }
 
@@ -55,6 +58,7 @@ export function parseArgs(argv: readonly string[]): Args {
   let out: string | undefined;
   let fps: number | undefined;
   let unitScale: number | undefined;
+  let renderHeight: number | undefined;
   let originShift = false;
   let force = false;
   eachArg(argv, (a, value) => {
@@ -65,6 +69,10 @@ export function parseArgs(argv: readonly string[]): Args {
     } else if (a === '--out') out = value();
     else if (a === '--fps') fps = positiveNumber('--fps', value(), LIMITS.fpsMin, LIMITS.fpsMax);
     else if (a === '--unit-scale') unitScale = positiveNumber('--unit-scale', value(), UNIT_SCALE_MIN, UNIT_SCALE_MAX);
+    else if (a === '--render-height') {
+      renderHeight = wholeNumber('--render-height', value(), 2);
+      if (renderHeight > 16384) throw new UsageError(`--render-height is at most 16384 pixels, got ${renderHeight}`);
+    }
     else if (a === '--origin-shift') originShift = true;
     else if (a === '--force') force = true;
     else if (a.startsWith('--')) throw new UsageError(`unknown option ${a}`);
@@ -73,11 +81,13 @@ export function parseArgs(argv: readonly string[]): Args {
   });
   if (input === undefined) throw new UsageError('missing <project.json>');
   if (format === undefined) throw new UsageError('missing --format');
-  return { input, format, out, fps, originShift, unitScale, force };
+  if (renderHeight !== undefined && format !== 'nerfstudio') throw new UsageError('--render-height is for --format nerfstudio');
+  return { input, format, out, fps, originShift, unitScale, renderHeight, force };
 }
 
 function defaultOutput(input: string, format: ExportFormat): string {
-  return input.replace(/\.json$/i, '') + `.${format === 'json' ? 'baked.json' : format}`;
+  const suffix = format === 'json' ? 'baked.json' : format === 'nerfstudio' ? 'camera_path.json' : format;
+  return input.replace(/\.json$/i, '') + `.${suffix}`;
 }
 
 export function runExport(argv: readonly string[], io: CliIo): number {
@@ -98,7 +108,7 @@ export function runExport(argv: readonly string[], io: CliIo): number {
   let result;
   try {
     result = exportDocument(project.document, core, args.format, {
-      fps: args.fps, originShift: args.originShift, gsc: args.unitScale === undefined ? undefined : { unitScale: args.unitScale },
+      fps: args.fps, originShift: args.originShift, gsc: args.unitScale === undefined ? undefined : { unitScale: args.unitScale }, renderHeight: args.renderHeight,
     });
   } catch (e) {
     io.err(`error: cannot export ${args.input}: ${errorMessage(e)}`);

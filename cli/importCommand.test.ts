@@ -24,6 +24,11 @@ function fakeIo(files: Record<string, Uint8Array>) {
       if (!bytes) throw new Error(`ENOENT: no such file '${p}'`);
       return bytes;
     },
+    listFolder: (p) => {
+      const prefix = `${p.replace(/\/+$/, '')}/`;
+      const inside = Object.keys(files).filter((f) => f.startsWith(prefix)).map((f) => f.slice(prefix.length));
+      return inside.length > 0 ? inside : null;
+    },
     writeFile: (p, c) => {
       if (p.startsWith('/readonly/')) throw new Error('EACCES');
       written.set(p, c);

@@ -1,10 +1,14 @@
 /**
  * `npm run import -- <recording> [--out project.json] [--tolerance X] [--max-keys N]
- * [--camera N] [--fov DEG] [--unit-scale S] [--aspect A]`: a recorded camera path (glTF/GLB
- * camera animation, Gaia Sky .gsc, our baked CSV/JSON) → the fewest keyframes within the
- * tolerance → a project document. No scene is loaded here, so the POI comes from the file
- * (CSV/JSON) or from where the view rays converge (web/import/poi.ts). I/O is injected so
- * the command is testable; cli/importMain.ts wires Node's file system and the wasm core.
+ * [--camera N] [--fov DEG] [--unit-scale S] [--aspect A] [--fps N]`: a recorded camera path
+ * (glTF/GLB camera animation, Gaia Sky .gsc, our baked CSV/JSON, nerfstudio camera_path.json)
+ * or a capture's cameras (a COLMAP model folder such as `sparse/0/`, or its `images.txt` /
+ * `images.bin` with the other model files beside it; nerfstudio transforms.json) → the
+ * fewest keyframes within the tolerance → a project document. A capture has no times: image
+ * i is at i / fps (`--fps`, default 30), and its default tolerance smooths hand-held jitter
+ * (CAPTURE_FIT_TOLERANCE). No scene is loaded here, so the POI comes from the file (CSV/JSON)
+ * or from where the view rays converge (web/import/poi.ts). I/O is injected so the command is
+ * testable; cli/importMain.ts wires Node's file system and the wasm core.
  *
  * Exit codes: 0 written; 1 I/O (cannot read the file, load the core or write the output);
  * 2 invalid input (bad arguments, a file that is no recorded camera path).
@@ -14,12 +18,16 @@ import { LIMITS } from '../web/model/document';
 import { errorMessage } from '../web/model/errors';
 import { documentFileText } from '../web/model/parseText';
 import { fitRecording, type KeyframeFitter } from '../web/import/fitRecording';
-import { openRecording } from '../web/import/openRecording';
+import { openRecordingFiles, type RecordingFile } from '../web/import/openRecording';
+import { COLMAP_MODEL_FILES } from '../web/import/colmapModel';
+import { CAPTURE_FIT_TOLERANCE } from '../web/import/captureRecording';
 import { choosePoi } from '../web/import/poi';
-import { EXIT_INVALID, EXIT_IO, EXIT_OK, coreOrExplained, eachArg, parsedOrExplained, positiveNumber, readOrExplained, UsageError, wholeNumber } from './args';
+import { EXIT_INVALID, EXIT_IO, EXIT_OK, coreOrExplained, eachArg, parsedOrExplained, positiveNumber, UsageError, wholeNumber } from './args';
 
 export interface ImportIo {
   readBytes(path: string): Uint8Array;
+  /** The file names in `path` when it is a folder, else null. */
+  listFolder(path: string): string[] | null;
   writeFile(path: string, content: string): void;
   loadCore(): KeyframeFitter;
   out(line: string): void;
@@ -27,13 +35,15 @@ export interface ImportIo {
 }
 
 export const IMPORT_USAGE =
-  'usage: npm run import -- <recording.glb|.gltf|.gsc|.csv|.json> [--out project.json] [--tolerance X] [--max-keys N] [--camera N] [--fov DEG] [--unit-scale S] [--aspect A]';
+  'usage: npm run import -- <recording.glb|.gltf|.gsc|.csv|.json | COLMAP model folder or its images.txt/.bin | transforms.json | camera_path.json> [--out project.json] [--tolerance X] [--max-keys N] [--camera N] [--fov DEG] [--unit-scale S] [--aspect A] [--fps N]';
 
 interface ImportArgs {
   input: string;
   out?: string;
-  tolerance: number;
+  /** Unset: the default of the recording's kind (captures smooth more). */
+  tolerance?: number;
   maxKeys: number;
+  fps?: number;
   /** 1-based, as listed. */
   camera?: number;
   fovDeg?: number;
@@ -53,38 +63,70 @@ export function parseImportArgs(argv: readonly string[]): ImportArgs {
     else if (a === '--fov') args.fovDeg = positiveNumber(a, value(), LIMITS.fovMin, LIMITS.fovMax);
     else if (a === '--unit-scale') args.unitScale = positiveNumber(a, value());
     else if (a === '--aspect') args.aspect = positiveNumber(a, value(), LIMITS.aspectMin, LIMITS.aspectMax);
+    else if (a === '--fps') args.fps = positiveNumber(a, value(), LIMITS.fpsMin, LIMITS.fpsMax);
     else if (a.startsWith('--')) throw new UsageError(`unknown option ${a}`);
     else if (args.input === undefined) args.input = a;
     else throw new UsageError(`unexpected argument "${a}" (one recording only)`);
   });
   if (args.input === undefined) throw new UsageError('missing <recording>');
   if (args.maxKeys !== undefined && args.maxKeys > LIMITS.maxKeyframes) throw new UsageError(`--max-keys is at most ${LIMITS.maxKeyframes} (the document's limit)`);
-  return { tolerance: DEFAULT_FIT_TOLERANCE, maxKeys: LIMITS.maxKeyframes, aspect: DEFAULT_ASPECT, ...args, input: args.input };
+  return { maxKeys: LIMITS.maxKeyframes, aspect: DEFAULT_ASPECT, ...args, input: args.input };
 }
 
-function defaultOutput(input: string): string {
+const trimSlash = (p: string) => p.replace(/[\\/]+$/, '');
+const folderOf = (p: string) => (/[\\/]/.test(p) ? p.replace(/[\\/][^\\/]*$/, '') : '.');
+
+function defaultOutput(input: string, folder: boolean): string {
+  if (folder || /(^|[\\/])(images|cameras)\.(txt|bin)$/.test(input)) return `${folder ? trimSlash(input) : folderOf(input)}/project.json`;
   return `${input.replace(/\.(glb|gltf|gsc|csv|json)$/i, '')}.project.json`;
+}
+
+/**
+ * The files of the recording `input` names: a COLMAP model folder → its model files; a
+ * model file (images.txt, …) → it and the model files beside it; else the file itself.
+ */
+function recordingFiles(input: string, io: ImportIo): { files: RecordingFile[]; folder: boolean } {
+  const listed = io.listFolder(input);
+  const base = input.split(/[\\/]/).pop()!;
+  const isModelFile = (COLMAP_MODEL_FILES as readonly string[]).includes(base);
+  const folder = listed !== null ? trimSlash(input) : isModelFile ? folderOf(input) : null;
+  if (folder === null) return { files: [{ path: base, bytes: io.readBytes(input) }], folder: false };
+  const names = (listed ?? io.listFolder(folder) ?? [base]).filter((n) => (COLMAP_MODEL_FILES as readonly string[]).includes(n));
+  if (listed !== null && names.length === 0) throw new UsageError(`${input} is a folder without a COLMAP model (cameras.txt/.bin and images.txt/.bin)`);
+  return { files: names.map((n) => ({ path: `${folder}/${n}`, bytes: io.readBytes(`${folder}/${n}`) })), folder: listed !== null };
 }
 
 export function runImport(argv: readonly string[], io: ImportIo): number {
   const args = parsedOrExplained(() => parseImportArgs(argv), IMPORT_USAGE, io.err);
   if (!args) return EXIT_INVALID;
-  const bytes = readOrExplained(args.input, io.readBytes, io.err);
-  if (!bytes) return EXIT_IO;
+  let input: { files: RecordingFile[]; folder: boolean };
+  try {
+    input = recordingFiles(args.input, io);
+  } catch (e) {
+    if (e instanceof UsageError) {
+      io.err(`error: ${e.message}`);
+      return EXIT_INVALID;
+    }
+    io.err(`error: cannot read ${args.input}: ${errorMessage(e)}`);
+    return EXIT_IO;
+  }
   const core = coreOrExplained(io.loadCore, io.err);
   if (!core) return EXIT_IO;
   let result;
+  let tolerance = args.tolerance ?? DEFAULT_FIT_TOLERANCE;
   try {
-    const source = openRecording(args.input, bytes);
+    const source = openRecordingFiles(input.files);
+    tolerance = args.tolerance ?? (source.capture ? CAPTURE_FIT_TOLERANCE : DEFAULT_FIT_TOLERANCE);
     const index = (args.camera ?? 1) - 1;
-    if (index >= source.choices.length) throw new UsageError(`--camera ${args.camera}: the file has ${source.choices.length} animated camera(s)`);
+    if (index >= source.choices.length) throw new UsageError(`--camera ${args.camera}: the file has ${source.choices.length} ${source.format === 'gltf' ? 'animated camera(s)' : 'recording(s)'}`);
     if (source.choices.length > 1) {
-      io.err(`note: the file has ${source.choices.length} animated cameras (--camera N picks one):`);
+      io.err(`note: the file has ${source.choices.length} recordings (--camera N picks one):`);
       source.choices.forEach((c, i) => io.err(`  ${i + 1}: ${c}${i === index ? '  ← imported' : ''}`));
     }
-    const rec = source.record(index, { gscUnitScale: args.unitScale, gscFovDeg: args.fovDeg });
+    if (args.fps !== undefined && !source.capture) throw new UsageError('--fps is for a capture\'s cameras (COLMAP, transforms.json), which have no times');
+    const rec = source.record(index, { gscUnitScale: args.unitScale, gscFovDeg: args.fovDeg, fps: args.fps });
     const poi = choosePoi(rec);
-    const fitted = fitRecording(core, rec, poi, { tolerance: args.tolerance, maxKeys: args.maxKeys, scene: { kind: 'none' }, aspect: args.aspect });
+    const fitted = fitRecording(core, rec, poi, { tolerance, maxKeys: args.maxKeys, scene: { kind: 'none' }, aspect: args.aspect });
     for (const note of rec.notes) io.err(`note: ${note}`);
     io.err(`note: ${poi.description}`);
     result = { rec, fitted };
@@ -93,7 +135,7 @@ export function runImport(argv: readonly string[], io: ImportIo): number {
     return EXIT_INVALID;
   }
   const { rec, fitted } = result;
-  const out = args.out ?? defaultOutput(args.input);
+  const out = args.out ?? defaultOutput(args.input, input.folder);
   try {
     io.writeFile(out, documentFileText(fitted.document));
   } catch (e) {
@@ -102,9 +144,11 @@ export function runImport(argv: readonly string[], io: ImportIo): number {
   }
   const { fit } = fitted;
   const seconds = rec.frames[rec.frames.length - 1]!.time - rec.frames[0]!.time;
-  const within = fit.worst <= args.tolerance ? 'within' : 'ABOVE';
-  io.out(`wrote ${out}: ${fit.keys.length} keyframes from ${rec.frames.length} frames at ${Number(rec.fps.toFixed(3))} fps (${seconds.toFixed(3)} s) of ${rec.name}; worst deviation ${fit.worst.toExponential(2)}, ${within} the tolerance ${args.tolerance}`);
-  if (fit.worst > args.tolerance) io.err(`warning: --max-keys ${args.maxKeys} stopped the fit above the tolerance`);
+  const within = fit.worst <= tolerance ? 'within' : 'ABOVE';
+  io.out(`wrote ${out}: ${fit.keys.length} keyframes from ${rec.frames.length} frames at ${Number(rec.fps.toFixed(3))} fps (${seconds.toFixed(3)} s) of ${rec.name}; worst deviation ${fit.worst.toExponential(2)}, ${within} the tolerance ${tolerance}`);
+  const mean = fit.deviations.reduce((a, b) => a + b, 0) / Math.max(1, fit.deviations.length);
+  io.err(`note: the path departs from the raw poses by at most ${fit.worst.toExponential(2)}${rec.frames[fit.worstIndex]?.image ? ` (at ${rec.frames[fit.worstIndex]!.image})` : ''}, on average ${mean.toExponential(2)} (metric units: 1e-3 ≈ 1.9 px on a 1920-px-wide frame)`);
+  if (fit.worst > tolerance) io.err(`warning: --max-keys ${args.maxKeys} stopped the fit above the tolerance`);
   if (fit.gaps > 0) io.err(`warning: the fitted path has ${fit.gaps} gap(s); open it in the editor and use Fix gaps`);
   return EXIT_OK;
 }

@@ -2,7 +2,7 @@
  * Node entry of the headless importer (bundled by cli/build.mjs into cli/dist/import.mjs and
  * started by cli/run.mjs). Wires the real file system and the wasm core into runImport.
  */
-import { readFileSync, writeFileSync } from 'node:fs';
+import { readdirSync, readFileSync, statSync, writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { loadCoreSync } from '../web/core/index';
 import { runImport } from './importCommand';
@@ -13,6 +13,7 @@ const WASM = fileURLToPath(new URL('../../web/core/pkg/optflowcam_core_bg.wasm',
 export function main(argv: readonly string[]): number {
   return runImport(argv, {
     readBytes: (path) => new Uint8Array(readFileSync(path)),
+    listFolder: (path) => (statSync(path, { throwIfNoEntry: false })?.isDirectory() ? readdirSync(path) : null),
     writeFile: (path, content) => writeFileSync(path, content),
     loadCore: () => loadCoreSync(readFileSync(WASM)),
     out: (line) => console.log(line),

@@ -40,11 +40,16 @@ export function append(parent: Node, children: readonly Child[]): void {
  * file input (the scene's).
  */
 export function chooseFile(host: HTMLElement, accept: string, label: string, onFile: (file: File) => void): void {
-  const input = el('input', { type: 'file', accept, hidden: true, 'aria-label': label });
+  chooseFiles(host, accept, label, (files) => onFile(files[0]!), false);
+}
+
+/** Opens the browser's file chooser for one or (`multiple`) several files. */
+export function chooseFiles(host: HTMLElement, accept: string, label: string, onFiles: (files: File[]) => void, multiple = true): void {
+  const input = el('input', { type: 'file', accept, hidden: true, 'aria-label': label, multiple });
   input.addEventListener('change', () => {
-    const file = input.files?.[0];
+    const files = [...(input.files ?? [])];
     input.remove();
-    if (file) onFile(file);
+    if (files.length > 0) onFiles(files);
   });
   input.addEventListener('cancel', () => input.remove());
   host.appendChild(input);

@@ -148,6 +148,7 @@ async function build(host: HTMLElement): Promise<TestTargets> {
   scenes.openDocumentFile = (file) => void io.files.importFile(file);
   const importPath = new CameraPathImport(commands, app);
   scenes.openCameraPathFile = (file) => void importPath.importFile(file);
+  scenes.openCameraPathFiles = (files) => void importPath.importFiles(files);
   const shots = new EditorShots(editor, viewport);
   const actions = createActions({ commands, paths, playback, openScene: () => scenes.chooseFile(), io, importPath, openRenderDialog: () => openRenderDialog(app, editor, shots) });
   const button = (id: ActionId, text = false, className?: string) => actionButton(actions.find((a) => a.id === id)!, { text, className });

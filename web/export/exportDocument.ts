@@ -23,10 +23,12 @@ import { errorMessage } from '../model/errors';
 import { bakedCsvParts, bakedJsonParts } from './baked';
 import { gltfPrecisionWarnings, writeEmbeddedGltf, writeGlb } from './gltf';
 import { gscParts, type GscOptions } from './gsc';
+import { nerfstudioParts } from './nerfstudio';
 import { sampleCount } from './pose';
+import { eyeOf } from '../model/keyframeCamera';
 
-export type ExportFormat = 'glb' | 'gltf' | 'csv' | 'json' | 'gsc';
-export const EXPORT_FORMATS: readonly ExportFormat[] = ['glb', 'gltf', 'csv', 'json', 'gsc'];
+export type ExportFormat = 'glb' | 'gltf' | 'csv' | 'json' | 'gsc' | 'nerfstudio';
+export const EXPORT_FORMATS: readonly ExportFormat[] = ['glb', 'gltf', 'csv', 'json', 'gsc', 'nerfstudio'];
 
 /**
  * What exporting needs from the core facade (web/core `Core`): `samplePath`, and
@@ -47,6 +49,8 @@ export interface ExportOptions {
   scene?: Uint8Array;
   /** .gsc only: scene units → Gaia Sky internal units, origin, epoch. */
   gsc?: Omit<GscOptions, 'fps'>;
+  /** nerfstudio camera_path.json only: `render_height` in pixels (default 1080; the width follows the aspect). */
+  renderHeight?: number;
 }
 
 export interface ExportResult {
@@ -64,7 +68,7 @@ export interface ExportResult {
 }
 
 const MIME: Record<ExportFormat, string> = {
-  glb: 'model/gltf-binary', gltf: 'model/gltf+json', csv: 'text/csv', json: 'application/json', gsc: 'text/plain',
+  glb: 'model/gltf-binary', gltf: 'model/gltf+json', csv: 'text/csv', json: 'application/json', gsc: 'text/plain', nerfstudio: 'application/json',
 };
 
 /**
@@ -107,15 +111,22 @@ export function frameTimes(doc: CameraDocument, fps: number): Float64Array {
   return Float64Array.from({ length: count }, (_, i) => Math.min(first + i / fps, last));
 }
 
+/** Sampled frames, and when (playback time, seconds) the camera is at each keyframe. */
+interface SampledFrames {
+  samples: Float64Array;
+  keyTimes: number[];
+}
+
 /** The path at every frame's playback time (layout SAMPLE_STRIDE, time field = playback time); only finite cameras. */
-function sampleFrames(doc: CameraDocument, core: PathSampler, fps: number): Float64Array {
+function sampleFrames(doc: CameraDocument, core: PathSampler, fps: number): SampledFrames {
   const settings = { ...doc.settings, fps };
   const times = frameTimes(doc, fps);
   const { mode, ease } = settings.timing;
+  const keyTimesOf = (warp: { playbackTimeOfKey(i: number): number }) => doc.keyframes.map((_, i) => warp.playbackTimeOfKey(i));
   if (mode === 'keyframes' && ease === 'none') {
     const samples = core.samplePath(doc.keyframes, settings, times);
     checkFiniteSamples(samples, doc.keyframes);
-    return samples;
+    return { samples, keyTimes: doc.keyframes.map((k) => k.time) };
   }
   if (!core.path) {
     if (mode === 'constant-speed') {
@@ -124,7 +135,7 @@ function sampleFrames(doc: CameraDocument, core: PathSampler, fps: number): Floa
     const warp = buildTimeWarp(null, doc.keyframes, settings);
     const samples = samplePlayback(core, doc.keyframes, settings, warp, times);
     checkFiniteSamples(samples, doc.keyframes, (u) => warp.pathTime(u));
-    return samples;
+    return { samples, keyTimes: keyTimesOf(warp) };
   }
   // One path in the core for the measurement and every frame.
   const path = core.path(doc.keyframes, settings);
@@ -132,7 +143,7 @@ function sampleFrames(doc: CameraDocument, core: PathSampler, fps: number): Floa
     const warp = buildTimeWarp(path, doc.keyframes, settings);
     const samples = samplePlayback(path, doc.keyframes, settings, warp, times);
     checkFiniteSamples(samples, doc.keyframes, (u) => warp.pathTime(u));
-    return samples;
+    return { samples, keyTimes: keyTimesOf(warp) };
   } finally {
     path.free();
   }
@@ -146,7 +157,7 @@ function sampleFrames(doc: CameraDocument, core: PathSampler, fps: number): Floa
  */
 export function sampleExportFrames(doc: CameraDocument, core: PathSampler, fps = doc.settings.fps): Float64Array {
   checkInput(doc, fps);
-  return sampleFrames(doc, core, fps);
+  return sampleFrames(doc, core, fps).samples;
 }
 
 function checkInput(doc: CameraDocument, fps: number): void {
@@ -161,7 +172,8 @@ function checkInput(doc: CameraDocument, fps: number): void {
  */
 export function exportDocument(doc: CameraDocument, core: PathSampler, format: ExportFormat, options: ExportOptions = {}): ExportResult {
   const fps = options.fps ?? doc.settings.fps;
-  const samples = sampleExportFrames(doc, core, fps);
+  checkInput(doc, fps);
+  const { samples, keyTimes } = sampleFrames(doc, core, fps);
   const frames = sampleCount(samples);
   const base = { mimeType: MIME[format], extension: format, frames, fps };
   const gltfOptions = { aspect: doc.settings.aspect, originShift: options.originShift ?? false, ...(options.scene ? { scene: options.scene } : {}) };
@@ -184,7 +196,20 @@ export function exportDocument(doc: CameraDocument, core: PathSampler, format: E
       gscParts(samples, gsc).next();
       return { ...base, parts: () => gscParts(samples, gsc), warnings: [] };
     }
+    case 'nerfstudio': {
+      // Our keyframes in nerfstudio's `keyframes`, at the playback times the video shows them.
+      const keys = doc.keyframes.map((k, i) => ({ time: keyTimes[i]!, eye: eyeOf(k), forward: cameraForwardOf(k.eyeOffset), up: k.up, fovDeg: k.fov }));
+      const ns = { fps, aspect: doc.settings.aspect, renderHeight: options.renderHeight, keys };
+      nerfstudioParts(samples, ns).next(); // options are checked now
+      return { ...base, parts: () => nerfstudioParts(samples, ns), warnings: [] };
+    }
   }
+}
+
+/** The unit view direction of a keyframe: from the eye to the POI, −offset / |offset|. */
+function cameraForwardOf(offset: readonly [number, number, number]): [number, number, number] {
+  const n = Math.hypot(offset[0], offset[1], offset[2]);
+  return [-offset[0] / n, -offset[1] / n, -offset[2] / n];
 }
 
 /** The text of a text export (small paths and tests; a long export should be written part by part). */
@@ -229,7 +254,7 @@ export function previewExport(doc: CameraDocument, core: PathSampler, fps: numbe
     checkInput(doc, fps);
     const limit = exportLimitProblem(doc, fps);
     if (limit) return { frames, fps, problem: limit, gltf: none };
-    return { frames, fps, problem: null, gltf: gltfPrecisionWarnings(sampleFrames(doc, core, fps)) };
+    return { frames, fps, problem: null, gltf: gltfPrecisionWarnings(sampleFrames(doc, core, fps).samples) };
   } catch (error) {
     return { frames, fps, problem: errorMessage(error), gltf: none };
   }

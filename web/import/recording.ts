@@ -14,7 +14,7 @@ export class ImportError extends Error {
   override name = 'ImportError';
 }
 
-export type RecordingFormat = 'gltf' | 'gsc' | 'csv' | 'json';
+export type RecordingFormat = 'gltf' | 'gsc' | 'csv' | 'json' | 'colmap' | 'transforms' | 'nerfstudio';
 
 export interface RecordedFrame {
   /** Seconds. */
@@ -28,6 +28,8 @@ export interface RecordedFrame {
   vfov: number;
   /** The file's point of interest (our baked CSV/JSON only). */
   poi?: Vec3;
+  /** The image this camera took (captures), for messages. */
+  image?: string;
 }
 
 export interface Recording {

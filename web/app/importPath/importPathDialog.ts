@@ -2,12 +2,16 @@
  * The "Import camera path" dialog: docked beside the viewport (not modal: the user orbits
  * around the fitted path, blue/red as always, and the recorded path, a white ghost), with
  * the recording, its notes, the POI rule in words, the tolerance (log slider, in metric units
- * and in pixels of a 1920-pixel-wide frame) and the live keyframe count and worst deviation.
+ * and in pixels of a 1920-pixel-wide frame) and the live keyframe count and worst deviation,
+ * and how far the fitted path departs from the raw poses (worst, where, mean). A capture's
+ * cameras (COLMAP, transforms.json) have no times: an "Images per second" field sets them.
  * Escape or Cancel leaves the document as it was; Import keeps the fit (one undo step).
  */
 import { LIMITS } from '../../model/document';
 import { el, replaceChildren } from '../dom';
 import type { ImportSession, SessionView } from './importSession';
+import type { Recording, RecordingFormat } from '../../import/recording';
+import type { KeyframeFit } from '../../core/fit';
 
 /** Width (px) of the frame the tolerance is shown for: one metric unit is a pan by the view's width. */
 export const REFERENCE_WIDTH_PX = 1920;
@@ -15,11 +19,23 @@ export const REFERENCE_WIDTH_PX = 1920;
 const LOG_TOLERANCE_MIN = -6;
 const LOG_TOLERANCE_MAX = -1;
 
-const FORMAT_NAMES = { gltf: 'glTF camera animation', gsc: 'Gaia Sky camera path', csv: 'baked cameras (CSV)', json: 'baked cameras (JSON)' } as const;
+const FORMAT_NAMES: Record<RecordingFormat, string> = {
+  gltf: 'glTF camera animation', gsc: 'Gaia Sky camera path', csv: 'baked cameras (CSV)', json: 'baked cameras (JSON)',
+  colmap: 'COLMAP model (capture cameras)', transforms: 'nerfstudio transforms.json (capture cameras)', nerfstudio: 'nerfstudio camera path',
+};
 
 function pixels(metric: number): string {
   const px = metric * REFERENCE_WIDTH_PX;
   return `${px < 0.01 ? px.toExponential(1) : px.toPrecision(2)} px`;
+}
+
+/** How far the fitted path departs from the raw poses: worst and mean, and where the worst is. */
+export function departureText(rec: Recording, fit: KeyframeFit): string {
+  const d = fit.deviations;
+  const mean = d.reduce((a, b) => a + b, 0) / Math.max(1, d.length);
+  const worst = rec.frames[fit.worstIndex];
+  const where = worst ? ` at ${worst.image ? `image ${worst.image}` : `frame ${fit.worstIndex + 1}`} (${worst.time.toFixed(2)} s)` : '';
+  return `The path departs from the raw poses by at most ${fit.worst.toExponential(2)} (≈ ${pixels(fit.worst)})${where}, on average ${mean.toExponential(2)} (≈ ${pixels(mean)}).`;
 }
 
 function numberField(label: string, value: number, min: number, max: number, onChange: (v: number) => void): HTMLElement {
@@ -39,6 +55,7 @@ export function openImportDialog(host: HTMLElement, session: ImportSession): voi
   const recordingInfo = el('div', { className: 'import-recording' });
   const poiInfo = el('p', { className: 'import-poi' });
   const summary = el('p', { className: 'import-summary', 'aria-live': 'polite', 'data-testid': 'import-fit' });
+  const departure = el('p', { className: 'import-departure', 'data-testid': 'import-departure' });
   const toleranceText = el('span', { className: 'import-tolerance-value' });
   const slider = el('input', {
     type: 'range', min: String(LOG_TOLERANCE_MIN), max: String(LOG_TOLERANCE_MAX), step: '0.05',
@@ -74,6 +91,7 @@ export function openImportDialog(host: HTMLElement, session: ImportSession): voi
     } else {
       summary.textContent = '';
     }
+    departure.textContent = view.fit && rec ? departureText(rec, view.fit) : '';
     importButton.disabled = view.fit === null;
   };
 
@@ -93,6 +111,11 @@ export function openImportDialog(host: HTMLElement, session: ImportSession): voi
     ? el('div', { className: 'import-gsc' },
       numberField('Field of view (vertical °)', s.fovDeg, LIMITS.fovMin, LIMITS.fovMax, (v) => ((s.fovDeg = v), show(session.prepare()))),
       numberField('Scene units per Gaia Sky unit', s.unitsPerIu, Number.MIN_VALUE, Number.MAX_VALUE, (v) => ((s.unitsPerIu = v), show(session.prepare()))))
+    : null;
+  // A capture has no times: image i at i / fps.
+  const captureFields = session.source.capture
+    ? el('div', { className: 'import-capture' },
+      numberField('Images per second', s.fps, LIMITS.fpsMin, LIMITS.fpsMax, (v) => ((s.fps = v), show(session.prepare()))))
     : null;
 
   // Live while dragging: one fit per animation frame at most.
@@ -114,11 +137,13 @@ export function openImportDialog(host: HTMLElement, session: ImportSession): voi
     el('p', { className: 'import-source', text: `"${session.fileName}" — ${FORMAT_NAMES[session.source.format]}` }),
     cameraSelect,
     gscFields,
+    captureFields,
     recordingInfo,
     poiInfo,
     el('label', { className: 'import-tolerance' }, el('span', { text: 'Tolerance' }), slider, toleranceText),
     numberField('At most keyframes', s.maxKeys, 2, LIMITS.maxKeyframes, (v) => ((s.maxKeys = Math.round(v)), show(session.refit()))),
     summary,
+    departure,
     el('p', { className: 'import-legend', text: 'In the viewport: the fitted path in blue (eye) and red (POI), the recorded eye path in white.' }),
     el('div', { className: 'dialog-buttons' }, cancelButton, importButton),
   );

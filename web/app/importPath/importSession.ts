@@ -13,6 +13,7 @@ import { fitRecording, packRecording } from '../../import/fitRecording';
 import type { RecordingSource } from '../../import/openRecording';
 import { choosePoi, type PoiChoice } from '../../import/poi';
 import type { Recording } from '../../import/recording';
+import { CAPTURE_FIT_TOLERANCE, DEFAULT_CAPTURE_FPS } from '../../import/captureRecording';
 import type { Commands } from '../commands';
 import { sceneContext } from './sceneSurface';
 import type { RecordedGhost } from './recordedGhost';
@@ -33,6 +34,8 @@ export interface SessionSettings {
   unitsPerIu: number;
   tolerance: number;
   maxKeys: number;
+  /** Captures: image i at i / fps. */
+  fps: number;
 }
 
 export const DEFAULT_SESSION: Readonly<SessionSettings> = Object.freeze({
@@ -41,6 +44,7 @@ export const DEFAULT_SESSION: Readonly<SessionSettings> = Object.freeze({
   unitsPerIu: 1 / METRES_TO_GAIA_IU,
   tolerance: DEFAULT_FIT_TOLERANCE,
   maxKeys: LIMITS.maxKeyframes,
+  fps: DEFAULT_CAPTURE_FPS,
 });
 
 export class ImportSession {
@@ -61,6 +65,8 @@ export class ImportSession {
     private readonly ghost: RecordedGhost,
   ) {
     const { editor } = commands;
+    // A hand-held capture jitters: its default tolerance smooths that (captureRecording.ts).
+    if (source.capture) this.settings.tolerance = CAPTURE_FIT_TOLERANCE;
     this.scene = editor.doc.scene;
     this.aspect = editor.doc.settings.aspect;
     editor.setState({ playing: false, selectedId: null });
@@ -76,7 +82,7 @@ export class ImportSession {
   prepare(): SessionView {
     const s = this.settings;
     try {
-      this.recording = this.source.record(s.choice, { gscFovDeg: s.fovDeg, gscUnitScale: 1 / s.unitsPerIu });
+      this.recording = this.source.record(s.choice, { gscFovDeg: s.fovDeg, gscUnitScale: 1 / s.unitsPerIu, fps: s.fps });
       this.poi = choosePoi(this.recording, sceneContext(this.commands.viewport.content, this.recording));
       this.packed = packRecording(this.recording, this.poi);
       this.problem = null;

@@ -1,7 +1,7 @@
 /**
  * The export dialog ("Export…"): one place for every camera-path format — glTF (.glb,
  * .gltf), baked cameras (CSV, JSON) and the Gaia Sky camera path (.gsc) — with the frame
- * count and fps, and for glTF the float32 precision warning of web/export with an
+ * count and fps, nerfstudio's camera_path.json (web/export/nerfstudio.ts), and for glTF the float32 precision warning of web/export with an
  * "Origin shift" checkbox when the warning applies, and "Include scene" (the scene on
  * screen in the same file, web/export/sceneMerge.ts). Opening it samples the path once
  * (web/export's previewExport, bounded by MAX_EXPORT_FRAMES; an export over the limit is
@@ -31,6 +31,7 @@ const CHOICES: readonly FormatChoice[] = [
   { format: 'csv', name: 'Baked cameras, CSV', detail: 'One row per frame: time, eye, POI, up, quaternion, vertical FOV (full precision).' },
   { format: 'json', name: 'Baked cameras, JSON', detail: 'The same per-frame cameras as a JSON document.' },
   { format: 'gsc', name: 'Gaia Sky camera path (.gsc)', detail: 'For Gaia Sky’s camcorder: positions in internal units (scene metres × 10⁻⁹).' },
+  { format: 'nerfstudio', name: 'nerfstudio camera path', detail: 'camera_path.json for ns-render camera-path: every frame’s camera (1080 px high at the document’s aspect) and the keyframes, in the scene’s coordinates.' },
 ];
 
 const isGltf = (f: ExportFormat) => f === 'glb' || f === 'gltf';

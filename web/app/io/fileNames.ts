@@ -21,6 +21,8 @@ const SUFFIX: Record<DownloadKind, string> = {
   // The baked JSON must not look like the project JSON (Import JSON would reject it).
   json: 'camera.baked.json',
   gsc: 'camera.gsc',
+  // nerfstudio's own name for the file (ns-render camera-path --camera-path-filename).
+  nerfstudio: 'camera_path.json',
 };
 
 /** A portable file-name stem: letters, digits, `.`, `_`, `-`; other runs become `-`. */

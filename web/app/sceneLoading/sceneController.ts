@@ -21,6 +21,7 @@ import { openGltfFiles, SceneOpenError, type ChosenFile } from './gltfScene';
 import { dropContents, droppedFiles } from './droppedFiles';
 import { baseName } from '../../gltf/uri';
 import { isDocumentFileName } from '../io/documentFile';
+import { isCameraPathDrop } from '../../import/openRecording';
 import { loadSceneManifest, type SceneListing, type SceneManifest } from './sceneCatalog';
 
 const OTHER_OPTION = '__current-file__';
@@ -37,6 +38,8 @@ export class SceneController {
   openDocumentFile: ((file: File) => void) | null = null;
   /** Where a dropped recorded camera path (.gsc, .csv) goes (Import camera path…). */
   openCameraPathFile: ((file: File) => void) | null = null;
+  /** Where dropped capture cameras go (a COLMAP model folder or its files, transforms.json, camera_path.json). */
+  openCameraPathFiles: ((files: ChosenFile[]) => void) | null = null;
   /** The scene file last opened or received (Publish uploads it; a document naming its hash shows it). */
   private sceneFile: { file: File; sha256: string } | null = null;
 
@@ -212,11 +215,13 @@ export class SceneController {
       if (!event.dataTransfer) return;
       const contents = dropContents(event.dataTransfer);
       const single = contents.entries.length === 0 && contents.files.length === 1 ? contents.files[0]! : null;
+      const toCameraPath = this.openCameraPathFiles;
+      if (single && toCameraPath && isCameraPathDrop([single.name])) return toCameraPath([{ path: single.name, file: single }]);
       if (single && this.openDocumentFile && isDocumentFileName(single.name)) return this.openDocumentFile(single);
       if (single && this.openCameraPathFile && /\.(gsc|csv)$/i.test(single.name)) return this.openCameraPathFile(single);
       if (contents.entries.length === 0 && contents.files.length === 0) return;
       void droppedFiles(contents).then(
-        (files) => this.openFiles(files),
+        (files) => (toCameraPath && isCameraPathDrop(files.map((f) => f.path)) ? toCameraPath(files) : this.openFiles(files)),
         (error: unknown) => this.editor.setStatus(`Could not open the drop: ${asSentence(errorMessage(error))} The current scene is unchanged.`, 'error'),
       );
     });
