@@ -30,7 +30,8 @@ function baked(path: NerfstudioCameraPath, name: string): Recording {
   const n = path.camera_path.length;
   if (n < 2) throw new ImportError(`the camera_path has ${n} camera${n === 1 ? '' : 's'}; a path needs at least 2`);
   // ns-render plays the cameras at len(camera_path) / seconds frames per second.
-  const fps = n / path.seconds;
+  const rate = n / path.seconds;
+  const fps = Math.abs(rate - Math.round(rate)) < 1e-9 * rate ? Math.round(rate) : rate;
   const frames = path.camera_path.map((c, i) => frame(c.camera_to_world, c.fov, i / fps, `camera_path[${i}]`));
   return {
     format: 'nerfstudio', name, frames, fps, aspect: path.camera_path[0]!.aspect, fovFromFile: true,
