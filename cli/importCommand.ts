@@ -13,16 +13,16 @@
  * Exit codes: 0 written; 1 I/O (cannot read the file, load the core or write the output);
  * 2 invalid input (bad arguments, a file that is no recorded camera path).
  */
-import { DEFAULT_FIT_TOLERANCE } from '../web/core/fit';
-import { LIMITS } from '../web/model/document';
-import { errorMessage } from '../web/model/errors';
-import { documentFileText } from '../web/model/parseText';
-import { fitRecording, type KeyframeFitter } from '../web/import/fitRecording';
-import { openRecordingFiles, type RecordingFile } from '../web/import/openRecording';
-import { COLMAP_MODEL_FILES } from '../web/import/colmapModel';
-import { CAPTURE_FIT_TOLERANCE } from '../web/import/captureRecording';
-import { choosePoi } from '../web/import/poi';
+import { DEFAULT_FIT_TOLERANCE } from '../web/headless/core/fit';
+import { LIMITS } from '../web/headless/model/document';
+import { errorMessage } from '../web/headless/model/errors';
+import { documentFileText } from '../web/headless/model/parseText';
+import { fitRecording, type KeyframeFitter } from '../web/headless/import/fitRecording';
+import { openRecordingFiles, type RecordingFile } from '../web/headless/import/openRecording';
+import { choosePoi } from '../web/headless/import/poi';
 import { EXIT_INVALID, EXIT_IO, EXIT_OK, coreOrExplained, eachArg, parsedOrExplained, positiveNumber, UsageError, wholeNumber } from './args';
+import { COLMAP_MODEL_FILES } from '../web/headless/import/colmapModel';
+import { CAPTURE_FIT_TOLERANCE } from '../web/headless/import/captureRecording';
 
 export interface ImportIo {
   readBytes(path: string): Uint8Array;

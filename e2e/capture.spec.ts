@@ -3,18 +3,18 @@
  * model written by pycolmap (COLMAP's own writer) chosen through Import camera path…'s file
  * chooser (cameras.txt + images.txt together) → the dialog names the model and shows how far
  * the path departs from the raw poses → Import → keyframes; then Export… → "nerfstudio camera
- * path" downloads a camera_path.json that ns-render's reader accepts (web/export/nerfstudio.ts
- * checks the fields it reads). Needs pycolmap (web/import/testing/pycolmap.ts): fails in CI,
+ * path" downloads a camera_path.json that ns-render's reader accepts (web/headless/export/nerfstudio.ts
+ * checks the fields it reads). Needs pycolmap (web/headless/import/testing/pycolmap.ts): fails in CI,
  * skipped with a message elsewhere.
  */
 import { readFileSync } from 'node:fs';
 import type { Download, Locator, Page } from '@playwright/test';
 import { test, expect } from './fixtures';
-import { parseNerfstudioCameraPath } from '../web/export/nerfstudio';
-import { findPycolmap, inCi, orbitSpec, writeCapture } from '../web/import/testing/pycolmap';
+import { parseNerfstudioCameraPath } from '../web/headless/export/nerfstudio';
+import { findPycolmap, inCi, orbitSpec, writeCapture } from '../web/headless/import/testing/pycolmap';
 
 const python = findPycolmap();
-if (!python && !inCi) console.warn('capture.spec.ts skipped: no Python with pycolmap 4 (see web/import/testing/pycolmap.ts)');
+if (!python && !inCi) console.warn('capture.spec.ts skipped: no Python with pycolmap 4 (see web/headless/import/testing/pycolmap.ts)');
 
 async function download(page: Page, trigger: Locator): Promise<{ name: string; bytes: Buffer }> {
   const [file] = await Promise.all([page.waitForEvent('download'), trigger.click()]);
