@@ -5,6 +5,7 @@ import { eyeOf, type Keyframe, type Settings } from '../web/headless/model/docum
 import type { PathSampler } from '../web/headless/export/exportDocument';
 import { parseBakedCsv } from '../web/headless/export/baked';
 import { parseGsc } from '../web/headless/export/gsc';
+import { parseNerfstudioCameraPath } from '../web/headless/export/nerfstudio';
 import { at } from '../web/headless/export/testing/access';
 import { editorLikeDocument } from '../web/headless/export/testing/documents';
 import { EXIT_INVALID, EXIT_IO, EXIT_OK, runExport, type CliIo } from './exportCommand';
@@ -179,5 +180,32 @@ describe('export CLI: bounded, strict, never a non-finite number', () => {
     const f = fakeIo({ 'p.json': JSON.stringify(doc) }, () => ({ samplePath: () => { throw new Error('sampled'); } }));
     expect(runExport(['p.json', '--format', 'csv', '--fps', '240'], f.io)).toBe(EXIT_INVALID);
     expect(f.err[0]).toMatch(/240,000,001 frames .*at most 1,000,000 frames/);
+  });
+});
+
+describe('export CLI: --format nerfstudio', () => {
+  test('writes a camera_path.json ns-render reads, --render-height sets its size; the option is refused for other formats', () => {
+    const f = fakeIo({ 'p.json': project });
+    expect(runExport(['p.json', '--format', 'nerfstudio', '--fps', '24', '--render-height', '720'], f.io), f.err.join('\n')).toBe(EXIT_OK);
+    expect([...f.written.keys()]).toEqual(['p.camera_path.json']);
+    expect(f.out[0]).toMatch(/^wrote p\.camera_path\.json: nerfstudio, \d+ frames at 24 fps/);
+    const parsed = parseNerfstudioCameraPath(f.written.get('p.camera_path.json') as string);
+    if (!parsed.ok) throw new Error(parsed.message);
+    const doc = editorLikeDocument(4);
+    expect(parsed.path.render_height).toBe(720);
+    expect(parsed.path.render_width).toBe(1280);
+    expect(parsed.path.camera_path).toHaveLength(Math.floor((at(doc.keyframes, 3).time - at(doc.keyframes, 0).time) * 24) + 1);
+    expect(parsed.path.keyframes).toHaveLength(4);
+    const first = at(parsed.path.camera_path, 0).camera_to_world;
+    expect([first[3], first[7], first[11]]).toEqual(eyeOf(at(doc.keyframes, 0)));
+    for (const [argv, pattern] of [
+      [['p.json', '--format', 'glb', '--render-height', '720'], /--render-height is for --format nerfstudio/],
+      [['p.json', '--format', 'nerfstudio', '--render-height', '1.5'], /--render-height needs a whole number of at least 2/],
+      [['p.json', '--format', 'nerfstudio', '--render-height', '20000'], /--render-height is at most 16384 pixels/],
+    ] as [string[], RegExp][]) {
+      const g = fakeIo({ 'p.json': project });
+      expect(runExport(argv, g.io), argv.join(' ')).toBe(EXIT_INVALID);
+      expect(g.err.join('\n')).toMatch(pattern);
+    }
   });
 });

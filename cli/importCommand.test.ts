@@ -6,6 +6,7 @@ import { parseDocumentText } from '../web/headless/model/parseText';
 import { editorLikeDocument } from '../web/headless/export/testing/documents';
 import { EXIT_INVALID, EXIT_IO, EXIT_OK } from './args';
 import { runImport, type ImportIo } from './importCommand';
+import { findPycolmap, inCi, orbitSpec, writeCapture } from '../web/headless/import/testing/pycolmap';
 
 const core = loadCoreSync(readFileSync(new URL('../web/headless/core/pkg/optflowcam_core_bg.wasm', import.meta.url)));
 // Keyframes on frames (a recording can return keyframes only where it has samples).
@@ -108,5 +109,49 @@ describe('import CLI', () => {
     const readonly = fakeIo({ 'shot.glb': glb });
     expect(runImport(['shot.glb', '--out', '/readonly/p.json'], readonly.io)).toBe(EXIT_IO);
     expect(readonly.err.join('\n')).toMatch(/cannot write \/readonly\/p\.json: EACCES/);
+  });
+});
+
+const python = findPycolmap();
+if (!python && !inCi) console.warn('importCommand.test.ts (captures) skipped: no Python with pycolmap 4 (see web/headless/import/testing/pycolmap.ts)');
+
+describe.runIf(python || inCi)('import CLI: capture cameras written by pycolmap', () => {
+  const capture = python ? writeCapture(python, orbitSpec(60)) : null;
+  const model = (kind: 'text' | 'binary') => Object.fromEntries(capture!.text.concat(capture!.binary).filter((f) => f.path.startsWith(`${kind}/`)).map((f) => [`sparse/0/${f.path.slice(kind.length + 1)}`, f.bytes]));
+
+  test('a COLMAP model folder (binary) → project.json in the folder; its images.txt with --fps and --out (text)', () => {
+    const f = fakeIo(model('binary'));
+    expect(runImport(['sparse/0/'], f.io), f.err.join('\n')).toBe(EXIT_OK);
+    const parsed = parseDocumentText(f.written.get('sparse/0/project.json')!);
+    if (!parsed.ok) throw new Error(parsed.reason);
+    expect(parsed.document.settings.fps).toBe(30);
+    expect(f.out[0]).toMatch(/^wrote sparse\/0\/project\.json: \d+ keyframes from 60 frames at 30 fps \(1\.967 s\) of sparse\/0; worst deviation .*, within the tolerance 0\.005$/);
+    expect(f.err.join('\n')).toMatch(/COLMAP model \(binary\): 60 registered images/);
+    expect(f.err.join('\n')).toMatch(/the path departs from the raw poses by at most .* \(at frame_\d+\.jpg\), on average/);
+
+    // The text model (17 digits) holds the binary's doubles: the same document.
+    const g = fakeIo(model('text'));
+    expect(runImport(['sparse/0/images.txt', '--out', 'doc.json'], g.io), g.err.join('\n')).toBe(EXIT_OK);
+    const text = parseDocumentText(g.written.get('doc.json')!);
+    if (!text.ok) throw new Error(text.reason);
+    expect(text.document.keyframes).toEqual(parsed.document.keyframes);
+    const h = fakeIo(model('text'));
+    expect(runImport(['sparse/0/images.txt', '--fps', '24', '--out', 'doc.json'], h.io), h.err.join('\n')).toBe(EXIT_OK);
+    const slower = parseDocumentText(h.written.get('doc.json')!);
+    if (!slower.ok) throw new Error(slower.reason);
+    expect(slower.document.settings.fps).toBe(24);
+    expect(slower.document.keyframes.at(-1)!.time).toBeCloseTo(59 / 24, 12);
+  });
+
+  test('transforms.json, with --tolerance; --fps is refused for a recording with times', () => {
+    const f = fakeIo({ 'transforms.json': capture!.transforms.bytes });
+    expect(runImport(['transforms.json', '--tolerance', '1e-3'], f.io), f.err.join('\n')).toBe(EXIT_OK);
+    expect(f.out[0]).toMatch(/^wrote transforms\.project\.json: \d+ keyframes from 60 frames at 30 fps .* within the tolerance 0\.001$/);
+    const g = fakeIo({ 'shot.glb': glb });
+    expect(runImport(['shot.glb', '--fps', '24'], g.io)).toBe(EXIT_INVALID);
+    expect(g.err.join('\n')).toMatch(/--fps is for a capture's cameras/);
+    const h = fakeIo({ 'empty/readme.md': new Uint8Array(1) });
+    expect(runImport(['empty'], h.io)).toBe(EXIT_INVALID);
+    expect(h.err.join('\n')).toMatch(/empty is a folder without a COLMAP model/);
   });
 });
