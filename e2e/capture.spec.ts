@@ -46,7 +46,7 @@ test('COLMAP text model through the file chooser → keyframes, departure shown;
 
   // Images per second re-times the capture: 90 images at 15 per second last 5.93 s.
   await dialog.getByRole('spinbutton', { name: 'Images per second' }).fill('15');
-  await dialog.getByRole('spinbutton', { name: 'Images per second' }).press('Enter');
+  await dialog.getByRole('spinbutton', { name: 'Images per second' }).blur();
   await expect(dialog).toContainText('90 frames at 15 fps, 0.00–5.93 s');
 
   const keyCount = Number(/^(\d+) keyframes/.exec((await fit.textContent()) ?? '')?.[1]);
