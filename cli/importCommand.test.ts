@@ -125,7 +125,7 @@ describe.runIf(python || inCi)('import CLI: capture cameras written by pycolmap'
     const parsed = parseDocumentText(f.written.get('sparse/0/project.json')!);
     if (!parsed.ok) throw new Error(parsed.reason);
     expect(parsed.document.settings.fps).toBe(30);
-    expect(f.out[0]).toMatch(/^wrote sparse\/0\/project\.json: \d+ keyframes from 60 frames at 30 fps \(1\.967 s\) of sparse\/0; worst deviation .*, within the tolerance 0\.005$/);
+    expect(f.out[0]).toMatch(/^wrote sparse\/0\/project\.json: \d+ keyframes from 60 frames at 30 fps \(1\.967 s\) of sparse\/0; worst deviation .*, within the tolerance 0\.01$/);
     expect(f.err.join('\n')).toMatch(/COLMAP model \(binary\): 60 registered images/);
     expect(f.err.join('\n')).toMatch(/the path departs from the raw poses by at most .* \(at frame_\d+\.jpg\), on average/);
 

@@ -17,7 +17,8 @@ import { DEFAULT_FIT_TOLERANCE } from '../web/headless/core/fit';
 import { LIMITS } from '../web/headless/model/document';
 import { errorMessage } from '../web/headless/model/errors';
 import { documentFileText } from '../web/headless/model/parseText';
-import { fitRecording, type KeyframeFitter } from '../web/headless/import/fitRecording';
+import { fitRecording } from '../web/headless/import/fitRecording';
+import { fitCapture, type CaptureFitter } from '../web/headless/import/captureFit';
 import { openRecordingFiles, type RecordingFile } from '../web/headless/import/openRecording';
 import { choosePoi } from '../web/headless/import/poi';
 import { EXIT_INVALID, EXIT_IO, EXIT_OK, coreOrExplained, eachArg, parsedOrExplained, positiveNumber, UsageError, wholeNumber } from './args';
@@ -29,7 +30,7 @@ export interface ImportIo {
   /** The file names in `path` when it is a folder, else null. */
   listFolder(path: string): string[] | null;
   writeFile(path: string, content: string): void;
-  loadCore(): KeyframeFitter;
+  loadCore(): CaptureFitter;
   out(line: string): void;
   err(line: string): void;
 }
@@ -126,7 +127,10 @@ export function runImport(argv: readonly string[], io: ImportIo): number {
     if (args.fps !== undefined && !source.capture) throw new UsageError('--fps is for a capture\'s cameras (COLMAP, transforms.json), which have no times');
     const rec = source.record(index, { gscUnitScale: args.unitScale, gscFovDeg: args.fovDeg, fps: args.fps });
     const poi = choosePoi(rec);
-    const fitted = fitRecording(core, rec, poi, { tolerance, maxKeys: args.maxKeys, scene: { kind: 'none' }, aspect: args.aspect });
+    const options = { tolerance, maxKeys: args.maxKeys, scene: { kind: 'none' as const }, aspect: args.aspect };
+    // A capture's cameras jitter: fitCapture also tries them smoothed (captureFit.ts).
+    const fitted = source.capture ? fitCapture(core, rec, poi, options) : { ...fitRecording(core, rec, poi, options), smoothing: 0 };
+    if (fitted.smoothing > 0) io.err(`note: fitted to the poses smoothed over ±${3 * fitted.smoothing} images (hand-held jitter)`);
     for (const note of rec.notes) io.err(`note: ${note}`);
     io.err(`note: ${poi.description}`);
     result = { rec, fitted };

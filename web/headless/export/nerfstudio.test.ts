@@ -44,7 +44,7 @@ describe('nerfstudio camera_path.json', () => {
       expect(near(column(m, 2), [1, 0, 0]), `z column ${column(m, 2)} (the camera looks down −z)`).toBe(true);
       expect(near(column(m, 1), [0, 1, 0]), `y column ${column(m, 1)}`).toBe(true);
       expect(near(column(m, 0), [0, 0, -1]), `x column ${column(m, 0)}`).toBe(true);
-      expect(column(m, 3)).toEqual([5, 0, 0]);
+      expect(near(column(m, 3), [5, 0, 0]), `eye ${column(m, 3)}`).toBe(true);
       expect(m.slice(12)).toEqual([0, 0, 0, 1]);
     }
     expect(path.camera_path[0]!.fov).toBeCloseTo(40, 12);

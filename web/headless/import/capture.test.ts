@@ -10,7 +10,8 @@ import { describe, expect, test } from 'vitest';
 import { loadCoreSync } from '../core/index';
 import { parseDocument } from '../model/document';
 import { CAPTURE_FIT_TOLERANCE } from './captureRecording';
-import { fitRecording, packRecording } from './fitRecording';
+import { packRecording } from './fitRecording';
+import { fitCapture } from './captureFit';
 import { openRecordingFiles, recordingFilesToRead, type RecordingFile } from './openRecording';
 import { choosePoi } from './poi';
 import type { Recording } from './recording';
@@ -28,11 +29,13 @@ const near = (a: Vec3, b: Vec3, eps = 1e-9) => Math.hypot(a[0] - b[0], a[1] - b[
 /** Fits `rec` (POI where the view rays converge, no scene) and measures the fitted path at every image against the raw pose. */
 function fitAndMeasure(rec: Recording, tolerance: number) {
   const poi = choosePoi(rec);
-  const { document, fit } = fitRecording(core, rec, poi, { tolerance, scene: { kind: 'none' }, aspect: 16 / 9 });
+  const { document, fit, smoothing } = fitCapture(core, rec, poi, { tolerance, scene: { kind: 'none' }, aspect: 16 / 9 });
   expect(parseDocument(document).ok, 'the import is a valid document').toBe(true);
   const times = Float64Array.from(rec.frames.map((f) => f.time));
   const path = recordedFromSamples(core.samplePath(document.keyframes, document.settings, times), document.settings.aspect);
-  return { document, fit, departure: max(core.cameraDeviations(path, packRecording(rec, poi), document.settings)) };
+  const departure = max(core.cameraDeviations(path, packRecording(rec, poi), document.settings));
+  expect(fit.worst, 'the fit reports its departure from the raw poses').toBeCloseTo(departure, 12);
+  return { document, fit, departure, smoothing };
 }
 
 function shuffled<T>(items: readonly T[]): T[] {
@@ -113,11 +116,17 @@ describe.runIf(python || inCi)('capture cameras written by pycolmap', () => {
     // Hand-held jitter: ±1 cm of a 4 m orbit and ±0.3° of aim, per image.
     const capture = writeCapture(python!, orbitSpec(300, { jitter: { position: 0.01, angleDeg: 0.3 } }));
     const rec = openRecordingFiles(capture.binary).record(0);
+    for (const tolerance of [1e-3, 5e-3, CAPTURE_FIT_TOLERANCE, 2e-2]) {
+      const m = fitAndMeasure(rec, tolerance);
+      console.log(`jittered orbit at tolerance ${tolerance}: 300 poses → ${m.fit.keys.length} keyframes (smoothing σ ${m.smoothing} frames), departure ${m.departure.toExponential(2)}`);
+    }
     const { fit, departure } = fitAndMeasure(rec, CAPTURE_FIT_TOLERANCE);
-    console.log(`jittered orbit: 300 poses → ${fit.keys.length} keyframes, departure ${departure.toExponential(2)}`);
     expect(departure).toBeLessThanOrEqual(CAPTURE_FIT_TOLERANCE * (1 + 1e-3));
-    // Tens, not hundreds: at most 60 (one per 5 images, 2 s at 30 fps); see CAPTURE_FIT_TOLERANCE.
-    expect(fit.keys.length).toBeLessThanOrEqual(60);
+    // Tens, not hundreds. The motion under the jitter is the clean orbit, which needs 5
+    // keyframes at 5e-3 (the test above); smoothing within the tolerance should recover about
+    // that, so 20 (4× the clean orbit, one keyframe per 15 images) bounds it with room for the
+    // jitter's own low frequencies. Without smoothing the same fit needs 300 → 174+ keyframes.
+    expect(fit.keys.length).toBeLessThanOrEqual(20);
     expect(fit.keys.length).toBeGreaterThanOrEqual(4);
   });
 });
@@ -129,7 +138,7 @@ describe('capture files that are not a model', () => {
       [[{ path: 'm/images.txt', bytes: utf8('1 1 0 0 0 0 0 0 1 a.png\n\n') }], /needs its cameras\.txt beside images\.txt/],
       [[{ path: 'm/images.bin', bytes: new Uint8Array([5, 0, 0, 0, 0, 0, 0, 0, 1, 2]) }, { path: 'm/cameras.bin', bytes: new Uint8Array(8) }], /images\.bin is truncated or not a COLMAP file: it declares 5 images/],
       [[{ path: 'm/cameras.txt', bytes: utf8('1 NOPE 1 1 1\n') }, { path: 'm/images.txt', bytes: utf8('') }], /unknown camera model "NOPE"/],
-      [[{ path: 'transforms.json', bytes: utf8('{"frames": [{"transform_matrix": [[1,0,0]]}]}') }], /transform_matrix must be 4 rows of 4 numbers/],
+      [[{ path: 'transforms.json', bytes: utf8('{"fl_x": 500, "w": 640, "h": 480, "frames": [{"transform_matrix": [[1,0,0]]}]}') }], /transform_matrix must be 4 rows of 4 numbers/],
       [[{ path: 'notes.txt', bytes: utf8('hello') }], /is not a COLMAP model file/],
     ];
     for (const [files, pattern] of cases) expect(() => openRecordingFiles(files), files.map((f) => f.path).join()).toThrow(pattern);

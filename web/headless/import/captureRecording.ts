@@ -22,14 +22,16 @@ import { orthonormalView, scale } from './vec';
 export const DEFAULT_CAPTURE_FPS = 30;
 
 /**
- * Default fitting tolerance for a capture's cameras, metric units (web/headless/core/fit.ts): about
- * 9.6 px on a 1920-px-wide frame. A hand-held capture jitters by more than the recordings'
- * default (0.48 px): an aim off by 0.3° at a 40° horizontal FOV moves the image by about
- * 0.3/40 ≈ 7.5e-3 of its width. Fitted within this tolerance the path smooths the jitter
- * (capture.test.ts: 300 jittered poses of an orbit → tens of keyframes) and stays within
- * it of every raw pose; the dialog shows the departure and lets the user tighten it.
+ * Default fitting tolerance for a capture's cameras, metric units (web/headless/core/fit.ts):
+ * about 19 px on a 1920-px-wide frame. A hand-held capture jitters by far more than the
+ * recordings' default (0.48 px): an aim off by 0.3° at a 65° horizontal FOV moves the image
+ * by 0.3/65 ≈ 4.6e-3 of its width, 1 cm at 4 m by about 2e-3. A path within 1e-2 of every
+ * raw pose can be smooth (captureFit.ts fits the smoothed poses): capture.test.ts measures
+ * 300 poses of an orbit jittered by ±1 cm and ±0.3° → 7 keyframes at 1e-2, where 5e-3 is
+ * below the jitter itself (174 keyframes that follow it). The dialog shows the departure
+ * and lets the user tighten it.
  */
-export const CAPTURE_FIT_TOLERANCE = 5e-3;
+export const CAPTURE_FIT_TOLERANCE = 1e-2;
 
 /** One capture camera: where it was, where it looked, what it saw. */
 export interface CaptureCamera {

@@ -4,6 +4,8 @@
  * its eye, POI, up and FOV; the recording's fps; the file's aspect when it has one.
  */
 import { packRecorded, type KeyframeFit } from '../core/fit';
+import { sampleCount, sampleOffset, sampleQuaternion, sampleTime, samplePoi } from '../core/layout';
+import { cameraForward, cameraUp } from '../export/pose';
 import { createDocument, LIMITS, type CameraDocument, type Keyframe, type SceneRef, type Settings } from '../model/document';
 import type { PoiChoice } from './poi';
 import type { Recording } from './recording';
@@ -59,4 +61,17 @@ export function fitRecording(core: KeyframeFitter, rec: Recording, poi: PoiChoic
     return { id: `k${k + 1}`, time: f.time, poi: add(poi.pois[index]!, scale(offset, 1 - depth)), eyeOffset: scale(offset, depth), up: f.up, fov: f.vfov * DEG, origin: 'user' };
   });
   return { document: { ...base, settings, keyframes }, fit };
+}
+
+/** Core samples (stride SAMPLE_STRIDE) as recorded cameras: POI = m, eye offset = −f·s·forward (exact at any zoom). */
+export function recordedFromSamples(samples: Float64Array, aspect: number): Float64Array {
+  return packRecorded(
+    Array.from({ length: sampleCount(samples) }, (_, i) => {
+      const q = sampleQuaternion(samples, i);
+      const vfov = samples[sampleOffset(i, 'vfov')]!;
+      const f = 1 / (2 * aspect * Math.tan(vfov / 2));
+      const s = samples[sampleOffset(i, 'scale')]!;
+      return { time: sampleTime(samples, i), poi: samplePoi(samples, i), offset: scale(cameraForward(q), -f * s), up: cameraUp(q), vfov };
+    }),
+  );
 }

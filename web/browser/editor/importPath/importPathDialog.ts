@@ -30,12 +30,13 @@ function pixels(metric: number): string {
 }
 
 /** How far the fitted path departs from the raw poses: worst and mean, and where the worst is. */
-export function departureText(rec: Recording, fit: KeyframeFit): string {
+export function departureText(rec: Recording, fit: KeyframeFit, smoothing = 0): string {
   const d = fit.deviations;
   const mean = d.reduce((a, b) => a + b, 0) / Math.max(1, d.length);
   const worst = rec.frames[fit.worstIndex];
   const where = worst ? ` at ${worst.image ? `image ${worst.image}` : `frame ${fit.worstIndex + 1}`} (${worst.time.toFixed(2)} s)` : '';
-  return `The path departs from the raw poses by at most ${fit.worst.toExponential(2)} (≈ ${pixels(fit.worst)})${where}, on average ${mean.toExponential(2)} (≈ ${pixels(mean)}).`;
+  const smoothed = smoothing > 0 ? ` Fitted to the poses smoothed over ±${3 * smoothing} images (the hand-held jitter).` : '';
+  return `The path departs from the raw poses by at most ${fit.worst.toExponential(2)} (≈ ${pixels(fit.worst)})${where}, on average ${mean.toExponential(2)} (≈ ${pixels(mean)}).${smoothed}`;
 }
 
 function numberField(label: string, value: number, min: number, max: number, onChange: (v: number) => void): HTMLElement {
@@ -91,7 +92,7 @@ export function openImportDialog(host: HTMLElement, session: ImportSession): voi
     } else {
       summary.textContent = '';
     }
-    departure.textContent = view.fit && rec ? departureText(rec, view.fit) : '';
+    departure.textContent = view.fit && rec ? departureText(rec, view.fit, view.smoothing) : '';
     importButton.disabled = view.fit === null;
   };
 

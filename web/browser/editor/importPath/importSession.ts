@@ -10,6 +10,7 @@ import { DEFAULT_FOV, LIMITS } from '../../../headless/model/document';
 import { errorMessage } from '../../../headless/model/errors';
 import { METRES_TO_GAIA_IU } from '../../../headless/export/gsc';
 import { fitRecording, packRecording } from '../../../headless/import/fitRecording';
+import { fitCapture } from '../../../headless/import/captureFit';
 import type { RecordingSource } from '../../../headless/import/openRecording';
 import { choosePoi, type PoiChoice } from '../../../headless/import/poi';
 import type { Recording } from '../../../headless/import/recording';
@@ -25,6 +26,8 @@ export interface SessionView {
   fit: KeyframeFit | null;
   /** Why there is nothing to import (an unreadable recording, cameras the core rejects). */
   problem: string | null;
+  /** σ (frames) of the smoothing the capture fit used; 0: none. */
+  smoothing: number;
 }
 
 export interface SessionSettings {
@@ -54,6 +57,7 @@ export class ImportSession {
   private packed: Float64Array | null = null;
   private fit: KeyframeFit | null = null;
   private problem: string | null = null;
+  private smoothing = 0;
   private readonly scene;
   private readonly aspect: number;
   private open = true;
@@ -75,7 +79,7 @@ export class ImportSession {
   }
 
   get view(): SessionView {
-    return { recording: this.recording, poi: this.poi, fit: this.fit, problem: this.problem };
+    return { recording: this.recording, poi: this.poi, fit: this.fit, problem: this.problem, smoothing: this.smoothing };
   }
 
   /** Reads the chosen recording and its POIs (after a change of camera or .gsc assumptions), then fits. */
@@ -99,9 +103,12 @@ export class ImportSession {
     const { editor } = this.commands;
     if (!this.recording || !this.poi || !this.packed || !editor.core) return this.view;
     try {
-      const fitted = fitRecording(editor.core, this.recording, this.poi, {
-        tolerance: this.settings.tolerance, maxKeys: this.settings.maxKeys, scene: this.scene, aspect: this.aspect,
-      }, this.packed);
+      const options = { tolerance: this.settings.tolerance, maxKeys: this.settings.maxKeys, scene: this.scene, aspect: this.aspect };
+      // A capture's cameras jitter: fitCapture also tries them smoothed (captureFit.ts).
+      const fitted = this.source.capture
+        ? fitCapture(editor.core, this.recording, this.poi, options)
+        : { ...fitRecording(editor.core, this.recording, this.poi, options, this.packed), smoothing: 0 };
+      this.smoothing = fitted.smoothing;
       this.fit = fitted.fit;
       this.problem = null;
       editor.history.update(() => fitted.document);
