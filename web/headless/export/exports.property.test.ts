@@ -16,6 +16,7 @@ import { base64ToBytes } from './base64';
 import { parseBakedCsv, parseBakedJson } from './baked';
 import { EXPORT_FORMATS, ExportLimitError, exportDocument, previewExport, type ExportFormat, type ExportResult } from './exportDocument';
 import { parseGsc } from './gsc';
+import { parseNerfstudioCameraPath } from './nerfstudio';
 import { documentData, mutate, mutation } from './testing/arbitraries';
 
 const core = loadTestCore();
@@ -68,6 +69,11 @@ function outputProblems(format: ExportFormat, result: ExportResult): string[] {
     const baked = parseBakedJson(text);
     if (!baked.ok) problems.push(`json: ${baked.message}`);
     jsonNumbers(JSON.parse(text), 'json', problems);
+  } else if (format === 'nerfstudio') {
+    const path = parseNerfstudioCameraPath(text);
+    if (!path.ok) problems.push(`nerfstudio: ${path.message}`);
+    else if (path.path.camera_path.length !== result.frames) problems.push(`nerfstudio has ${path.path.camera_path.length} cameras for ${result.frames} frames`);
+    jsonNumbers(JSON.parse(text), 'nerfstudio', problems);
   } else {
     const gsc = parseGsc(text);
     if (!gsc.ok) problems.push(`gsc: ${gsc.message}`);

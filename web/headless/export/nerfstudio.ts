@@ -18,7 +18,7 @@
  * exactly the rotation of the three.js camera quaternion of our samples. `fov` is the
  * **vertical** FOV in degrees (ns-render: `focal = 0.5·render_height / tan(fov/2)`), `aspect`
  * width / height. A keyframe's `override_transition_sec` is the time from the previous
- * keyframe to it (the first keyframe has none). ns-render renders `camera_path` (our path,
+ * keyframe to it (the first keyframe's is disabled). ns-render renders `camera_path` (our path,
  * one camera per exported frame); the keyframes are for nerfstudio's viewer ("Load Path"),
  * which interpolates them its own way. Coordinates are the world's numbers: to render on a
  * nerfstudio model they must be in its dataparser's coordinates, as its exported splat is.
@@ -116,14 +116,17 @@ function head(samples: Float64Array, o: NerfstudioOptions): Omit<NerfstudioCamer
   const { width, height } = checkOptions(o);
   const n = sampleCount(samples);
   const transitions = o.keys.slice(1).map((k, i) => k.time - o.keys[i]!.time);
+  const defaultTransition = transitions.length > 0 ? transitions.reduce((a, b) => a + b, 0) / transitions.length : 1;
+  // The first keyframe has no transition (it would be the loop's): disabled, with the default
+  // as its value (nerfstudio writes null there; a number keeps every value of the file finite).
   const keyframes = o.keys.map((k, i) => ({
     matrix: keyMatrix(k), fov: k.fovDeg, aspect: o.aspect,
-    override_transition_enabled: i > 0, override_transition_sec: i > 0 ? transitions[i - 1]! : null,
+    override_transition_enabled: i > 0, override_transition_sec: i > 0 ? transitions[i - 1]! : defaultTransition,
   }));
   return {
     camera_type: 'perspective', render_width: width, render_height: height, fps: o.fps, seconds: n / o.fps,
     is_cycle: false, smoothness_value: 0, default_fov: o.keys[0]?.fovDeg ?? (n > 0 ? degrees(poseAt(samples, 0).vfovRad) : 50),
-    default_transition_sec: transitions.length > 0 ? transitions.reduce((a, b) => a + b, 0) / transitions.length : 1,
+    default_transition_sec: defaultTransition,
     keyframes,
   };
 }
