@@ -16,7 +16,7 @@ import { expect, test, type Page } from '@playwright/test';
 import { decodeFrame, probe, requireFfmpeg } from './media';
 import { decodePng, type Image } from './pixels';
 import { boxesGltf, lookDocument, serveScene, type Box } from './lookScene';
-import type { PageRenderInput } from '../web/browser/renderPage/renderPage';
+import type { PageRenderInput } from '../web/headless/renderOptions/renderPageApi';
 import type { RenderLook } from '../web/headless/renderOptions/renderLook';
 
 const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..');

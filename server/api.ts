@@ -1,36 +1,43 @@
 /**
- * The share API (all JSON except scene bytes; every route is same-origin only):
- *
- *   GET    /api/info                 service name, API version, limits (the editor's service check)
- *   HEAD   /api/scenes/<sha256>      200 when the server holds the scene (a publish skips the upload)
- *   PUT    /api/scenes/<sha256>      upload a scene (raw glTF/GLB bytes; the hash must match)
- *   GET    /api/scenes/<sha256>      the scene bytes (as an attachment, sandboxed)
- *   POST   /api/shots                publish a camera document → id, link, delete token
- *   GET    /api/shots/<id>           a published shot: document and scene reference
- *   DELETE /api/shots/<id>           delete (Authorization: Bearer <delete token>)
+ * The share server's API (routes, names and answers declared in
+ * web/headless/publish/shareServerApi.ts, which the editor's client imports too): the
+ * routes under /api/, with rate limits and same-origin checks.
  */
 import type { IncomingMessage, ServerResponse } from 'node:http';
 import type { ServerLimits } from './config';
 import { SHA256_HEX_PATTERN, SHOT_ID_PATTERN } from './ids';
-import { bearerToken, declaredLength, readText, requireSameOrigin, sendEmpty, sendJson, SANDBOX_HEADERS, SECURITY_HEADERS } from './httpKit';
-import { Problem, formatBytes } from './problem';
+import { bearerToken, declaredLength, readText, requireSameOrigin, sendEmpty, sendJson, SANDBOX_HEADERS, SECURITY_HEADERS, type OriginPolicy } from './httpKit';
+import { Problem, UNAVAILABLE_RETRY_SECONDS, formatOverLimit } from './problem';
 import { RateLimiter } from './rateLimit';
 import { unknownShot, type ShotService } from './shotService';
-
-export const SERVICE_NAME = 'optflowcam-share';
-export const API_VERSION = 1;
+import {
+  API_HEALTH_PATH,
+  API_INFO_PATH,
+  API_SHOTS_PATH,
+  apiScenePath,
+  apiShotPath,
+  playerPath,
+  SHARE_API_VERSION,
+  SHARE_SERVICE_NAME,
+  shotPath,
+  type HealthResponse,
+  type PublishResult,
+  type SceneUploadResponse,
+  type ShareServiceInfo,
+  type ShotResponse,
+} from '../web/headless/publish/shareServerApi';
 
 export type RequestKind = 'read' | 'upload' | 'publish';
 
-/** Where the editor opens a shot, and its player view. */
-export const shotPath = (id: string) => `/s/${id}`;
-
 export class ShareApi {
   private readonly limiters: Record<RequestKind, RateLimiter>;
+  /** Set when the server is shutting down: the health check then fails so load balancers move on. */
+  stopping = false;
 
   constructor(
     private readonly service: ShotService,
     private readonly limits: ServerLimits,
+    private readonly origins: OriginPolicy,
   ) {
     this.limiters = { read: new RateLimiter(limits.read), upload: new RateLimiter(limits.upload), publish: new RateLimiter(limits.publish) };
   }
@@ -38,12 +45,19 @@ export class ShareApi {
   /** Handles a request under /api/. `client` identifies the sender for rate limits. */
   async handle(req: IncomingMessage, res: ServerResponse, path: string, client: string): Promise<void> {
     const method = req.method ?? 'GET';
-    if (path === '/api/info') {
+    if (path === API_INFO_PATH) {
       this.allow(method, ['GET', 'HEAD']);
       this.limit('read', client);
-      return sendJson(res, 200, { service: SERVICE_NAME, apiVersion: API_VERSION, limits: { maxSceneBytes: this.limits.maxSceneBytes, maxDocumentBytes: this.limits.maxDocumentBytes } });
+      return sendJson(res, 200, { service: SHARE_SERVICE_NAME, apiVersion: SHARE_API_VERSION, limits: { maxSceneBytes: this.limits.maxSceneBytes, maxDocumentBytes: this.limits.maxDocumentBytes } } satisfies ShareServiceInfo);
     }
-    if (path === '/api/shots') {
+    if (path === API_HEALTH_PATH) {
+      this.allow(method, ['GET', 'HEAD']);
+      const health = await this.service.health();
+      const ok = health.database === 'ok' && health.store === 'ok' && !this.stopping;
+      const body: HealthResponse = { status: this.stopping ? 'stopping' : ok ? 'ok' : 'unavailable', ...health };
+      return sendJson(res, ok ? 200 : 503, body, ok ? {} : { 'Retry-After': String(UNAVAILABLE_RETRY_SECONDS) });
+    }
+    if (path === API_SHOTS_PATH) {
       this.allow(method, ['POST']);
       return this.publish(req, res, client);
     }
@@ -80,10 +94,10 @@ export class ShareApi {
   }
 
   private async putScene(req: IncomingMessage, res: ServerResponse, sha256: string, client: string): Promise<void> {
-    requireSameOrigin(req);
+    requireSameOrigin(req, this.origins);
     this.limit('upload', client);
     const stored = await this.service.putScene(sha256, req as AsyncIterable<Uint8Array>, declaredLength(req));
-    sendJson(res, stored.created ? 201 : 200, { sha256, bytes: stored.bytes, format: stored.format, created: stored.created, url: `/api/scenes/${sha256}` });
+    sendJson(res, stored.created ? 201 : 200, { sha256, bytes: stored.bytes, format: stored.format, created: stored.created, url: apiScenePath(sha256) } satisfies SceneUploadResponse);
   }
 
   private async getScene(req: IncomingMessage, res: ServerResponse, sha256: string): Promise<void> {
@@ -114,12 +128,15 @@ export class ShareApi {
   }
 
   private async publish(req: IncomingMessage, res: ServerResponse, client: string): Promise<void> {
-    requireSameOrigin(req);
+    requireSameOrigin(req, this.origins);
     const type = req.headers['content-type'] ?? '';
     if (!/^application\/json\s*(;|$)/i.test(type)) throw new Problem(415, 'not-json', `A camera document must be sent as application/json (got ${type.slice(0, 60) || 'no Content-Type'}).`);
     this.limit('publish', client);
     const max = this.limits.maxDocumentBytes;
-    const text = await readText(req, max, (bytes) => new Problem(413, 'document-too-large', `The camera document is ${bytes === undefined ? `more than ${formatBytes(max)}` : formatBytes(bytes)}; this server accepts documents up to ${formatBytes(max)} (its --max-document).`, { maxBytes: max }));
+    const text = await readText(req, max, (bytes) => {
+      const shown = formatOverLimit(bytes, max);
+      return new Problem(413, 'document-too-large', `The camera document is ${shown.size}; this server accepts documents up to ${shown.max} (its --max-document).`, { maxBytes: max });
+    });
     const published = await this.service.publish(text);
     const url = shotPath(published.id);
     sendJson(
@@ -129,11 +146,11 @@ export class ShareApi {
         id: published.id,
         createdAt: new Date(published.createdAt).toISOString(),
         url,
-        playerUrl: `${url}?player`,
+        playerUrl: playerPath(published.id),
         deleteToken: published.deleteToken,
         deleteUrl: `${url}#delete=${published.deleteToken}`,
-      },
-      { Location: `/api/shots/${published.id}` },
+      } satisfies PublishResult,
+      { Location: apiShotPath(published.id) },
     );
   }
 
@@ -145,14 +162,14 @@ export class ShareApi {
       id,
       createdAt: new Date(shot.createdAt).toISOString(),
       url,
-      playerUrl: `${url}?player`,
+      playerUrl: playerPath(id),
       document: shot.document,
-      scene: shot.scene && { ...shot.scene, url: `/api/scenes/${shot.scene.sha256}` },
-    });
+      scene: shot.scene && { ...shot.scene, url: apiScenePath(shot.scene.sha256) },
+    } satisfies ShotResponse);
   }
 
   private async deleteShot(req: IncomingMessage, res: ServerResponse, id: string, client: string): Promise<void> {
-    requireSameOrigin(req);
+    requireSameOrigin(req, this.origins);
     this.limit('publish', client);
     await this.service.deleteShot(id, bearerToken(req));
     sendEmpty(res, 204);

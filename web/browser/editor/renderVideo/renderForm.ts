@@ -10,7 +10,7 @@
 import { el } from '../../ui/dom';
 import { renderSettingsOf, RENDER_LIMITS, type RenderSettings } from '../../../headless/model/renderSettings';
 import { sizeRefusal, type FormatAvailability } from '../../render/shot/encoderSupport';
-import type { RenderRequest } from '../../render/shot/renderRequest';
+import type { RenderRequest } from '../../../headless/renderOptions/renderRequest';
 import { describeLook, drawsPerFrame, lookOf, lookProblem } from '../../../headless/renderOptions/renderLook';
 import { renderField as field, RenderLookFields } from './renderLookFields';
 import {
