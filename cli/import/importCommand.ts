@@ -130,7 +130,7 @@ export function runImport(argv: readonly string[], io: ImportIo): number {
     const options = { tolerance, maxKeys: args.maxKeys, scene: { kind: 'none' as const }, aspect: args.aspect };
     // A capture's cameras jitter: fitCapture also tries them smoothed (captureFit.ts).
     const fitted = source.capture ? fitCapture(core, rec, poi, options) : { ...fitRecording(core, rec, poi, options), smoothing: 0 };
-    if (fitted.smoothing > 0) io.err(`note: fitted to the poses smoothed over ±${3 * fitted.smoothing} images (hand-held jitter)`);
+    if (fitted.smoothing > 0) io.err(`note: fitted to the poses smoothed over ±${3 * fitted.smoothing} images (fewer keyframes within the tolerance)`);
     for (const note of rec.notes) io.err(`note: ${note}`);
     io.err(`note: ${poi.description}`);
     result = { rec, fitted };

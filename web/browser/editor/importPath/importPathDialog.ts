@@ -35,7 +35,7 @@ export function departureText(rec: Recording, fit: KeyframeFit, smoothing = 0): 
   const mean = d.reduce((a, b) => a + b, 0) / Math.max(1, d.length);
   const worst = rec.frames[fit.worstIndex];
   const where = worst ? ` at ${worst.image ? `image ${worst.image}` : `frame ${fit.worstIndex + 1}`} (${worst.time.toFixed(2)} s)` : '';
-  const smoothed = smoothing > 0 ? ` Fitted to the poses smoothed over ±${3 * smoothing} images (the hand-held jitter).` : '';
+  const smoothed = smoothing > 0 ? ` Fitted to the poses smoothed over ±${3 * smoothing} images (fewer keyframes within the tolerance).` : '';
   return `The path departs from the raw poses by at most ${fit.worst.toExponential(2)} (≈ ${pixels(fit.worst)})${where}, on average ${mean.toExponential(2)} (≈ ${pixels(mean)}).${smoothed}`;
 }
 
