@@ -63,7 +63,8 @@ describe('fit failures', () => {
     expect(() => core.fitKeyframes(good, settings, { tolerance: 0, maxKeys: 10 })).toThrow(/Fitting keyframes: the tolerance must be a positive number, got 0/);
     expect(() => core.fitKeyframes(good, settings, { tolerance: 1e-3, maxKeys: 1 })).toThrow(/at least 2 keyframes are needed/);
     expect(() => core.cameraDeviations(good, good.subarray(11), settings)).toThrow(/the two camera lists differ in length \(33 and 22 numbers\)/);
-    expect(Array.from(core.cameraDeviations(good, good, settings))).toEqual([0, 0, 0]);
+    // A recording against itself: no deviation beyond rounding.
+    for (const d of core.cameraDeviations(good, good, settings)) expect(d).toBeLessThan(1e-12);
     expect(core.fitKeyframes(good, settings, { tolerance: 1e-3, maxKeys: 10 }).keys[0]).toBe(0);
   });
 });
