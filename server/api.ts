@@ -6,11 +6,12 @@
 import type { IncomingMessage, ServerResponse } from 'node:http';
 import type { ServerLimits } from './config';
 import { SHA256_HEX_PATTERN, SHOT_ID_PATTERN } from './ids';
-import { bearerToken, declaredLength, readText, requireSameOrigin, sendEmpty, sendJson, SANDBOX_HEADERS, SECURITY_HEADERS } from './httpKit';
-import { Problem, formatBytes } from './problem';
+import { bearerToken, declaredLength, readText, requireSameOrigin, sendEmpty, sendJson, SANDBOX_HEADERS, SECURITY_HEADERS, type OriginPolicy } from './httpKit';
+import { Problem, UNAVAILABLE_RETRY_SECONDS, formatOverLimit } from './problem';
 import { RateLimiter } from './rateLimit';
 import { unknownShot, type ShotService } from './shotService';
 import {
+  API_HEALTH_PATH,
   API_INFO_PATH,
   API_SHOTS_PATH,
   apiScenePath,
@@ -19,6 +20,7 @@ import {
   SHARE_API_VERSION,
   SHARE_SERVICE_NAME,
   shotPath,
+  type HealthResponse,
   type PublishResult,
   type SceneUploadResponse,
   type ShareServiceInfo,
@@ -29,10 +31,13 @@ export type RequestKind = 'read' | 'upload' | 'publish';
 
 export class ShareApi {
   private readonly limiters: Record<RequestKind, RateLimiter>;
+  /** Set when the server is shutting down: the health check then fails so load balancers move on. */
+  stopping = false;
 
   constructor(
     private readonly service: ShotService,
     private readonly limits: ServerLimits,
+    private readonly origins: OriginPolicy,
   ) {
     this.limiters = { read: new RateLimiter(limits.read), upload: new RateLimiter(limits.upload), publish: new RateLimiter(limits.publish) };
   }
@@ -44,6 +49,13 @@ export class ShareApi {
       this.allow(method, ['GET', 'HEAD']);
       this.limit('read', client);
       return sendJson(res, 200, { service: SHARE_SERVICE_NAME, apiVersion: SHARE_API_VERSION, limits: { maxSceneBytes: this.limits.maxSceneBytes, maxDocumentBytes: this.limits.maxDocumentBytes } } satisfies ShareServiceInfo);
+    }
+    if (path === API_HEALTH_PATH) {
+      this.allow(method, ['GET', 'HEAD']);
+      const health = await this.service.health();
+      const ok = health.database === 'ok' && health.store === 'ok' && !this.stopping;
+      const body: HealthResponse = { status: this.stopping ? 'stopping' : ok ? 'ok' : 'unavailable', ...health };
+      return sendJson(res, ok ? 200 : 503, body, ok ? {} : { 'Retry-After': String(UNAVAILABLE_RETRY_SECONDS) });
     }
     if (path === API_SHOTS_PATH) {
       this.allow(method, ['POST']);
@@ -82,7 +94,7 @@ export class ShareApi {
   }
 
   private async putScene(req: IncomingMessage, res: ServerResponse, sha256: string, client: string): Promise<void> {
-    requireSameOrigin(req);
+    requireSameOrigin(req, this.origins);
     this.limit('upload', client);
     const stored = await this.service.putScene(sha256, req as AsyncIterable<Uint8Array>, declaredLength(req));
     sendJson(res, stored.created ? 201 : 200, { sha256, bytes: stored.bytes, format: stored.format, created: stored.created, url: apiScenePath(sha256) } satisfies SceneUploadResponse);
@@ -116,12 +128,15 @@ export class ShareApi {
   }
 
   private async publish(req: IncomingMessage, res: ServerResponse, client: string): Promise<void> {
-    requireSameOrigin(req);
+    requireSameOrigin(req, this.origins);
     const type = req.headers['content-type'] ?? '';
     if (!/^application\/json\s*(;|$)/i.test(type)) throw new Problem(415, 'not-json', `A camera document must be sent as application/json (got ${type.slice(0, 60) || 'no Content-Type'}).`);
     this.limit('publish', client);
     const max = this.limits.maxDocumentBytes;
-    const text = await readText(req, max, (bytes) => new Problem(413, 'document-too-large', `The camera document is ${bytes === undefined ? `more than ${formatBytes(max)}` : formatBytes(bytes)}; this server accepts documents up to ${formatBytes(max)} (its --max-document).`, { maxBytes: max }));
+    const text = await readText(req, max, (bytes) => {
+      const shown = formatOverLimit(bytes, max);
+      return new Problem(413, 'document-too-large', `The camera document is ${shown.size}; this server accepts documents up to ${shown.max} (its --max-document).`, { maxBytes: max });
+    });
     const published = await this.service.publish(text);
     const url = shotPath(published.id);
     sendJson(
@@ -154,7 +169,7 @@ export class ShareApi {
   }
 
   private async deleteShot(req: IncomingMessage, res: ServerResponse, id: string, client: string): Promise<void> {
-    requireSameOrigin(req);
+    requireSameOrigin(req, this.origins);
     this.limit('publish', client);
     await this.service.deleteShot(id, bearerToken(req));
     sendEmpty(res, 204);

@@ -37,8 +37,8 @@ interface Room {
 }
 
 const HEADLESS = 'web/headless/';
-/** The share server runs on Node: its platform modules and the embedded database, never the DOM. */
-const SERVER_PACKAGES = ['better-sqlite3', 'node:crypto', 'node:fs', 'node:fs/promises', 'node:http', 'node:net', 'node:os', 'node:path'];
+/** The share server runs on Node: its platform modules, the embedded database and the clients of the shared backends (PostgreSQL, S3), never the DOM. */
+const SERVER_PACKAGES = ['@aws-sdk/client-s3', 'better-sqlite3', 'node:crypto', 'node:fs', 'node:fs/promises', 'node:http', 'node:net', 'node:os', 'node:path', 'pg'];
 const SHARED = ['web/browser/render/', 'web/browser/share/', 'web/browser/ui/'];
 
 /** The rooms, most specific prefix first. */

@@ -5,6 +5,7 @@
  * every route is same-origin only:
  *
  *   GET    /api/info                 service name, API version, limits (the editor's service check)
+ *   GET    /api/health               200 when the database and the scene store answer, else 503 (load balancers)
  *   HEAD   /api/scenes/<sha256>      200 when the server holds the scene (a publish skips the upload)
  *   PUT    /api/scenes/<sha256>      upload a scene (raw glTF/GLB bytes; the hash must match)
  *   GET    /api/scenes/<sha256>      the scene bytes (as an attachment, sandboxed)
@@ -25,6 +26,7 @@ export const SHARE_API_META_NAME = 'optflowcam-share-api';
 export const SHARE_API_MARKER = `<meta name="${SHARE_API_META_NAME}" content="/api/">`;
 
 export const API_INFO_PATH = '/api/info';
+export const API_HEALTH_PATH = '/api/health';
 export const API_SHOTS_PATH = '/api/shots';
 export const apiScenePath = (sha256: string) => `/api/scenes/${sha256}`;
 export const apiShotPath = (id: string) => `/api/shots/${encodeURIComponent(id)}`;
@@ -41,6 +43,13 @@ export interface ShareServiceInfo {
   service: typeof SHARE_SERVICE_NAME;
   apiVersion: number;
   limits: { maxSceneBytes: number; maxDocumentBytes: number };
+}
+
+/** `GET /api/health` (200 when `status` is 'ok', else 503 with Retry-After). Each part: 'ok' or 'unreachable'. */
+export interface HealthResponse {
+  status: 'ok' | 'unavailable' | 'stopping';
+  database: string;
+  store: string;
 }
 
 /** `PUT /api/scenes/<sha256>` (201 when stored now, 200 when the server already held it). */

@@ -10,9 +10,11 @@ import { DEFAULT_FOV, LIMITS } from '../../../headless/model/document';
 import { errorMessage } from '../../../headless/model/errors';
 import { METRES_TO_GAIA_IU } from '../../../headless/export/gsc';
 import { fitRecording, packRecording } from '../../../headless/import/fitRecording';
+import { fitCapture } from '../../../headless/import/captureFit';
 import type { RecordingSource } from '../../../headless/import/openRecording';
 import { choosePoi, type PoiChoice } from '../../../headless/import/poi';
 import type { Recording } from '../../../headless/import/recording';
+import { CAPTURE_FIT_TOLERANCE, DEFAULT_CAPTURE_FPS } from '../../../headless/import/captureRecording';
 import type { Commands } from '../commands';
 import { sceneContext } from './sceneSurface';
 import type { RecordedGhost } from './recordedGhost';
@@ -24,6 +26,8 @@ export interface SessionView {
   fit: KeyframeFit | null;
   /** Why there is nothing to import (an unreadable recording, cameras the core rejects). */
   problem: string | null;
+  /** σ (frames) of the smoothing the capture fit used; 0: none. */
+  smoothing: number;
 }
 
 export interface SessionSettings {
@@ -33,6 +37,8 @@ export interface SessionSettings {
   unitsPerIu: number;
   tolerance: number;
   maxKeys: number;
+  /** Captures: image i at i / fps. */
+  fps: number;
 }
 
 export const DEFAULT_SESSION: Readonly<SessionSettings> = Object.freeze({
@@ -41,6 +47,7 @@ export const DEFAULT_SESSION: Readonly<SessionSettings> = Object.freeze({
   unitsPerIu: 1 / METRES_TO_GAIA_IU,
   tolerance: DEFAULT_FIT_TOLERANCE,
   maxKeys: LIMITS.maxKeyframes,
+  fps: DEFAULT_CAPTURE_FPS,
 });
 
 export class ImportSession {
@@ -50,6 +57,7 @@ export class ImportSession {
   private packed: Float64Array | null = null;
   private fit: KeyframeFit | null = null;
   private problem: string | null = null;
+  private smoothing = 0;
   private readonly scene;
   private readonly aspect: number;
   private open = true;
@@ -61,6 +69,8 @@ export class ImportSession {
     private readonly ghost: RecordedGhost,
   ) {
     const { editor } = commands;
+    // A hand-held capture jitters: its default tolerance smooths that (captureRecording.ts).
+    if (source.capture) this.settings.tolerance = CAPTURE_FIT_TOLERANCE;
     this.scene = editor.doc.scene;
     this.aspect = editor.doc.settings.aspect;
     editor.setState({ playing: false, selectedId: null });
@@ -69,14 +79,14 @@ export class ImportSession {
   }
 
   get view(): SessionView {
-    return { recording: this.recording, poi: this.poi, fit: this.fit, problem: this.problem };
+    return { recording: this.recording, poi: this.poi, fit: this.fit, problem: this.problem, smoothing: this.smoothing };
   }
 
   /** Reads the chosen recording and its POIs (after a change of camera or .gsc assumptions), then fits. */
   prepare(): SessionView {
     const s = this.settings;
     try {
-      this.recording = this.source.record(s.choice, { gscFovDeg: s.fovDeg, gscUnitScale: 1 / s.unitsPerIu });
+      this.recording = this.source.record(s.choice, { gscFovDeg: s.fovDeg, gscUnitScale: 1 / s.unitsPerIu, fps: s.fps });
       this.poi = choosePoi(this.recording, sceneContext(this.commands.viewport.content, this.recording));
       this.packed = packRecording(this.recording, this.poi);
       this.problem = null;
@@ -93,9 +103,12 @@ export class ImportSession {
     const { editor } = this.commands;
     if (!this.recording || !this.poi || !this.packed || !editor.core) return this.view;
     try {
-      const fitted = fitRecording(editor.core, this.recording, this.poi, {
-        tolerance: this.settings.tolerance, maxKeys: this.settings.maxKeys, scene: this.scene, aspect: this.aspect,
-      }, this.packed);
+      const options = { tolerance: this.settings.tolerance, maxKeys: this.settings.maxKeys, scene: this.scene, aspect: this.aspect };
+      // A capture's cameras jitter: fitCapture also tries them smoothed (captureFit.ts).
+      const fitted = this.source.capture
+        ? fitCapture(editor.core, this.recording, this.poi, options)
+        : { ...fitRecording(editor.core, this.recording, this.poi, options, this.packed), smoothing: 0 };
+      this.smoothing = fitted.smoothing;
       this.fit = fitted.fit;
       this.problem = null;
       editor.history.update(() => fitted.document);
