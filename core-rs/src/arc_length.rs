@@ -77,7 +77,7 @@ struct Grid {
 /// # Errors
 /// Where the path leaves the range of `f64` (`crate::limits`).
 pub fn measure_arc_length(path: &CameraPath) -> Result<ArcLengthTable, UserError> {
-    let knots: Vec<f64> = path.user_keys().iter().map(|k| k.time).collect();
+    let knots: Vec<f64> = path.knots().to_vec();
     let times = initial_grid(&knots);
     let mut grid = Grid { nodes: cameras(path, &times)?, mids: cameras(path, &midpoints(&times))?, times };
     let mut speeds = interval_speeds(&grid, &knots);

@@ -211,7 +211,19 @@ pub struct Repair {
 /// Where the path leaves the range of `f64` (`crate::limits`), before or
 /// after an insertion; keyframes are named as the caller numbered them.
 pub fn repair_gaps(keys: &[Camera], knots: &[f64], rho: f64) -> Result<Repair, UserError> {
-    let mut spline = CatmullRom::new(keys, knots, rho);
+    repair_spline_gaps(CatmullRom::new(keys, knots, rho))
+}
+
+/// [`repair_gaps`] for a spline as built, open or closed (`CatmullRom::closed`:
+/// the closing segment is repaired like any other, its keyframes inserted
+/// before the closing copy). [`Repair::keys`] and [`Repair::knots`] are the
+/// spline's (a closed one's end with the first keyframe again at the loop end).
+///
+/// # Errors
+/// As [`repair_gaps`].
+pub fn repair_spline_gaps(mut spline: CatmullRom) -> Result<Repair, UserError> {
+    let original = spline.knots().to_vec();
+    let knots = original.as_slice();
     let mut cache = GapCache::new(spline.segment_count());
     let mut inserted = Vec::new();
     for pass in 0..=MAX_REPAIR_PASSES {

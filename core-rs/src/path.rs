@@ -8,6 +8,17 @@
 //! with a scalar Barry–Goldman Catmull-Rom on the same knots for the spline
 //! methods, piecewise linearly for the piecewise methods.
 //!
+//! # Closed paths
+//!
+//! [`CameraPath::closed`] joins the last keyframe back to the first over a
+//! closing interval (seconds, the caller's: the document stores it). The
+//! path then runs from the first keyframe time to the *loop end*, last time +
+//! closing interval, where it is at the first keyframe again. OptFlowCam and
+//! the FOV use the periodic spline (`crate::spline`, C¹ across the seam); the
+//! piecewise methods and the Euclidean Catmull-Rom get the first keyframe
+//! again at the loop end (continuous, not smooth there — they are the
+//! comparison baselines). An edit of a closed path sets up the whole path again.
+//!
 //! # Sample layout ([`SAMPLE_STRIDE`] = 13 `f64` per sample)
 //!
 //! | offset | 0 | 1–3 | 4–6 | 7–10 | 11 | 12 |
@@ -106,6 +117,9 @@ pub struct CameraPath {
     euclidean: Option<EuclideanCatmullRom>,
     /// The FOV when every keyframe has the same (the common case, no per-sample work).
     constant_vfov: Option<f64>,
+    /// A closed path's closing interval (seconds); `knots`, `keys`, `key_f`
+    /// and `lens` then end with the first keyframe again at the loop end.
+    closing: Option<f64>,
 }
 
 impl CameraPath {
@@ -113,16 +127,62 @@ impl CameraPath {
     /// times, `poi ≠ eye`, `up ∦ view`, `vfov ∈ (0, π)`, `aspect > 0`, `rho > 0`.
     #[must_use]
     pub fn new(keys: &[UserKey], method: Method, rho: f64, aspect: f64) -> Self {
-        let knots: Vec<f64> = keys.iter().map(|k| k.time).collect();
-        let key_f: Vec<f64> = keys.iter().map(|k| focal_from_vfov(k.vfov, aspect)).collect();
-        let cams: Vec<Camera> =
+        Self::build(keys, method, rho, aspect, None)
+    }
+
+    /// The closed path (module docs): as [`Self::new`], joined from the last
+    /// keyframe back to the first over `closing` seconds (finite, > 0).
+    #[must_use]
+    pub fn closed(keys: &[UserKey], method: Method, rho: f64, aspect: f64, closing: f64) -> Self {
+        debug_assert!(closing > 0.0 && closing.is_finite());
+        Self::build(keys, method, rho, aspect, Some(closing))
+    }
+
+    fn build(keys: &[UserKey], method: Method, rho: f64, aspect: f64, closing: Option<f64>) -> Self {
+        let mut knots: Vec<f64> = keys.iter().map(|k| k.time).collect();
+        let mut key_f: Vec<f64> = keys.iter().map(|k| focal_from_vfov(k.vfov, aspect)).collect();
+        let mut cams: Vec<Camera> =
             keys.iter().zip(&key_f).map(|(k, &f)| Camera::from_offset(k.poi, k.offset, k.up, f)).collect();
-        let lens = keys.iter().map(|k| lens_of(k.vfov)).collect();
-        let spline = (method == Method::OptFlowCam).then(|| CatmullRom::new(&cams, &knots, rho));
+        let mut lens: Vec<f64> = keys.iter().map(|k| lens_of(k.vfov)).collect();
+        let spline = (method == Method::OptFlowCam).then(|| match closing {
+            Some(dt) => CatmullRom::closed(&cams, &knots, knots[knots.len() - 1] + dt, rho),
+            None => CatmullRom::new(&cams, &knots, rho),
+        });
+        if let Some(dt) = closing {
+            knots.push(knots[knots.len() - 1] + dt);
+            cams.push(cams[0]);
+            key_f.push(key_f[0]);
+            lens.push(lens[0]);
+        }
         let euclidean =
             (method == Method::EuclideanCatmullRom).then(|| EuclideanCatmullRom::new(&cams, &key_f, &knots));
         let constant_vfov = constant_vfov(keys);
-        Self { method, aspect, rho, user: keys.to_vec(), knots, keys: cams, key_f, lens, spline, euclidean, constant_vfov }
+        Self { method, aspect, rho, user: keys.to_vec(), knots, keys: cams, key_f, lens, spline, euclidean, constant_vfov, closing }
+    }
+
+    /// A closed path's closing interval, seconds (`None`: open).
+    #[must_use]
+    pub fn closing(&self) -> Option<f64> {
+        self.closing
+    }
+
+    /// The knots: the keyframe times, and a closed path's loop end after them.
+    #[must_use]
+    pub fn knots(&self) -> &[f64] {
+        &self.knots
+    }
+
+    /// The path's time span: first keyframe time to the last (open) or to the loop end (closed).
+    #[must_use]
+    pub fn time_span(&self) -> (f64, f64) {
+        (self.knots[0], self.knots[self.knots.len() - 1])
+    }
+
+    /// A closed path after an edit of its keyframes: built again, everything changed.
+    fn rebuilt_closed(&mut self, closing: f64) -> Change {
+        *self = Self::closed(&self.user, self.method, self.rho, self.aspect, closing);
+        let (start, end) = self.time_span();
+        Change { start, end, segments: 0..=self.knots.len() - 2, everything: true }
     }
 
     /// The keyframes as given.
@@ -140,6 +200,10 @@ impl CameraPath {
     /// Replaces keyframe `i`; its time must stay strictly between its
     /// neighbours' (checked where user data enters).
     pub fn replace_key(&mut self, i: usize, key: UserKey) -> Change {
+        if let Some(closing) = self.closing {
+            self.user[i] = key;
+            return self.rebuilt_closed(closing);
+        }
         let (cam, f) = self.camera_of(&key);
         self.user[i] = key;
         self.knots[i] = key.time;
@@ -158,6 +222,10 @@ impl CameraPath {
 
     /// Inserts `key` as keyframe `i` (times must stay strictly increasing).
     pub fn insert_key(&mut self, i: usize, key: UserKey) -> Change {
+        if let Some(closing) = self.closing {
+            self.user.insert(i, key);
+            return self.rebuilt_closed(closing);
+        }
         let (cam, f) = self.camera_of(&key);
         self.user.insert(i, key);
         self.knots.insert(i, key.time);
@@ -177,6 +245,10 @@ impl CameraPath {
     /// Removes keyframe `i` (at least 3 keyframes).
     pub fn remove_key(&mut self, i: usize) -> Change {
         debug_assert!(self.user.len() >= 3);
+        if let Some(closing) = self.closing {
+            self.user.remove(i);
+            return self.rebuilt_closed(closing);
+        }
         self.user.remove(i);
         self.knots.remove(i);
         self.keys.remove(i);
@@ -214,7 +286,7 @@ impl CameraPath {
         Change { start: self.knots[*segments.start()], end: self.knots[(*segments.end()).min(last) + 1], segments, everything }
     }
 
-    /// The keyframe cameras in the paper's form.
+    /// The keyframe cameras in the paper's form (a closed path: the first again at the loop end).
     #[must_use]
     pub fn key_cameras(&self) -> &[Camera] {
         &self.keys
@@ -295,7 +367,9 @@ impl CameraPath {
             return vfov;
         }
         let lens = match self.method {
-            Method::OptFlowCam | Method::EuclideanCatmullRom => scalar_catmull_rom(&self.lens, &self.knots, t),
+            Method::OptFlowCam | Method::EuclideanCatmullRom => {
+                scalar_catmull_rom_ends(&self.lens, &self.knots, t, self.closing.is_some() && self.method == Method::OptFlowCam)
+            }
             Method::LinearEyePoi | Method::Transformation => {
                 let (i, u) = locate(&self.knots, t);
                 self.lens[i] + (self.lens[i + 1] - self.lens[i]) * u
@@ -347,13 +421,27 @@ fn sorted(times: &[f64]) -> bool {
 
 /// Barry–Goldman Catmull-Rom of scalars with the end conditions of Eqs. (38)/(39).
 pub(crate) fn scalar_catmull_rom(values: &[f64], knots: &[f64], t: f64) -> f64 {
+    scalar_catmull_rom_ends(values, knots, t, false)
+}
+
+/// [`scalar_catmull_rom`], or with `periodic` the closed spline's wrapped
+/// neighbours (`values[n−1]` repeats `values[0]` at the loop end, as in `crate::spline`).
+fn scalar_catmull_rom_ends(values: &[f64], knots: &[f64], t: f64, periodic: bool) -> f64 {
     let n = values.len();
     let (i, _) = locate(knots, t);
     let t = t.clamp(knots[0], knots[n - 1]);
     let (p1, p2) = (values[i], values[i + 1]);
     let (t1, t2) = (knots[i], knots[i + 1]);
-    let (p0, t0) = if i == 0 { (p1, 2.0 * t1 - t2) } else { (values[i - 1], knots[i - 1]) };
-    let (p3, t3) = if i + 2 == n { (p2, 2.0 * t2 - t1) } else { (values[i + 2], knots[i + 2]) };
+    let (p0, t0) = match (i, periodic) {
+        (0, false) => (p1, 2.0 * t1 - t2),
+        (0, true) => (values[n - 2], t1 - (knots[n - 1] - knots[n - 2])),
+        _ => (values[i - 1], knots[i - 1]),
+    };
+    let (p3, t3) = match (i + 2 == n, periodic) {
+        (true, false) => (p2, 2.0 * t2 - t1),
+        (true, true) => (values[1], t2 + (knots[1] - knots[0])),
+        _ => (values[i + 2], knots[i + 2]),
+    };
     let lerp = |a: f64, b: f64, ta: f64, tb: f64| a + (b - a) * ((t - ta) / (tb - ta));
     let (a0, a1, a2) = (lerp(p0, p1, t0, t1), lerp(p1, p2, t1, t2), lerp(p2, p3, t2, t3));
     let (b0, b1) = (lerp(a0, a1, t0, t2), lerp(a1, a2, t1, t3));

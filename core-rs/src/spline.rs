@@ -13,6 +13,18 @@
 //! `c_n+1 = c_n`, `t_n+1 = 2t_n − t_n−1`. Two keyframes use the same pyramid
 //! (the result is not the plain geodesic).
 //!
+//! # Closed paths (the periodic spline)
+//!
+//! [`CatmullRom::closed`] joins the last keyframe back to the first: it appends
+//! a copy of the first camera at the closing knot `t_n` (after the last), and
+//! the neighbours wrap around instead of the end conditions — the first
+//! segment's `P0` is the last keyframe at `t_0 − (t_n − t_n−1)`, the closing
+//! segment's `P3` is the second keyframe at `t_n + (t_1 − t_0)`. Every segment
+//! is then an ordinary interior segment of the periodic keyframe sequence
+//! (period `t_n − t_0`), so the path is C¹ across the seam exactly as at any
+//! knot, and segments not adjacent to the seam (`2 ..= n − 3`) are those of the
+//! open spline.
+//!
 //! Knots are in the caller's time unit (seconds in the editor, frames in the
 //! reference vectors). The level-1 geodesics depend only on the keyframe pair
 //! and are set up once per segment.
@@ -62,6 +74,8 @@ pub struct CatmullRom {
     edges: Vec<Geodesic>,
     segments: Vec<Segment>,
     rho: f64,
+    /// A closed path: `keys[last]` is `keys[0]` (at the closing knot) and neighbours wrap around.
+    periodic: bool,
 }
 
 impl CatmullRom {
@@ -73,25 +87,56 @@ impl CatmullRom {
         let n = keys.len();
         debug_assert!(n >= 2 && knots.len() == n);
         debug_assert!(knots.windows(2).all(|w| w[0] < w[1]));
+        Self::build(keys.to_vec(), knots.to_vec(), rho, false)
+    }
+
+    /// The closed (periodic) spline through `keys` at strictly increasing
+    /// `knots` (same length, ≥ 2), joined back from the last keyframe to the
+    /// first over `[knots[n−1], closing_knot]` (module docs). [`Self::keys`] and
+    /// [`Self::knots`] then hold `n + 1` entries: the first camera again at
+    /// `closing_knot`; there are `n` segments.
+    #[must_use]
+    pub fn closed(keys: &[Camera], knots: &[f64], closing_knot: f64, rho: f64) -> Self {
+        debug_assert!(keys.len() >= 2 && knots.len() == keys.len());
+        debug_assert!(closing_knot > knots[knots.len() - 1]);
+        let mut keys = keys.to_vec();
+        let mut knots = knots.to_vec();
+        keys.push(keys[0]);
+        knots.push(closing_knot);
+        Self::build(keys, knots, rho, true)
+    }
+
+    fn build(keys: Vec<Camera>, knots: Vec<f64>, rho: f64, periodic: bool) -> Self {
+        let n = keys.len();
+        debug_assert!(n >= 2 && knots.len() == n);
+        debug_assert!(knots.windows(2).all(|w| w[0] < w[1]));
         let edges = keys.windows(2).map(|w| Geodesic::new(w[0], w[1], rho)).collect();
-        let mut spline = Self { keys: keys.to_vec(), knots: knots.to_vec(), edges, segments: Vec::with_capacity(n - 1), rho };
+        let mut spline = Self { keys, knots, edges, segments: Vec::with_capacity(n - 1), rho, periodic };
         spline.segments = (0..n - 1).map(|i| spline.segment(i)).collect();
         spline
     }
 
-    /// Segment `i` from the keys, knots and edges, with the end conditions of Eqs. (38)/(39).
+    /// Whether the path is closed ([`Self::closed`]).
+    #[must_use]
+    pub fn is_closed(&self) -> bool {
+        self.periodic
+    }
+
+    /// Segment `i` from the keys, knots and edges, with the end conditions of
+    /// Eqs. (38)/(39), or the wrapped neighbours of a closed path.
     fn segment(&self, i: usize) -> Segment {
         let (keys, knots, last) = (&self.keys, &self.knots, self.keys.len() - 1);
         // c_−1 = c_0 and c_n+1 = c_n: the geodesic from a keyframe to itself.
-        let (g01, t0) = if i == 0 {
-            (Geodesic::new(keys[0], keys[0], self.rho), 2.0 * knots[0] - knots[1])
-        } else {
-            (self.edges[i - 1], knots[i - 1])
+        // Closed: c_−1 = c_n−1 one closing interval before t_0, c_n+1 = c_1 one first interval after t_n.
+        let (g01, t0) = match (i, self.periodic) {
+            (0, false) => (Geodesic::new(keys[0], keys[0], self.rho), 2.0 * knots[0] - knots[1]),
+            (0, true) => (self.edges[last - 1], knots[0] - (knots[last] - knots[last - 1])),
+            _ => (self.edges[i - 1], knots[i - 1]),
         };
-        let (g23, t3) = if i + 1 == last {
-            (Geodesic::new(keys[last], keys[last], self.rho), 2.0 * knots[last] - knots[last - 1])
-        } else {
-            (self.edges[i + 1], knots[i + 2])
+        let (g23, t3) = match (i + 1 == last, self.periodic) {
+            (true, false) => (Geodesic::new(keys[last], keys[last], self.rho), 2.0 * knots[last] - knots[last - 1]),
+            (true, true) => (self.edges[0], knots[last] + (knots[1] - knots[0])),
+            _ => (self.edges[i + 1], knots[i + 2]),
         };
         Segment { t: [t0, knots[i], knots[i + 1], t3], level1: [g01, self.edges[i], g23] }
     }
@@ -107,9 +152,22 @@ impl CatmullRom {
         }
     }
 
-    /// Segments whose pyramid uses keyframe `i`: `i − 2 ..= i + 1` (clamped).
+    /// Segments whose pyramid uses keyframe `i`: `i − 2 ..= i + 1` (clamped);
+    /// every segment of a closed path (its neighbours wrap around and its first
+    /// keyframe is also its last, so an edit there reaches both ends).
     fn segments_using(&self, i: usize) -> std::ops::RangeInclusive<usize> {
+        if self.periodic {
+            return 0..=self.segments.len() - 1;
+        }
         i.saturating_sub(2)..=(i + 1).min(self.segments.len() - 1)
+    }
+
+    /// After an edit of a closed path: the copy of the first keyframe follows
+    /// it, and every edge and segment is set up again.
+    fn rebuild_closed(&mut self) {
+        let last = self.keys.len() - 1;
+        self.keys[last] = self.keys[0];
+        self.rebuild(0..last, 0..=last);
     }
 
     /// Replaces keyframe `i` (camera and knot; the knots must stay strictly
@@ -119,7 +177,12 @@ impl CatmullRom {
         self.knots[i] = knot;
         debug_assert!(self.knots.windows(2).all(|w| w[0] < w[1]));
         let changed = self.segments_using(i);
-        self.rebuild(i.saturating_sub(1)..i + 1, changed.clone());
+        if self.periodic {
+            debug_assert!(i < self.keys.len() - 1, "the closing copy follows keyframe 0");
+            self.rebuild_closed();
+        } else {
+            self.rebuild(i.saturating_sub(1)..i + 1, changed.clone());
+        }
         changed
     }
 
@@ -134,7 +197,12 @@ impl CatmullRom {
         let seg = self.segments[i.min(self.segments.len() - 1)];
         self.segments.insert(i.min(self.segments.len()), seg);
         let changed = self.segments_using(i);
-        self.rebuild(i.saturating_sub(1)..i + 1, changed.clone());
+        if self.periodic {
+            debug_assert!(i > 0 && i < self.keys.len() - 1, "a closed path inserts between its first keyframe and its closing copy");
+            self.rebuild_closed();
+        } else {
+            self.rebuild(i.saturating_sub(1)..i + 1, changed.clone());
+        }
         changed
     }
 
@@ -146,25 +214,30 @@ impl CatmullRom {
         self.knots.remove(i);
         self.edges.remove(i.min(self.edges.len() - 1));
         self.segments.remove(i.min(self.segments.len() - 1));
+        if self.periodic {
+            debug_assert!(i > 0 && i < self.keys.len(), "a closed path keeps its first keyframe and its copy");
+            self.rebuild_closed();
+            return 0..=self.segments.len() - 1;
+        }
         // Segments that used the removed keyframe: old i − 2 ..= i + 1, now i − 2 ..= i.
         let changed = i.saturating_sub(2)..=i.min(self.segments.len() - 1);
         self.rebuild(i.saturating_sub(1)..i, changed.clone());
         changed
     }
 
-    /// The keyframe cameras.
+    /// The keyframe cameras (a closed path: the first again at the end).
     #[must_use]
     pub fn keys(&self) -> &[Camera] {
         &self.keys
     }
 
-    /// The knots (keyframe times).
+    /// The knots (keyframe times; a closed path: the closing knot at the end).
     #[must_use]
     pub fn knots(&self) -> &[f64] {
         &self.knots
     }
 
-    /// Number of segments (keyframes − 1).
+    /// Number of segments (keyframes − 1; a closed path: keyframes).
     #[must_use]
     pub fn segment_count(&self) -> usize {
         self.segments.len()
@@ -382,73 +455,5 @@ impl CatmullRom {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::geodesic::{distance, PAPER_RHO};
-    use glam::{DQuat, DVec3};
-
-    fn keys() -> Vec<Camera> {
-        let c = |m: [f64; 3], s: f64, axis: [f64; 3], ang: f64| Camera {
-            m: DVec3::from_array(m),
-            s,
-            q: DQuat::from_axis_angle(DVec3::from_array(axis).normalize(), ang),
-        };
-        vec![
-            c([0.0, 0.0, 0.0], 1.0, [0.0, 1.0, 0.0], 0.0),
-            c([3.0, 1.0, 0.0], 0.2, [0.0, 1.0, 0.1], 0.6),
-            c([5.0, -1.0, 2.0], 4.0, [0.3, 1.0, 0.0], 1.0),
-            c([6.0, 0.0, 3.0], 0.5, [0.0, 1.0, 0.3], 1.3),
-        ]
-    }
-
-    #[test]
-    fn passes_through_its_keyframes() {
-        let k = keys();
-        let spline = CatmullRom::new(&k, &[0.0, 1.0, 2.5, 4.0], PAPER_RHO);
-        for (i, &t) in spline.knots().iter().enumerate() {
-            let c = spline.at(t);
-            assert!(distance(&c, &k[i], PAPER_RHO) < 1e-12, "key {i}: {c:?} vs {:?}", k[i]);
-        }
-    }
-
-    #[test]
-    fn is_continuous_and_c1_at_interior_knots() {
-        let k = keys();
-        let spline = CatmullRom::new(&k, &[0.0, 1.0, 2.5, 4.0], PAPER_RHO);
-        for seg in 1..spline.segment_count() {
-            let t = spline.knots()[seg];
-            let h = 1e-5;
-            // Left and right pyramids agree at the knot.
-            let left = spline.pyramid_in(seg - 1, t).c;
-            let right = spline.pyramid_in(seg, t).c;
-            assert!(distance(&left, &right, PAPER_RHO) < 1e-12);
-            // One-sided difference quotients agree (C¹).
-            let dl = (spline.pyramid_in(seg - 1, t).c.m - spline.pyramid_in(seg - 1, t - h).c.m) / h;
-            let dr = (spline.pyramid_in(seg, t + h).c.m - spline.pyramid_in(seg, t).c.m) / h;
-            assert!((dl - dr).length() < 1e-3 * dl.length().max(1.0), "knot {seg}: {dl:?} vs {dr:?}");
-            let sl = (spline.pyramid_in(seg - 1, t).c.s.ln() - spline.pyramid_in(seg - 1, t - h).c.s.ln()) / h;
-            let sr = (spline.pyramid_in(seg, t + h).c.s.ln() - spline.pyramid_in(seg, t).c.s.ln()) / h;
-            assert!((sl - sr).abs() < 1e-3 * sl.abs().max(1.0), "knot {seg}: ln s' {sl} vs {sr}");
-        }
-    }
-
-    #[test]
-    fn sorted_sampling_matches_pointwise_evaluation() {
-        let k = keys();
-        let spline = CatmullRom::new(&k, &[0.0, 1.0, 2.5, 4.0], PAPER_RHO);
-        let times: Vec<f64> = (0..=40).map(|i| f64::from(i) * 0.1).collect();
-        let mut got = Vec::new();
-        spline.sample_sorted(&times, |t, c| got.push((t, c)));
-        assert_eq!(got.len(), times.len());
-        for (t, c) in got {
-            let want = spline.at(t);
-            let scale = want.s.max(want.m.length());
-            assert!((c.m - want.m).length() < 1e-13 * scale && (c.s - want.s).abs() < 1e-13 * want.s, "t = {t}: {c:?} vs {want:?}");
-            assert!(crate::rotation::angle_between(c.q, want.q) < 1e-13, "t = {t}");
-            // Knots are evaluated exactly.
-            if spline.knots().contains(&t) {
-                assert_eq!(c, want, "knot t = {t}");
-            }
-        }
-    }
-}
+#[path = "spline_tests.rs"]
+mod tests;

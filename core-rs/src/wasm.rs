@@ -14,7 +14,7 @@
 //! finite (`crate::limits`).
 
 use crate::camera::Camera;
-use crate::gaps::{find_gaps as find_spline_gaps, repair_gaps, Gap};
+use crate::gaps::{find_gaps as find_spline_gaps, repair_spline_gaps, Gap};
 use crate::geodesic::Geodesic;
 use crate::input::{check_settings, parse_keys, KEY_STRIDE, MAX_SAMPLES, VALIDATION_LIMITS};
 use crate::limits::out_of_range;
@@ -90,10 +90,18 @@ pub(crate) fn err(message: impl Into<String>) -> Failure {
 }
 
 pub(crate) fn path_from(keys: &[f64], method: u32, rho: f64, aspect: f64) -> Result<(Vec<UserKey>, CameraPath), Failure> {
+    path_closed_from(keys, method, rho, aspect, 0.0)
+}
+
+/// [`path_from`], closed over `closing` seconds when `closing > 0` (0: open).
+pub(crate) fn path_closed_from(keys: &[f64], method: u32, rho: f64, aspect: f64, closing: f64) -> Result<(Vec<UserKey>, CameraPath), Failure> {
     check_settings(rho, aspect)?;
     let method = Method::from_code(method).ok_or_else(|| err(format!("unknown interpolation method code {method}")))?;
+    if !(closing.is_finite() && closing >= 0.0) {
+        return Err(err(format!("the loop's closing segment must last a finite number of seconds ≥ 0 (0: an open path), got {closing}")));
+    }
     let user = parse_keys(keys, 2)?;
-    let path = CameraPath::new(&user, method, rho, aspect);
+    let path = if closing > 0.0 { CameraPath::closed(&user, method, rho, aspect, closing) } else { CameraPath::new(&user, method, rho, aspect) };
     Ok((user, path))
 }
 
@@ -140,8 +148,7 @@ pub fn sample_uniform(keys: &[f64], method: u32, rho: f64, aspect: f64, count: u
 /// Times `first..=last` of `count` equally spaced from the first to the last
 /// keyframe time (both exact), as [`sample_uniform`] samples them.
 pub(crate) fn uniform_times(path: &CameraPath, count: usize, first: usize, last: usize) -> Vec<f64> {
-    let keys = path.user_keys();
-    let (start, end) = (keys[0].time, keys[keys.len() - 1].time);
+    let (start, end) = path.time_span();
     let step = (end - start) / (count - 1) as f64;
     (first..=last).map(|i| if i + 1 == count { end } else { start + step * i as f64 }).collect()
 }
@@ -162,8 +169,7 @@ pub(crate) fn redistributed(path: &CameraPath, alpha: f64) -> Result<Vec<f64>, F
     if !(alpha.is_finite() && (0.0..=1.0).contains(&alpha)) {
         return Err(err(format!("parametrization exponent must be in [0, 1], got {alpha}")));
     }
-    let keys = path.user_keys();
-    let (first, last) = (keys[0].time, keys[keys.len() - 1].time);
+    let (first, last) = path.time_span();
     parametrized_knots(path.key_cameras(), alpha, first, last, path.settings().1).map_err(|e| UserError::from(&e).into())
 }
 
@@ -204,9 +210,8 @@ pub fn fix_gaps(keys: &[f64], rho: f64, aspect: f64) -> Result<Vec<f64>, Failure
 
 /// [`fix_gaps`]'s result for `path` (an OptFlowCam path).
 pub(crate) fn repair_output(path: &CameraPath) -> Result<Vec<f64>, Failure> {
-    let knots: Vec<f64> = path.user_keys().iter().map(|k| k.time).collect();
-    let rho = path.settings().1;
-    let repair = repair_gaps(path.key_cameras(), &knots, rho)?;
+    let spline = path.spline().ok_or_else(|| err("gaps exist only on OptFlowCam paths"))?;
+    let repair = repair_spline_gaps(spline.clone())?;
     let mut out = vec![repair.passes as f64, repair.inserted.len() as f64, repair.remaining.len() as f64];
     for ins in &repair.inserted {
         let vfov = path.vfov_at(ins.time);

@@ -18,10 +18,10 @@
 use crate::arc_length::measure_arc_length;
 use crate::gaps::GapCache;
 use crate::input::{parse_key_at, MAX_KEYS, MAX_SAMPLES};
-use crate::path::{CameraPath, Change, Method, SAMPLE_STRIDE};
+use crate::path::{CameraPath, Change, SAMPLE_STRIDE};
 use crate::speed::speed_of_samples;
 use crate::user_error::UserError;
-use crate::wasm::{check_times, err, path_from, push_gap, redistributed, repair_output, uniform_times, Failure};
+use crate::wasm::{check_times, err, path_closed_from, push_gap, redistributed, repair_output, uniform_times, Failure};
 use wasm_bindgen::prelude::*;
 
 /// A camera path held by the core for queries and in-place edits.
@@ -34,14 +34,18 @@ pub struct PathHandle {
 
 #[wasm_bindgen]
 impl PathHandle {
-    /// Validates `keys` ([`crate::input`] layout) and settings and builds the path.
+    /// Validates `keys` ([`crate::input`] layout) and settings and builds the
+    /// path; `closing` > 0 closes it, joining the last keyframe back to the
+    /// first over that many seconds (`CameraPath::closed`), 0 leaves it open.
+    /// A closed path's samples, arc length, gaps, repair and redistribution
+    /// cover the closing segment (to the loop end, last time + `closing`).
     ///
     /// # Errors
-    /// As `sample_path`: the keyframe and the problem.
+    /// As `sample_path`: the keyframe and the problem; a negative or non-finite `closing`.
     #[wasm_bindgen(constructor)]
-    pub fn new(keys: &[f64], method: u32, rho: f64, aspect: f64) -> Result<PathHandle, Failure> {
-        let (user, path) = path_from(keys, method, rho, aspect)?;
-        let gaps = (path.settings().0 == Method::OptFlowCam).then(|| GapCache::new(user.len() - 1));
+    pub fn new(keys: &[f64], method: u32, rho: f64, aspect: f64, closing: f64) -> Result<PathHandle, Failure> {
+        let (_, path) = path_closed_from(keys, method, rho, aspect, closing)?;
+        let gaps = path.spline().map(|spline| GapCache::new(spline.segment_count()));
         Ok(Self { path, gaps })
     }
 
