@@ -78,6 +78,15 @@ export function decodeFrame(path: string, n: number, width: number, height: numb
   return new Uint8Array(r.stdout);
 }
 
+/** Every frame of a video as RGB bytes, decoded by ffmpeg in one pass. */
+export function decodeAllFrames(path: string, width: number, height: number): Uint8Array[] {
+  const r = spawnSync('ffmpeg', ['-v', 'error', '-i', path, '-f', 'rawvideo', '-pix_fmt', 'rgb24', '-'], { maxBuffer: 1 << 30 });
+  if (r.status !== 0) throw new Error(`ffmpeg cannot decode ${path}: ${r.stderr}`);
+  const size = width * height * 3;
+  if (r.stdout.length % size !== 0) throw new Error(`ffmpeg gave ${r.stdout.length} bytes, not a whole number of ${width}×${height} frames`);
+  return Array.from({ length: r.stdout.length / size }, (_, i) => new Uint8Array(r.stdout.subarray(i * size, (i + 1) * size)));
+}
+
 /** A PNG's pixels as RGB bytes. */
 export function pngRgb(png: Uint8Array): { width: number; height: number; rgb: Uint8Array } {
   const image = decodePng(Buffer.from(png));

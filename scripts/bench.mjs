@@ -62,6 +62,9 @@ Object.assign(results, await runBundled('facade'));
 console.error('bench: keyframe fitting (Import camera path) through the facade…');
 Object.assign(results, await runBundled('fit'));
 
+console.error('bench: shot generators (New shot… → Orbit, Spiral) through the facade…');
+Object.assign(results, await runBundled('shots'));
+
 if (existsSync(join(root, 'scripts', 'bench', 'editor.mjs'))) {
   console.error('bench: editor drag update in headless Chromium…');
   const editorOut = run('node', ['scripts/bench/editor.mjs']);

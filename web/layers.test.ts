@@ -21,6 +21,7 @@ const HEADLESS: Record<string, readonly string[]> = {
   'web/export': ['fflate'],
   'web/gltf': [],
   'web/import': [],
+  'web/shots': [],
   // The share server runs on Node: its platform modules and the embedded database, never the DOM.
   'web/server': ['better-sqlite3', 'node:crypto', 'node:fs', 'node:fs/promises', 'node:http', 'node:net', 'node:os', 'node:path'],
 };

@@ -3,8 +3,8 @@
  *
  * The path (where the camera can be) is the interpolation's; timing only
  * decides *when* it is where, so no warp changes the path's shape. Playback
- * spans the same interval as the keyframes, [first key time, last key time],
- * and every warp keeps both ends exactly.
+ * spans the same interval as the path, [first key time, last key time] (a loop:
+ * to the loop end, model/time.ts `pathEnd`), and every warp keeps both ends exactly.
  *
  * With x = (u − start) / duration the normalised playback time:
  * - `keyframes`: t = start + duration · e(x);
@@ -19,6 +19,7 @@ import { sampleOffset } from '../core/layout';
 import type { DocumentSettings, Keyframe, Timing } from '../model/document';
 import { arcLengthAt, measureArcLength, timeAtArcLength, type ArcLengthTable, type PathMeasurer } from './arcLength';
 import { inverseSmootherstep, smootherstep } from './ease';
+import { pathEnd } from '../model/time';
 
 export interface TimeWarp {
   /** The timing this warp implements (as in the document, or the fallback, see {@link buildTimeWarp}). */
@@ -52,10 +53,10 @@ export interface TimeWarp {
 export function buildTimeWarp(core: PathMeasurer | CorePath | null, keys: readonly Keyframe[], settings: DocumentSettings): TimeWarp {
   const { mode, ease } = settings.timing;
   const start = keys[0]?.time ?? 0;
-  const end = keys[keys.length - 1]?.time ?? start;
+  const end = pathEnd(keys, settings);
   if (mode === 'constant-speed' && keys.length >= 2 && !core) throw new RangeError('constant-speed timing needs the core to measure the path');
   const table = mode === 'constant-speed' && keys.length >= 2 && core ? measureArcLength(core, keys, settings) : undefined;
-  if (table && table.total > 0) return arcLengthWarp(keys, table, ease);
+  if (table && table.total > 0) return arcLengthWarp(keys, table, ease, end);
   if (ease === 'none') return identityWarp(keys, start, end);
   return easedKeyframeWarp(keys, start, end);
 }
@@ -112,9 +113,8 @@ function easedKeyframeWarp(keys: readonly Keyframe[], start: number, end: number
   };
 }
 
-function arcLengthWarp(keys: readonly Keyframe[], table: ArcLengthTable, ease: Timing['ease']): TimeWarp {
+function arcLengthWarp(keys: readonly Keyframe[], table: ArcLengthTable, ease: Timing['ease'], end: number): TimeWarp {
   const start = keys[0]!.time;
-  const end = keys[keys.length - 1]!.time;
   const span = end - start;
   const total = table.total;
   const e = ease === 'in-out' ? smootherstep : (x: number) => x;

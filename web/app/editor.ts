@@ -21,7 +21,7 @@
 
 import { keyframeLabels, sortedByTime, type CameraDocument, type Keyframe } from '../model/document';
 import { History } from '../model/history';
-import { duration } from '../model/time';
+import { duration, timeRange } from '../model/time';
 import type { Preferences } from '../model/preferences';
 import { CoreError, type Core, type CorePath, type Gap } from '../core/index';
 import { checkFiniteSamples } from '../core/finiteSamples';
@@ -159,11 +159,9 @@ export class Editor {
     return id === null ? undefined : this.doc.keyframes.find((k) => k.id === id);
   }
 
-  /** [first, last] keyframe time, or [0, 0] without keyframes. */
+  /** [first keyframe time, last keyframe time or a loop's end], or [0, 0] without keyframes. */
   get pathRange(): [number, number] {
-    const keys = this.doc.keyframes;
-    if (keys.length === 0) return [0, 0];
-    return [keys[0]!.time, keys[keys.length - 1]!.time];
+    return timeRange(this.doc);
   }
 
   setState(patch: Partial<EphemeralState>): void {

@@ -4,8 +4,9 @@
  */
 
 import { keyframeLabels, validateSettings, type Parametrization, type Timing } from '../model/document';
-import { addKeyframe, scaleDuration, setKeyframeTimes, updateSettings, deleteKeyframe, type SettingsPatch } from '../model/edit';
+import { addKeyframe, scaleDuration, updateSettings, deleteKeyframe, type SettingsPatch } from '../model/edit';
 import type { CameraDocument, Issue } from '../model/document';
+import { closingFromSpacing, keepLoopEnd, setLoop, setTimesKeepingLoop } from '../model/loop';
 import type { Editor } from './editor';
 import { formatSeconds } from './dom';
 
@@ -16,6 +17,7 @@ const SETTING_NAMES: Record<keyof SettingsPatch, string> = {
   fps: 'frames per second',
   aspect: 'aspect',
   timing: 'playback timing',
+  loop: 'loop',
 };
 
 /** E.g. "constant perceived speed, eased in and out". */
@@ -59,13 +61,39 @@ export class PathCommands {
     if (doc.keyframes.length < 3) return editor.setStatus('Redistributing times needs at least three keyframes.', 'warning');
     try {
       const times = core.redistributeTimes(doc.keyframes, doc.settings, parametrization);
-      const next = setKeyframeTimes(doc, times);
+      const next = setTimesKeepingLoop(doc, times);
       if (next === doc) return editor.setStatus('The redistributed times would not strictly increase; nothing changed.', 'warning');
       editor.history.apply(`Redistribute times (${parametrization})`, () => next);
       editor.setStatus(`Keyframe times redistributed (${parametrization}). Undo restores the previous times.`, 'success');
     } catch (error) {
       editor.setStatus(`Redistribute times failed: ${editor.describePathError(error)}`, 'error');
     }
+  }
+
+  /**
+   * "Loop path": closes the path (the last keyframe joined back to the first, the
+   * closing duration from the knot spacing, model/loop.ts) or opens it again. One undo entry.
+   */
+  setLoop(on: boolean): void {
+    const { editor } = this;
+    const { core, doc } = editor;
+    if (on === (doc.settings.loop !== undefined)) return;
+    if (!on) {
+      editor.history.apply('Open the loop', (d) => setLoop(d, null));
+      return editor.setStatus('The path is open again: it ends at its last keyframe. Undo closes it.', 'success');
+    }
+    if (doc.keyframes.length < 2) return editor.setStatus('A loop needs at least two keyframes.', 'warning');
+    let spaced: number[] | null = null;
+    try {
+      // The closed path's spacing by the document's parametrization (any provisional closing: only ratios count).
+      const provisional = setLoop(doc, 1);
+      spaced = core ? core.redistributeTimes(provisional.keyframes, provisional.settings, doc.settings.parametrization) : null;
+    } catch {
+      spaced = null; // identical neighbours: the mean segment duration
+    }
+    const closing = closingFromSpacing(doc.keyframes, spaced, doc.settings.fps);
+    editor.history.apply('Loop path', (d) => setLoop(d, closing));
+    editor.setStatus(`The path loops: the last keyframe joins back to the first in ${formatSeconds(closing)}. Undo opens it.`, 'success');
   }
 
   /** Inserts the core's repair keyframes as one undo entry and reports where. */
@@ -84,6 +112,8 @@ export class PathCommands {
         next = result.document;
         ids.push(result.id);
       }
+      // A keyframe inserted into a loop's closing segment keeps the loop's end.
+      next = keepLoopEnd(doc, next);
       const count = ids.length;
       editor.history.apply(`Fix gaps (${count} keyframe${count === 1 ? '' : 's'})`, () => next);
       const review = { ...editor.state.insertionReview };

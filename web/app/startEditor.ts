@@ -7,6 +7,8 @@
  * to load leaves a working editor with a clear banner and no paths.
  */
 
+import { createNewShotMenu } from './newShot/newShotMenu';
+import './newShot/newShot.css';
 import type * as THREE from 'three';
 import { createDocument, type CameraDocument } from '../model/document';
 import { Autosave } from '../model/autosave';
@@ -163,6 +165,7 @@ async function build(host: HTMLElement): Promise<TestTargets> {
     el('span', { className: 'toolbar-sep', 'aria-hidden': 'true' }),
     button('add-keyframe', true, 'btn-primary'),
     button('fix-gaps', true, 'btn-warning'),
+    createNewShotMenu(editor, viewport, app, center),
     el('span', { className: 'toolbar-spacer' }),
     button('import-json'),
     button('import-camera-path'),
@@ -180,7 +183,7 @@ async function build(host: HTMLElement): Promise<TestTargets> {
     button('help'),
   );
   left.append(createKeyframePanel(commands, actions));
-  right.append(createInspector(commands), createInterpolationPanel(editor, paths, actions), createPathPanel(editor, paths));
+  right.append(createInspector(commands), createInterpolationPanel(editor, paths, actions), createPathPanel(editor, paths, app));
   const timeline = createTimeline(commands, playback, actions);
   const analysis = installAnalysis(editor, viewport, actions, timeline.querySelector<HTMLElement>('[data-testid="timeline-track"]')!);
   bottom.append(timeline, analysis.panel.element, createStatusLine(editor));

@@ -15,11 +15,13 @@ import { call, CoreError } from './coreError';
 import { GAP_STRIDE, KEY_STRIDE, MSR_STRIDE, SAMPLE_STRIDE } from './layout';
 import { cameraDeviations, checkFitLayout, fitKeyframes, type FitOptions, type KeyframeFit } from './fit';
 import { CorePath } from './path';
+import { orbitKeyframes, type OrbitKeyframes, type OrbitSpec } from './orbit';
 import { ALPHA, METHOD_CODE, packKeys, unpackFix, unpackGaps, type Gap, type GapFix } from './records';
 
 export { GAP_STRIDE, KEY, KEY_STRIDE, MSR_STRIDE, SAMPLE, SAMPLE_STRIDE } from './layout';
 export { CoreError } from './coreError';
 export { CorePath, type ArcLengthTable, type PathChange } from './path';
+export { ORBIT_TOLERANCE, type OrbitKeyframes, type OrbitSpec } from './orbit';
 export { packKey, packKeys, type Gap, type GapFix, type GapLevel, type InsertedKey } from './records';
 export { DEFAULT_FIT_TOLERANCE, packRecorded, RECORDED, RECORDED_STRIDE, type FitOptions, type KeyframeFit, type RecordedCameraView } from './fit';
 
@@ -62,6 +64,23 @@ export interface Core {
   fitKeyframes(recorded: Float64Array, settings: Pick<Settings, 'rho' | 'aspect'>, options: FitOptions): KeyframeFit;
   /** Deviation (metric units, as the fit measures it) of each camera of `a` from the same camera of `b`. */
   cameraDeviations(a: Float64Array, b: Float64Array, settings: Pick<Settings, 'rho' | 'aspect'>): Float64Array;
+  /** Orbit or spiral keyframes, the fewest within the tolerance of the ideal curve (web/core/orbit.ts). */
+  orbitKeyframes(spec: OrbitSpec): OrbitKeyframes;
+}
+
+/** Whether `settings` close the path through `keys` (a loop needs two keyframes). */
+function closed(keys: readonly Keyframe[], s: Settings): boolean {
+  return keys.length >= 2 && s.loop !== undefined;
+}
+
+/** `query` on a CorePath built for this one call. */
+function throughPath<T>(keys: readonly Keyframe[], s: Settings, query: (path: CorePath) => T): T {
+  const path = new CorePath(keys, s);
+  try {
+    return query(path);
+  } finally {
+    path.free();
+  }
 }
 
 function makeCore(): Core {
@@ -78,14 +97,23 @@ function makeCore(): Core {
       return { maxKeyframes: maxKeyframes!, maxTime: maxTime!, fovMin: fovMin!, fovMax: fovMax!, maxAbsCoordinate: maxAbsCoordinate!, samePointRelative: samePointRelative!, minVectorLength: minVectorLength!, upParallelSine: upParallelSine! };
     },
     path: (keys, s) => new CorePath(keys, s),
+    // A loop (settings.loop) goes through a CorePath: only the path handle knows closed paths.
     samplePath: (keys, s, times) =>
-      call('Sampling the path', () => wasm.sample_path(packKeys(keys), METHOD_CODE[s.method], s.rho, s.aspect, times)),
+      closed(keys, s) ? throughPath(keys, s, (p) => p.sampleAt(times))
+      : call('Sampling the path', () => wasm.sample_path(packKeys(keys), METHOD_CODE[s.method], s.rho, s.aspect, times)),
     sampleUniform: (keys, s, count) =>
-      call('Sampling the path', () => wasm.sample_uniform(packKeys(keys), METHOD_CODE[s.method], s.rho, s.aspect, count)),
+      closed(keys, s) ? throughPath(keys, s, (p) => p.sampleUniform(count))
+      : call('Sampling the path', () => wasm.sample_uniform(packKeys(keys), METHOD_CODE[s.method], s.rho, s.aspect, count)),
     redistributeTimes: (keys, s, p) =>
-      call('Redistributing times', () => Array.from(wasm.redistribute_times(packKeys(keys), s.rho, s.aspect, ALPHA[p]))),
-    findGaps: (keys, s) => call('Finding gaps', () => unpackGaps(wasm.find_gaps(packKeys(keys), s.rho, s.aspect))),
-    fixGaps: (keys, s) => call('Fixing gaps', () => unpackFix(wasm.fix_gaps(packKeys(keys), s.rho, s.aspect))),
+      closed(keys, s) ? throughPath(keys, s, (path) => path.redistributeTimes(p))
+      : call('Redistributing times', () => Array.from(wasm.redistribute_times(packKeys(keys), s.rho, s.aspect, ALPHA[p]))),
+    findGaps: (keys, s) =>
+      closed(keys, s) ? throughPath(keys, { ...s, method: 'optflowcam' }, (p) => p.gaps())
+      : call('Finding gaps', () => unpackGaps(wasm.find_gaps(packKeys(keys), s.rho, s.aspect))),
+    fixGaps: (keys, s) =>
+      closed(keys, s) ? throughPath(keys, { ...s, method: 'optflowcam' }, (p) => p.fixGaps())
+      : call('Fixing gaps', () => unpackFix(wasm.fix_gaps(packKeys(keys), s.rho, s.aspect))),
+    orbitKeyframes: (spec) => call('Making the orbit', () => orbitKeyframes(spec)),
     imageFlowSpeed: (samples) => call('Measuring speed', () => wasm.image_flow_speed(samples)),
     splineMsr: (knots, cameras, times, rho) => call('Spline', () => wasm.spline_msr(knots, cameras, times, rho)),
     geodesicMsr: (c0, c1, ts, rho) =>

@@ -46,9 +46,15 @@ const registry = new FinalizationRegistry<wasm.PathHandle>((handle) => handle.fr
 export class CorePath {
   private handle: wasm.PathHandle | null;
 
-  /** Validates `keys` (sorted by time) and builds the path; throws CoreError on bad input. */
-  constructor(keys: readonly Keyframe[], readonly settings: Readonly<Pick<Settings, 'method' | 'rho' | 'aspect'>>) {
-    const handle = call('Sampling the path', () => new wasm.PathHandle(packKeys(keys), METHOD_CODE[settings.method], settings.rho, settings.aspect));
+  /**
+   * Validates `keys` (sorted by time) and builds the path, closed when
+   * `settings.loop` is set (the last keyframe joined back to the first over
+   * `loop.closing` seconds; samples, arc length, gaps and their repair then
+   * cover the closing segment, to the loop end). Throws CoreError on bad input.
+   */
+  constructor(keys: readonly Keyframe[], readonly settings: Readonly<Pick<Settings, 'method' | 'rho' | 'aspect' | 'loop'>>) {
+    const closing = keys.length >= 2 ? (settings.loop?.closing ?? 0) : 0;
+    const handle = call('Sampling the path', () => new wasm.PathHandle(packKeys(keys), METHOD_CODE[settings.method], settings.rho, settings.aspect, closing));
     this.handle = handle;
     registry.register(this, handle, this);
   }
@@ -68,7 +74,7 @@ export class CorePath {
     return call('Sampling the path', () => this.live().sample_at(times));
   }
 
-  /** Samples `first..last` (inclusive) of `count` equally spaced from the first to the last keyframe time — the times of `core.sampleUniform`. */
+  /** Samples `first..last` (inclusive) of `count` equally spaced from the first to the last keyframe time (a loop: to the loop end) — the times of `core.sampleUniform`. */
   sampleUniform(count: number, first = 0, last = count - 1): Float64Array {
     return call('Sampling the path', () => this.live().sample_uniform(count, first, last));
   }
@@ -97,7 +103,11 @@ export class CorePath {
     return call('Fixing gaps', () => unpackFix(this.live().fix_gaps()));
   }
 
-  /** Keyframe times spaced by geodesic distance; first and last kept. */
+  /**
+   * Keyframe times spaced by geodesic distance; first and last kept. A loop
+   * spaces its closing segment too and keeps the loop end: one more time, the
+   * loop end (the new closing duration is it minus the last keyframe's time).
+   */
   redistributeTimes(p: Parametrization): number[] {
     return call('Redistributing times', () => Array.from(this.live().redistribute_times(ALPHA[p])));
   }

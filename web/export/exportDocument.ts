@@ -20,6 +20,7 @@ import { buildTimeWarp, samplePlayback } from '../analysis/timing';
 import type { Core } from '../core/index';
 import { checkFiniteSamples } from '../core/finiteSamples';
 import { errorMessage } from '../model/errors';
+import { duration, framesAt, pathEnd } from '../model/time';
 import { bakedCsvParts, bakedJsonParts } from './baked';
 import { gltfPrecisionWarnings, writeEmbeddedGltf, writeGlb } from './gltf';
 import { gscParts, type GscOptions } from './gsc';
@@ -78,19 +79,19 @@ export class ExportLimitError extends RangeError {
   override name = 'ExportLimitError';
 }
 
-/** Frames an export of `doc` at `fps` writes: floor(duration·fps) + 1, 0 with fewer than 2 keyframes. */
+/**
+ * Frames an export of `doc` at `fps` writes: floor(duration·fps) + 1 (a loop:
+ * ceil(duration·fps), its end being its first frame again), 0 with fewer than 2 keyframes.
+ */
 export function exportFrameCount(doc: CameraDocument, fps: number): number {
-  const keys = doc.keyframes;
-  if (keys.length < 2) return 0;
-  // The tolerance keeps a last key that lies on a frame despite rounding (e.g. 0.1·30).
-  return Math.floor((keys[keys.length - 1]!.time - keys[0]!.time) * fps + 1e-9) + 1;
+  return doc.keyframes.length < 2 ? 0 : framesAt(doc, fps);
 }
 
 /** Why an export of `doc` at `fps` is refused for its size, or null when it fits. */
 export function exportLimitProblem(doc: CameraDocument, fps: number): string | null {
   const frames = exportFrameCount(doc, fps);
   if (frames <= MAX_EXPORT_FRAMES) return null;
-  const seconds = doc.keyframes[doc.keyframes.length - 1]!.time - doc.keyframes[0]!.time;
+  const seconds = duration(doc);
   const count = (n: number) => n.toLocaleString('en-US');
   return `this path is ${count(frames)} frames long (${count(seconds)} s at ${fps} fps), and an export holds at most ${count(MAX_EXPORT_FRAMES)} frames; lower the frame rate or shorten the path`;
 }
@@ -103,7 +104,7 @@ export function frameTimes(doc: CameraDocument, fps: number): Float64Array {
   const count = exportFrameCount(doc, fps);
   if (count === 0) return new Float64Array(0);
   const first = keys[0]!.time;
-  const last = keys[keys.length - 1]!.time;
+  const last = pathEnd(keys, doc.settings);
   return Float64Array.from({ length: count }, (_, i) => Math.min(first + i / fps, last));
 }
 

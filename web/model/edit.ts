@@ -93,14 +93,21 @@ export function setKeyframeTimes(doc: CameraDocument, times: readonly number[]):
   return checked(doc, withKeyframes(doc, doc.keyframes.map((k, i) => (k.time === times[i] ? k : { ...k, time: times[i]! }))));
 }
 
-/** Scales all times about the first keyframe so that last − first = `newDuration` (seconds, > 0). */
+/**
+ * Scales all times about the first keyframe so that last − first = `newDuration`
+ * (seconds, > 0); a loop (settings.loop) scales its closing segment too, so the loop
+ * end lands at first + `newDuration`.
+ */
 export function scaleDuration(doc: CameraDocument, newDuration: number): CameraDocument {
   const keys = doc.keyframes;
   if (keys.length < 2 || !(newDuration > 0) || !Number.isFinite(newDuration)) return doc;
   const first = keys[0]!.time;
-  const factor = newDuration / (keys[keys.length - 1]!.time - first);
-  const times = keys.map((k, i) => (i === keys.length - 1 ? first + newDuration : first + (k.time - first) * factor));
-  return setKeyframeTimes(doc, times);
+  const closing = doc.settings.loop?.closing;
+  const factor = newDuration / (keys[keys.length - 1]!.time + (closing ?? 0) - first);
+  const times = keys.map((k, i) => (i === keys.length - 1 && closing === undefined ? first + newDuration : first + (k.time - first) * factor));
+  const next = setKeyframeTimes(doc, times);
+  if (next === doc || closing === undefined) return next;
+  return { ...next, settings: { ...next.settings, loop: { closing: first + newDuration - times[times.length - 1]! } } };
 }
 
 /** A settings change; `timing` may be partial (`{ timing: { mode: 'constant-speed' } }` keeps the ease). */

@@ -83,6 +83,24 @@ export interface Settings {
   fps: number;
   /** Output width / height. */
   aspect: number;
+  /**
+   * A closed path ("Loop path"): the last keyframe joins back to the first over
+   * `loop.closing` seconds, with the spline as smooth there as everywhere else
+   * (the periodic geodesic Catmull-Rom, core-rs/src/spline.rs). Optional: absent
+   * (every version-2 document) means an open path. See {@link Loop}.
+   */
+  loop?: Loop;
+}
+
+/**
+ * A closed path. Playback, exports and renders run from the first keyframe time to the
+ * *loop end*, last keyframe time + `closing`, where the camera is at the first keyframe
+ * again; a video of a loop stops one frame before the loop end, so played on repeat
+ * its last frame is one step before its first. See {@link loopEnd} (time.ts).
+ */
+export interface Loop {
+  /** Duration of the closing segment, from the last keyframe back to the first, seconds (> 0). */
+  closing: number;
 }
 
 /**

@@ -2,32 +2,52 @@
  * Time on the timeline, in seconds. Frames are at integer multiples of 1/fps:
  * frame n is at time n / fps, and time t belongs to frame round(t · fps).
  */
-import type { CameraDocument } from './schema';
+import type { CameraDocument, Keyframe, Settings } from './schema';
 
 /** A time within this many frames of a frame boundary counts as on it (absorbs float noise such as 0.1 · 30). */
 export const ON_FRAME_TOLERANCE = 1e-6;
 
 export type TimeRange = readonly [start: number, end: number];
 
-/** Last − first keyframe time, seconds; 0 with fewer than 2 keyframes. */
-export function duration(doc: CameraDocument): number {
-  const keys = doc.keyframes;
-  return keys.length < 2 ? 0 : keys[keys.length - 1]!.time - keys[0]!.time;
+/** The closing segment's duration of a closed path (settings.loop with ≥ 2 keyframes), else null. */
+export function loopClosing(keys: readonly Keyframe[], settings: Pick<Settings, 'loop'>): number | null {
+  return keys.length >= 2 && settings.loop ? settings.loop.closing : null;
 }
 
-/** [first, last] keyframe time, seconds; [0, 0] for an empty document. */
+/** Where the path ends, seconds: the last keyframe time, or a loop's end (last + closing); 0 without keyframes. */
+export function pathEnd(keys: readonly Keyframe[], settings: Pick<Settings, 'loop'>): number {
+  if (keys.length === 0) return 0;
+  return keys[keys.length - 1]!.time + (loopClosing(keys, settings) ?? 0);
+}
+
+/** The path's length in time: last − first keyframe time (a loop: to the loop end), seconds; 0 with fewer than 2 keyframes. */
+export function duration(doc: CameraDocument): number {
+  const keys = doc.keyframes;
+  return keys.length < 2 ? 0 : pathEnd(keys, doc.settings) - keys[0]!.time;
+}
+
+/** [first keyframe time, path end ({@link pathEnd})], seconds; [0, 0] for an empty document. */
 export function timeRange(doc: CameraDocument): [number, number] {
   const keys = doc.keyframes;
-  return keys.length === 0 ? [0, 0] : [keys[0]!.time, keys[keys.length - 1]!.time];
+  return keys.length === 0 ? [0, 0] : [keys[0]!.time, pathEnd(keys, doc.settings)];
 }
 
 /**
- * Frames at `settings.fps` from the first keyframe time, every 1/fps, up to and
- * including the last keyframe time: floor(duration · fps) + 1. 0 for an empty document.
+ * Frames at `fps` from the first keyframe time, every 1/fps, up to and including
+ * the last keyframe time: floor(duration · fps) + 1; 0 without keyframes. A loop
+ * stops before its end (the first keyframe again): ceil(duration · fps) frames, so
+ * played on repeat the last frame is one step before the first.
  */
-export function frameCount(doc: CameraDocument): number {
+export function framesAt(doc: CameraDocument, fps: number): number {
   if (doc.keyframes.length === 0) return 0;
-  return Math.floor(duration(doc) * doc.settings.fps + ON_FRAME_TOLERANCE) + 1;
+  const span = duration(doc) * fps;
+  if (loopClosing(doc.keyframes, doc.settings) !== null) return Math.max(1, Math.ceil(span - ON_FRAME_TOLERANCE));
+  return Math.floor(span + ON_FRAME_TOLERANCE) + 1;
+}
+
+/** {@link framesAt} the document's own fps. */
+export function frameCount(doc: CameraDocument): number {
+  return framesAt(doc, doc.settings.fps);
 }
 
 /** The frame a time belongs to: round(t · fps). */

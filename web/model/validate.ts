@@ -29,6 +29,7 @@ import {
   type Issue,
   type Keyframe,
   type DocumentSettings,
+  type Loop,
   type SceneRef,
   type Timing,
   type Vec3,
@@ -140,8 +141,26 @@ function readSettings(raw: unknown, path: string, issues: Issue[]): DocumentSett
   const fps = readNumber(raw.fps, `${path}.fps`, LIMITS.fpsMin, LIMITS.fpsMax, 'Frames per second', '', issues);
   const aspect = readNumber(raw.aspect, `${path}.aspect`, LIMITS.aspectMin, LIMITS.aspectMax, 'The aspect ratio (width / height)', '', issues);
   const timing = readTiming(raw.timing, `${path}.timing`, issues);
+  const loop = readLoop(raw.loop, `${path}.loop`, issues);
   if (issues.length > before) return undefined;
-  return { method: method!, parametrization: parametrization!, rho: rho!, fps: fps!, aspect: aspect!, timing: timing! };
+  const settings: DocumentSettings = { method: method!, parametrization: parametrization!, rho: rho!, fps: fps!, aspect: aspect!, timing: timing! };
+  if (loop) settings.loop = loop;
+  return settings;
+}
+
+/** `loop` is optional (absent: an open path); a present one is `{ "closing": seconds > 0 }`. */
+function readLoop(raw: unknown, path: string, issues: Issue[]): Loop | undefined {
+  if (raw === undefined) return undefined;
+  if (!isPlainObject(raw)) {
+    issues.push({ path, message: `Must be an object { "closing": seconds } (or left out for an open path); got ${describeValue(raw)}.` });
+    return undefined;
+  }
+  const closing = raw.closing;
+  if (typeof closing !== 'number' || !Number.isFinite(closing) || closing <= 0 || closing > LIMITS.maxTime) {
+    issues.push({ path: `${path}.closing`, message: `The closing segment's duration must be a number of seconds above 0 and at most ${LIMITS.maxTime}; got ${describeValue(closing)}.` });
+    return undefined;
+  }
+  return { closing };
 }
 
 /** `timing` is optional (added within version 1): absent → {@link DEFAULT_TIMING}; a present `timing` needs both fields. */

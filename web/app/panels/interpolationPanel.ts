@@ -2,8 +2,8 @@
  * Interpolation settings: method ("Interpolation"), knot spacing (the
  * parametrization used by "Redistribute times"), playback timing ("Constant
  * speed", "Ease in/out": toggles from the action registry), ρ (zoom-out amount),
- * frames per second, duration and output aspect. Every change is validated and
- * is one undo entry.
+ * frames per second, duration and output aspect, and "Loop path" (a closed path,
+ * model/loop.ts). Every change is validated and is one undo entry.
  */
 
 import type { Method, Parametrization, Issue } from '../../model/document';
@@ -56,6 +56,12 @@ export function createInterpolationPanel(editor: Editor, paths: PathCommands, ac
   const fps = numberField('Frames per second', (v) => report(paths.changeSettings({ fps: v })), { id: 'setting-fps' });
   const dur = numberField('Duration (s)', (v) => report(paths.changeDuration(v)), { id: 'setting-duration' });
   const aspect = numberField('Aspect (width / height)', (v) => report(paths.changeSettings({ aspect: v })), { id: 'setting-aspect' });
+  const loop = el('input', {
+    type: 'checkbox',
+    id: 'setting-loop',
+    title: 'Join the last keyframe back to the first, as smoothly as everywhere else: the shot plays seamlessly on repeat',
+  }) as HTMLInputElement;
+  loop.addEventListener('change', () => paths.setLoop(loop.checked));
 
   const row = (label: string, forId: string, control: HTMLElement, extra?: HTMLElement) =>
     el('div', { className: 'setting-row' }, el('label', { for: forId, className: 'field-label', text: label }), el('div', { className: 'setting-control' }, control, extra ?? null));
@@ -80,6 +86,7 @@ export function createInterpolationPanel(editor: Editor, paths: PathCommands, ac
     row('ρ zoom-out', 'setting-rho', rho.element),
     el('div', { className: 'setting-pair' }, row('FPS', 'setting-fps', fps.element), row('Duration s', 'setting-duration', dur.element)),
     row('Aspect', 'setting-aspect', aspect.element),
+    el('div', { className: 'setting-row' }, el('span'), el('div', { className: 'setting-control' }, el('label', { className: 'checkbox-label', for: 'setting-loop' }, loop, ' Loop path'))),
     error,
   );
 
@@ -93,6 +100,8 @@ export function createInterpolationPanel(editor: Editor, paths: PathCommands, ac
     dur.field.show(duration(editor.doc));
     dur.field.input.disabled = editor.doc.keyframes.length < 2;
     redistribute.disabled = editor.doc.keyframes.length < 3 || !editor.core;
+    loop.checked = settings.loop !== undefined;
+    loop.disabled = editor.doc.keyframes.length < 2 && settings.loop === undefined;
   });
   return root;
 }

@@ -5,20 +5,23 @@
  * buttons to keep or remove it (accept or reject each insertion).
  */
 
+import { openTransformPathDialog } from '../dialogs/transformPathDialog';
 import type { Editor } from '../editor';
 import type { PathCommands } from '../pathCommands';
 import { keyframeLabels } from '../../model/document';
 import { el, formatSeconds, replaceChildren } from '../dom';
 import { sampleCount } from '../../core/layout';
 
-export function createPathPanel(editor: Editor, paths: PathCommands): HTMLElement {
+export function createPathPanel(editor: Editor, paths: PathCommands, host: HTMLElement): HTMLElement {
+  const transform = el('button', { type: 'button', className: 'btn btn-text btn-small', text: 'Move / rotate / scale path…', title: 'Move, rotate or scale every keyframe at once (FOV and timing unchanged)', onclick: () => openTransformPathDialog(host, editor) });
   const summary = el('p', { className: 'path-summary' });
   const gaps = el('ul', { className: 'gap-list', 'aria-label': 'Gaps' });
   const inserted = el('ul', { className: 'inserted-list', 'aria-label': 'Inserted keyframes' });
   const collisions = el('ul', { className: 'gap-list collision-list', 'aria-label': 'Collisions with the scene' });
-  const root = el('section', { className: 'panel path-panel', 'aria-label': 'Path' }, el('header', { className: 'panel-header' }, el('h2', { text: 'Path' })), summary, gaps, collisions, inserted);
+  const root = el('section', { className: 'panel path-panel', 'aria-label': 'Path' }, el('header', { className: 'panel-header' }, el('h2', { text: 'Path' })), summary, gaps, collisions, inserted, transform);
   let renderedCollisions: unknown = null;
   editor.onRefresh(() => {
+    transform.disabled = editor.doc.keyframes.length === 0;
     if (renderedCollisions === editor.collisions) return;
     renderedCollisions = editor.collisions;
     replaceChildren(

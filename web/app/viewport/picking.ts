@@ -31,3 +31,20 @@ export function surfaceDistance(root: THREE.Object3D, origin: THREE.Vector3, dir
   raycaster.camera = rayCamera;
   return firstMeshHit(root)?.distance ?? null;
 }
+
+/** What a click picks for a shot (New shot… → Fly to / Tour): the surface point and the bounds of the object hit. */
+export interface PickedTarget {
+  point: THREE.Vector3;
+  /** The hit object's world bounding sphere. */
+  bounds: THREE.Sphere;
+}
+
+/** The first mesh under `ndc` with its world bounding sphere, or null when nothing is hit. */
+export function pickTarget(root: THREE.Object3D | null, camera: THREE.PerspectiveCamera, ndc: THREE.Vector2): PickedTarget | null {
+  if (!root) return null;
+  raycaster.setFromCamera(ndc, camera);
+  const hit = firstMeshHit(root);
+  if (!hit) return null;
+  const bounds = new THREE.Box3().setFromObject(hit.object).getBoundingSphere(new THREE.Sphere());
+  return { point: hit.point.clone(), bounds };
+}

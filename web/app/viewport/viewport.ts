@@ -12,7 +12,7 @@ import type { Editor, GizmoHandle } from '../editor';
 import { el } from '../dom';
 import { eyeOf, type CameraView, type KeyframeCamera, type Vec3 } from '../../model/document';
 import { Navigation } from './navigation';
-import { pickSurface } from './picking';
+import { pickSurface, pickTarget, type PickedTarget } from './picking';
 import { KeyframeGlyphs, GLYPH_COLORS, frustumGeometry } from './keyframeGlyphs';
 import { KeyframeGizmo } from './keyframeGizmo';
 import { PathOverlay } from './pathOverlay';
@@ -219,8 +219,15 @@ export class Viewport {
     return new THREE.Vector2(((event.clientX - rect.left) / rect.width) * 2 - 1, -((event.clientY - rect.top) / rect.height) * 2 + 1);
   }
 
+  /** While set, a click picks a shot target (New shot… → Fly to / Tour) and hands it here instead of selecting. */
+  shotPick: ((target: PickedTarget | null, event: PointerEvent) => void) | null = null;
+
   private onClick(ndc: THREE.Vector2, event: PointerEvent): void {
     const rect = this.canvas.getBoundingClientRect();
+    if (this.shotPick) {
+      this.shotPick(pickTarget(this.content?.root ?? null, this.camera, ndc), event);
+      return;
+    }
     if (this.editor.state.pickingPoi) {
       const hit = pickSurface(this.content?.root ?? null, this.camera, ndc);
       if (hit) this.handlers.pickPoi(toVec3(hit));

@@ -1,0 +1,56 @@
+import { describe, expect, it } from 'vitest';
+import { closingFromSpacing, keepLoopEnd, roundToWholeLoop, setLoop, setTimesKeepingLoop } from './loop';
+import { testDocument, testKey } from './testing';
+import { duration, frameCount, pathEnd, timeRange } from './time';
+import { parseDocument } from './document';
+import { scaleDuration } from './edit';
+
+describe('loop paths (settings.loop)', () => {
+  it('a loop ends one closing segment after the last keyframe; its frames stop before the end', () => {
+    const doc = setLoop(testDocument(), 1);
+    expect(pathEnd(doc.keyframes, doc.settings)).toBe(6);
+    expect(timeRange(doc)).toEqual([0, 6]);
+    expect(duration(doc)).toBe(6);
+    // 6 s at 30 fps: frames 0 … 179; frame 180 would be the first again.
+    expect(frameCount(doc)).toBe(180);
+    expect(frameCount(testDocument())).toBe(151);
+  });
+
+  it('validates: a version-2 document without loop stays open; a bad closing is named', () => {
+    const open = parseDocument(JSON.parse(JSON.stringify(testDocument())));
+    expect(open.ok && open.document.settings.loop).toBe(undefined);
+    const looped = parseDocument(JSON.parse(JSON.stringify(setLoop(testDocument(), 1.5))));
+    expect(looped.ok && looped.document.settings.loop).toEqual({ closing: 1.5 });
+    const bad = parseDocument({ ...JSON.parse(JSON.stringify(testDocument())), settings: { ...testDocument().settings, loop: { closing: -1 } } });
+    expect(bad.ok).toBe(false);
+    expect(!bad.ok && bad.issues.map((i) => i.path)).toEqual(['settings.loop.closing']);
+  });
+
+  it('the default closing follows the spacing ratio and rounds the loop to whole frames', () => {
+    const doc = testDocument();
+    // Uniform spacing (or no core): the mean segment, 2.5 s; 7.5 s = 225 frames at 30 fps.
+    expect(closingFromSpacing(doc.keyframes, null, 30)).toBeCloseTo(2.5, 12);
+    // Spaced times 0, 1, 2, 4 (loop end): closing ÷ open span = 2 ÷ 2 → 5 s.
+    expect(closingFromSpacing(doc.keyframes, [0, 1, 2, 4], 30)).toBeCloseTo(5, 12);
+    const c = roundToWholeLoop(doc.keyframes, 1.01, 30);
+    expect(Math.abs((5 + c) * 30 - Math.round((5 + c) * 30))).toBeLessThan(1e-9);
+    expect(Math.abs(c - 1.01)).toBeLessThanOrEqual(0.5 / 30);
+  });
+
+  it('redistributed times keep the loop end; inserted keyframes after the last keep it too', () => {
+    const doc = setLoop(testDocument(), 1);
+    const next = setTimesKeepingLoop(doc, [0, 1, 3, 6]);
+    expect(next.keyframes.map((k) => k.time)).toEqual([0, 1, 3]);
+    expect(next.settings.loop).toEqual({ closing: 3 });
+    const grown = { ...doc, keyframes: [...doc.keyframes, testKey('k9', 5.5)] };
+    expect(keepLoopEnd(doc, grown).settings.loop).toEqual({ closing: 0.5 });
+    expect(keepLoopEnd(testDocument(), grown)).toBe(grown);
+  });
+
+  it('scaling the duration of a loop scales its closing segment', () => {
+    const doc = scaleDuration(setLoop(testDocument(), 1), 12);
+    expect(doc.keyframes.map((k) => k.time)).toEqual([0, 4, 10]);
+    expect(doc.settings.loop!.closing).toBeCloseTo(2, 12);
+    expect(duration(doc)).toBeCloseTo(12, 12);
+  });
+});
