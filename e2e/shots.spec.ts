@@ -97,9 +97,12 @@ test('Fly to and Tour: picked objects become keyframes paced at the fly-to speed
 
   await newShot(editor, 'Tour');
   const tour = editor.page.getByRole('region', { name: 'Tour' });
+  // Shift+click: the clicked points themselves.
+  await editor.page.keyboard.down('Shift');
   for (const [fx, fy] of [[0.35, 0.6], [0.65, 0.6], [0.5, 0.7]] as const) {
-    await editor.page.mouse.click(box.x + box.width * fx, box.y + box.height * fy, { modifiers: ['Shift'] });
+    await editor.page.mouse.click(box.x + box.width * fx, box.y + box.height * fy);
   }
+  await editor.page.keyboard.up('Shift');
   await expect(tour).toContainText('3 picked');
   await tour.getByRole('button', { name: 'Make tour' }).click();
   await expect(editor.status).toContainText('Tour: 3 keyframes');
