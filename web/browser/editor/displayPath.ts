@@ -24,6 +24,7 @@ import type { HistoryReason } from '../../headless/model/history';
 import type { Core, CorePath, Gap, PathChange } from '../../headless/core/index';
 import { sampleTime, SAMPLE_STRIDE } from '../../headless/core/layout';
 import { buildTimeWarp, evenTimes, samplePlayback, type TimeWarp } from '../../headless/analysis/timing';
+import { pathEnd } from '../../headless/model/time';
 
 /** Display samples `first..last` (inclusive) were rewritten in place; null: the array is new. */
 export interface SamplesChange {
@@ -143,7 +144,8 @@ export class DisplayPath {
    */
   private warpFor(doc: CameraDocument, reason: HistoryReason, count: number, change: PathChange | null | undefined): BuiltWarp {
     const built = this.built;
-    const keyTimes = doc.keyframes.map((k) => k.time);
+    // The knots the warp was measured on: keyframe times and the path's end (a loop's end moves with its closing).
+    const keyTimes = [...doc.keyframes.map((k) => k.time), pathEnd(doc.keyframes, doc.settings)];
     const timing = doc.settings.timing;
     if (built && built.count === count && built.timing.mode === timing.mode && built.timing.ease === timing.ease && sameTimes(built.keyTimes, keyTimes)) {
       if (doc.settings.timing.mode !== 'constant-speed') return built;
@@ -199,7 +201,7 @@ export class DisplayPath {
 /** Whether the path settings (what a CorePath is built for) are the same. */
 function sameSettings(a: CameraDocument, b: CameraDocument): boolean {
   const [x, y] = [a.settings, b.settings];
-  return x.method === y.method && x.rho === y.rho && x.aspect === y.aspect;
+  return x.method === y.method && x.rho === y.rho && x.aspect === y.aspect && x.loop?.closing === y.loop?.closing;
 }
 
 function sameTimes(a: readonly number[], b: readonly number[]): boolean {

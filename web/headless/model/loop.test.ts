@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { closingFromSpacing, keepLoopEnd, roundToWholeLoop, setLoop, setTimesKeepingLoop } from './loop';
-import { testDocument, testKey } from './testing';
+import { testDocument, testKey, versionOneDocument } from './testing';
 import { duration, frameCount, pathEnd, timeRange } from './time';
 import { parseDocument } from './document';
 import { scaleDuration } from './edit';
@@ -24,6 +24,16 @@ describe('loop paths (settings.loop)', () => {
     const bad = parseDocument({ ...JSON.parse(JSON.stringify(testDocument())), settings: { ...testDocument().settings, loop: { closing: -1 } } });
     expect(bad.ok).toBe(false);
     expect(!bad.ok && bad.issues.map((i) => i.path)).toEqual(['settings.loop.closing']);
+  });
+
+  it('migrates: a version-1 document with a loop keeps it, one without stays open', () => {
+    const v1 = versionOneDocument([{ time: 0, eye: [0, 1, 5], poi: [0, 0, 0] }, { time: 2, eye: [3, 1, 4], poi: [0, 0, 0] }]);
+    const withLoop = { ...v1, settings: { ...(v1.settings as object), loop: { closing: 2 } } };
+    const migrated = parseDocument(withLoop);
+    expect(migrated.ok && migrated.migratedFrom).toBe(1);
+    expect(migrated.ok && migrated.document.settings.loop).toEqual({ closing: 2 });
+    const open = parseDocument(v1);
+    expect(open.ok && open.document.settings.loop).toBeUndefined();
   });
 
   it('the default closing follows the spacing ratio and rounds the loop to whole frames', () => {
