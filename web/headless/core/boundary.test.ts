@@ -30,7 +30,8 @@ describe('the shipped module', () => {
 
   it('has one shape for calls: handles, the Failure, one layout, and no one-shot keyframe function', () => {
     const functions = exportsOf('pkg').filter((name) => !name.startsWith('__') && !/^(pathhandle|fithandle|failure)_/.test(name) && name !== 'memory');
-    expect(functions.sort()).toEqual(['image_flow_speed', 'layout', 'validation_limits']);
+    // orbit_keyframes (New shot… → Orbit/Spiral) takes an orbit spec, not keyframes: a pure generator like image_flow_speed.
+    expect(functions.sort()).toEqual(['image_flow_speed', 'layout', 'orbit_keyframes', 'validation_limits']);
   });
 
   it('checks its layout in one comparison', () => {
