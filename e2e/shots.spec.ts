@@ -37,11 +37,14 @@ async function play(editor: EditorPage): Promise<void> {
   await editor.button('Pause').click();
 }
 
-/** Exports the path as glTF through the toolbar and returns its animation's frame count. */
-async function exportGltfFrames(editor: EditorPage, name: string): Promise<number> {
-  const { bytes } = await download(editor.page, editor.button('Export glTF'), name);
-  const json = JSON.parse(new TextDecoder().decode(bytes)) as { accessors: { count: number }[]; animations: { samplers: { input: number }[] }[] };
-  return json.accessors[json.animations[0]!.samplers[0]!.input]!.count;
+/** Exports the path as baked cameras (CSV, full precision) through Export… and returns its frame count. */
+async function exportCsvFrames(editor: EditorPage, name: string): Promise<number> {
+  await editor.button('Export…').click();
+  const dialog = editor.page.getByRole('dialog', { name: 'Export camera path' });
+  await dialog.getByRole('radio', { name: /Baked cameras, CSV/ }).check();
+  const { bytes } = await download(editor.page, dialog.getByRole('button', { name: 'Download' }), name);
+  const rows = new TextDecoder().decode(bytes).trim().split('\n');
+  return rows.length - 1;
 }
 
 test('Orbit: one full turn around the POI is a closed loop that plays and exports without a repeated frame', async ({ editor }) => {
@@ -61,7 +64,7 @@ test('Orbit: one full turn around the POI is a closed loop that plays and export
   await editor.page.screenshot({ path: join(OUT, 'orbit.png') });
   await play(editor);
   // 8 s at 30 fps: frames 0 … 239, the 240th would be the first again.
-  expect(await exportGltfFrames(editor, 'orbit.gltf')).toBe(240);
+  expect(await exportCsvFrames(editor, 'orbit.csv')).toBe(240);
   // One undo step restores the document before.
   await editor.button('Undo').click();
   expect((await editor.document()).settings.loop).toBeUndefined();
@@ -80,7 +83,7 @@ test('Spiral: zooms in by its factor while turning, evenly paced', async ({ edit
   expect(d[8]! / d[0]!).toBeCloseTo(1e-6, 14);
   await editor.page.screenshot({ path: join(OUT, 'spiral.png') });
   await play(editor);
-  expect(await exportGltfFrames(editor, 'spiral.gltf')).toBeGreaterThan(2);
+  expect(await exportCsvFrames(editor, 'spiral.csv')).toBeGreaterThan(2);
 });
 
 test('Fly to and Tour: picked objects become keyframes paced at the fly-to speed', async ({ editor }) => {
@@ -99,8 +102,10 @@ test('Fly to and Tour: picked objects become keyframes paced at the fly-to speed
   const tour = editor.page.getByRole('region', { name: 'Tour' });
   // Shift+click: the clicked points themselves.
   await editor.page.keyboard.down('Shift');
-  for (const [fx, fy] of [[0.35, 0.6], [0.65, 0.6], [0.5, 0.7]] as const) {
+  let picked = 0;
+  for (const [fx, fy] of [[0.3, 0.75], [0.7, 0.7], [0.5, 0.8]] as const) {
     await editor.page.mouse.click(box.x + box.width * fx, box.y + box.height * fy);
+    await expect(tour).toContainText(`${++picked} picked`);
   }
   await editor.page.keyboard.up('Shift');
   await expect(tour).toContainText('3 picked');
@@ -109,7 +114,7 @@ test('Fly to and Tour: picked objects become keyframes paced at the fly-to speed
   expect((await editor.document()).keyframes).toHaveLength(before + 4);
   await editor.page.screenshot({ path: join(OUT, 'tour.png') });
   await play(editor);
-  expect(await exportGltfFrames(editor, 'tour.gltf')).toBeGreaterThan(2);
+  expect(await exportCsvFrames(editor, 'tour.csv')).toBeGreaterThan(2);
   // The whole tour is one undo step.
   await editor.button('Undo').click();
   expect((await editor.document()).keyframes).toHaveLength(before + 1);
@@ -140,9 +145,12 @@ test('Loop path: a rendered loop has no visible seam (last → first frame chang
   await dialog.getByRole('button', { name: 'Create' }).click();
   // The checkbox opens and closes the loop, each one undo step.
   const loop = editor.page.getByRole('checkbox', { name: 'Loop path' });
+  await expect(loop).toBeChecked();
   await loop.uncheck();
+  await expect(editor.status).toContainText('The path is open again');
   expect((await editor.document()).settings.loop).toBeUndefined();
   await loop.check();
+  await expect(editor.status).toContainText('The path loops');
   expect((await editor.document()).settings.loop?.closing).toBeCloseTo(0.75, 9);
 
   await editor.button('Render video').click();

@@ -65,6 +65,7 @@ export class FlyToPanel {
     this.refresh();
     this.viewport.shotPick = (target, event) => this.picked(target, event.shiftKey);
     document.addEventListener('keydown', this.onKey, true);
+    this.editor.requestRefresh(); // the gizmo hides while picking
   }
 
   private refresh(): void {
@@ -130,6 +131,7 @@ export class FlyToPanel {
   private stop(reason: 'cancelled' | null): void {
     this.viewport.shotPick = null;
     document.removeEventListener('keydown', this.onKey, true);
+    this.editor.requestRefresh();
     this.element.hidden = true;
     this.targets = [];
     if (reason) this.editor.setStatus(`${this.kind === 'tour' ? 'Tour' : 'Fly to'} cancelled; nothing changed.`, 'info');

@@ -248,7 +248,7 @@ export class Viewport {
       this.glyphs.setKeyframes(doc.keyframes, doc.settings.aspect, state.selectedId);
     }
     const selected = this.editor.selected;
-    const showGizmo = selected && !state.playing && !state.pickingPoi;
+    const showGizmo = selected && !state.playing && !state.pickingPoi && !this.shotPick;
     this.gizmo.show(showGizmo ? (state.gizmoHandle === 'eye' ? eyeOf(selected) : selected.poi) : null, state.gizmoHandle);
     // Gap times are path times; the display samples are at playback times.
     this.paths.setGaps(this.editor.gaps.map((g) => this.editor.playbackTimeOfPathTime(g.time)), this.editor.samples);
