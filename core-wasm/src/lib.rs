@@ -20,14 +20,16 @@
 
 mod fit;
 mod path;
+mod shots;
 #[cfg(feature = "test-exports")]
 mod reference;
 
 pub use fit::{parse_recorded, FitHandle, FIT_HEADER, RECORDED_STRIDE};
 pub use path::PathHandle;
+pub use shots::{orbit_keyframes, ORBIT_SPEC_LEN};
 
 use optflowcam_core::input::{check_settings, parse_keys, KEY_STRIDE, MAX_SAMPLES, VALIDATION_LIMITS};
-use optflowcam_core::{parametrized_knots, repair_gaps, speed_of_samples, CameraPath, Gap, Method, UserError, UserKey, SAMPLE_STRIDE};
+use optflowcam_core::{parametrized_knots, repair_spline_gaps, speed_of_samples, CameraPath, Gap, Method, UserError, UserKey, SAMPLE_STRIDE};
 use wasm_bindgen::prelude::*;
 
 /// `f64`s per gap record.
@@ -94,11 +96,16 @@ pub(crate) fn err(message: impl Into<String>) -> Failure {
     UserError::new(message).into()
 }
 
-pub(crate) fn path_from(keys: &[f64], method: u32, rho: f64, aspect: f64) -> Result<(Vec<UserKey>, CameraPath), Failure> {
+/// The path through `keys`, closed over `closing` seconds when `closing > 0` (0: open;
+/// `CameraPath::closed`: the last keyframe joined back to the first).
+pub(crate) fn path_closed_from(keys: &[f64], method: u32, rho: f64, aspect: f64, closing: f64) -> Result<(Vec<UserKey>, CameraPath), Failure> {
     check_settings(rho, aspect)?;
     let method = Method::from_code(method).ok_or_else(|| err(format!("unknown interpolation method code {method}")))?;
+    if !(closing.is_finite() && closing >= 0.0) {
+        return Err(err(format!("the loop's closing segment must last a finite number of seconds ≥ 0 (0: an open path), got {closing}")));
+    }
     let user = parse_keys(keys, 2)?;
-    let path = CameraPath::new(&user, method, rho, aspect);
+    let path = if closing > 0.0 { CameraPath::closed(&user, method, rho, aspect, closing) } else { CameraPath::new(&user, method, rho, aspect) };
     Ok((user, path))
 }
 
@@ -114,22 +121,21 @@ pub(crate) fn check_times(times: &[f64]) -> Result<(), Failure> {
 }
 
 /// Times `first..=last` of `count` equally spaced from the first to the last
-/// keyframe time (both exact).
+/// keyframe time (a closed path: to the loop end; both exact).
 pub(crate) fn uniform_times(path: &CameraPath, count: usize, first: usize, last: usize) -> Vec<f64> {
-    let keys = path.user_keys();
-    let (start, end) = (keys[0].time, keys[keys.len() - 1].time);
+    let (start, end) = path.time_span();
     let step = (end - start) / (count - 1) as f64;
     (first..=last).map(|i| if i + 1 == count { end } else { start + step * i as f64 }).collect()
 }
 
 /// New keyframe times with spacing `∝ dist^alpha` (0 uniform, ½ centripetal,
-/// 1 chordal), keeping the first and last times.
+/// 1 chordal), keeping the first and last times. A closed path spaces its closing
+/// segment too and keeps the loop end: one more time, the loop end.
 pub(crate) fn redistributed(path: &CameraPath, alpha: f64) -> Result<Vec<f64>, Failure> {
     if !(alpha.is_finite() && (0.0..=1.0).contains(&alpha)) {
         return Err(err(format!("parametrization exponent must be in [0, 1], got {alpha}")));
     }
-    let keys = path.user_keys();
-    let (first, last) = (keys[0].time, keys[keys.len() - 1].time);
+    let (first, last) = path.time_span();
     parametrized_knots(path.key_cameras(), alpha, first, last, path.settings().1).map_err(|e| UserError::from(&e).into())
 }
 
@@ -144,9 +150,9 @@ pub(crate) fn push_gap(out: &mut Vec<f64>, gap: &Gap, path: &CameraPath) {
 /// `KEY_STRIDE + GAP_STRIDE` (the new keyframe, then the gap it repairs), then
 /// M gap records still present.
 pub(crate) fn repair_output(path: &CameraPath) -> Result<Vec<f64>, Failure> {
-    let knots: Vec<f64> = path.user_keys().iter().map(|k| k.time).collect();
-    let rho = path.settings().1;
-    let repair = repair_gaps(path.key_cameras(), &knots, rho)?;
+    // The spline as built: a closed one repairs its closing segment too.
+    let spline = path.spline().ok_or_else(|| err("gaps exist only on OptFlowCam paths"))?;
+    let repair = repair_spline_gaps(spline.clone())?;
     let mut out = vec![repair.passes as f64, repair.inserted.len() as f64, repair.remaining.len() as f64];
     for ins in &repair.inserted {
         let vfov = path.vfov_at(ins.time);

@@ -12,7 +12,7 @@ import type { Editor, GizmoHandle } from '../editor';
 import { el } from '../../ui/dom';
 import { eyeOf, type CameraView, type KeyframeCamera, type Vec3 } from '../../../headless/model/document';
 import { Navigation } from './navigation';
-import { pickSurface } from './picking';
+import { pickSurface, pickTarget, type PickedTarget } from './picking';
 import { KeyframeGlyphs, GLYPH_COLORS, frustumGeometry } from '../../render/overlays/keyframeGlyphs';
 import { KeyframeGizmo } from './keyframeGizmo';
 import { PathOverlay } from '../../render/overlays/pathOverlay';
@@ -222,8 +222,15 @@ export class Viewport {
     return new THREE.Vector2(((event.clientX - rect.left) / rect.width) * 2 - 1, -((event.clientY - rect.top) / rect.height) * 2 + 1);
   }
 
+  /** While set, a click picks a shot target (New shot… → Fly to / Tour) and hands it here instead of selecting. */
+  shotPick: ((target: PickedTarget | null, event: PointerEvent) => void) | null = null;
+
   private onClick(ndc: THREE.Vector2, event: PointerEvent): void {
     const rect = this.canvas.getBoundingClientRect();
+    if (this.shotPick) {
+      this.shotPick(pickTarget(this.content?.root ?? null, this.camera, ndc), event);
+      return;
+    }
     if (this.editor.state.pickingPoi) {
       const hit = pickSurface(this.content?.root ?? null, this.camera, ndc);
       if (hit) this.handlers.pickPoi(toVec3(hit));
@@ -244,7 +251,7 @@ export class Viewport {
       this.glyphs.setKeyframes(doc.keyframes, doc.settings.aspect, state.selectedId);
     }
     const selected = this.editor.selected;
-    const showGizmo = selected && !state.playing && !state.pickingPoi;
+    const showGizmo = selected && !state.playing && !state.pickingPoi && !this.shotPick;
     this.gizmo.show(showGizmo ? (state.gizmoHandle === 'eye' ? eyeOf(selected) : selected.poi) : null, state.gizmoHandle);
     // Gap times are path times; the display samples are at playback times.
     this.paths.setGaps(this.editor.gaps.map((g) => this.editor.playbackTimeOfPathTime(g.time)), this.editor.samples);
