@@ -302,10 +302,48 @@ test.describe('failures are explained in the page', () => {
   });
 });
 
+test('the viewport navigates with the keyboard: arrows orbit, Shift+arrows pan, + and − zoom', async ({ editor }) => {
+  await editor.options().nth(1).click();
+  await expect(editor.options().nth(1)).toHaveAttribute('aria-selected', 'true');
+  await editor.canvas.focus();
+  const distance = (v: { eye: number[]; target: number[] }) => Math.hypot(...v.eye.map((e, i) => e - v.target[i]!));
+  const start = await editor.view();
+
+  await editor.page.keyboard.press('ArrowLeft');
+  const orbited = await editor.view();
+  expect(orbited.target, 'an orbit keeps the target').toEqual(start.target);
+  expect(orbited.eye, 'an orbit moves the eye').not.toEqual(start.eye);
+  expect(Math.abs(distance(orbited) / distance(start) - 1), 'an orbit keeps the distance (relative change)').toBeLessThan(1e-9);
+  await expect(editor.options().nth(1), 'the arrows do not step keyframes while the viewport has the focus').toHaveAttribute('aria-selected', 'true');
+
+  const timeBefore = await editor.timeSlider.getAttribute('aria-valuenow');
+  await editor.page.keyboard.press('Shift+ArrowUp');
+  const panned = await editor.view();
+  expect(panned.target, 'a pan moves the target').not.toEqual(orbited.target);
+  const offset = (v: { eye: number[]; target: number[] }) => v.eye.map((e, i) => e - v.target[i]!);
+  offset(panned).forEach((c, i) => expect(c, `a pan keeps the eye offset (component ${i})`).toBeCloseTo(offset(orbited)[i]!, 9));
+  await expect(editor.timeSlider, 'Shift+arrows do not step frames while the viewport has the focus').toHaveAttribute('aria-valuenow', timeBefore!);
+
+  await editor.page.keyboard.press('+');
+  const zoomedIn = await editor.view();
+  expect(distance(zoomedIn), 'the distance after + (zoom in)').toBeLessThan(distance(panned) * 0.95);
+  await editor.page.keyboard.press('-');
+  await editor.page.keyboard.press('-');
+  const zoomedOut = await editor.view();
+  expect(distance(zoomedOut), 'the distance after − twice (zoom out)').toBeGreaterThan(distance(zoomedIn) * 1.3);
+
+  await editor.page.keyboard.press('?');
+  const help = editor.page.getByRole('dialog', { name: 'Keyboard shortcuts' });
+  await expect(help).toContainText('Orbit (while the viewport has the focus)');
+  await expect(help).toContainText('Ctrl+Y');
+  await editor.page.keyboard.press('Escape');
+});
+
 test('selects a keyframe by clicking its glyph in the scene, and steps with the arrow keys', async ({ editor }) => {
   await editor.page.getByRole('button', { name: 'Select keyframe B in the scene' }).click();
   await expect(editor.options().nth(1)).toHaveAttribute('aria-selected', 'true');
-  await editor.canvas.focus();
+  // The arrows step keyframes from anywhere but the viewport (which orbits with them, next test).
+  await editor.keyframeList.focus();
   await editor.page.keyboard.press('ArrowRight');
   await expect(editor.options().nth(2)).toHaveAttribute('aria-selected', 'true');
   await editor.page.keyboard.press('ArrowLeft');

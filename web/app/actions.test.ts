@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { actionForKey, type Action } from './actions';
+import { actionForKey, shortcutLabels, type Action } from './actions';
 
 const action = (id: Action['id'], keys: Action['keys']): Action => ({ id, group: 'Edit', label: () => id, keys, enabled: () => true, perform: () => undefined });
 const key = (k: string, mods: { ctrlKey?: boolean; shiftKey?: boolean; metaKey?: boolean } = {}) =>
@@ -30,5 +30,18 @@ describe('actionForKey', () => {
     expect(actionForKey(actions, key('ArrowLeft'))?.id).toBe('previous-keyframe');
     expect(actionForKey(actions, key('ArrowLeft', { shiftKey: true }))?.id).toBe('previous-frame');
     expect(actionForKey(actions, key('?', { shiftKey: true }))?.id).toBe('help');
+  });
+});
+
+describe('shortcutLabels', () => {
+  it('lists every binding of an action as the help overlay shows it', () => {
+    expect(shortcutLabels(action('redo', [{ key: 'z', ctrl: true, shift: true }, { key: 'y', ctrl: true }]))).toEqual(['Ctrl+Shift+Z', 'Ctrl+Y']);
+    expect(shortcutLabels(action('previous-frame', [{ key: 'ArrowLeft', shift: true }, { key: ',' }]))).toEqual(['Shift+←', ',']);
+    expect(shortcutLabels(action('delete-keyframe', [{ key: 'Delete' }, { key: 'Backspace' }]))).toEqual(['Delete', 'Backspace']);
+    expect(shortcutLabels(action('play-pause', [{ key: ' ' }]))).toEqual(['Space']);
+  });
+
+  it('shows "?" once, whichever Shift its bindings take', () => {
+    expect(shortcutLabels(action('help', [{ key: '?', shift: true }, { key: '?' }]))).toEqual(['?']);
   });
 });

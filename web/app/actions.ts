@@ -117,6 +117,20 @@ function matches(binding: KeyBinding, event: KeyboardEvent): boolean {
   return key === binding.key;
 }
 
+const KEY_NAMES: Record<string, string> = { ' ': 'Space', ArrowLeft: '←', ArrowRight: '→', ArrowUp: '↑', ArrowDown: '↓', Escape: 'Esc' };
+
+/** A binding as shown to users ("Ctrl+Shift+Z", "Shift+←", "Space"); `?` is shown alone whatever Shift it takes. */
+export function bindingLabel(binding: KeyBinding): string {
+  const name = KEY_NAMES[binding.key] ?? (binding.key.length === 1 ? binding.key.toUpperCase() : binding.key);
+  if (binding.key === '?') return '?';
+  return [binding.ctrl ? 'Ctrl' : '', binding.shift ? 'Shift' : '', name].filter(Boolean).join('+');
+}
+
+/** Every key combination of an action, as shown to users, without repeats. */
+export function shortcutLabels(action: Action): string[] {
+  return [...new Set(action.keys.map(bindingLabel))];
+}
+
 /** The action a key press triggers, if any. */
 export function actionForKey(actions: readonly Action[], event: KeyboardEvent): Action | undefined {
   return actions.find((a) => a.keys.some((b) => matches(b, event)));

@@ -12,6 +12,13 @@
  *   all reachable. Without a surface under the cursor, the point on the cursor
  *   ray at the orbit target's depth is used.
  *
+ * - With the keyboard, while the viewport has the focus: the arrow keys orbit
+ *   (KEY_ORBIT_RAD a press), Shift+arrows pan (KEY_PAN_PX of the screen at the
+ *   depth of the surface at the centre), + and − zoom towards the surface at the
+ *   centre as the wheel does (KEY_ZOOM_FACTOR a press). These keys are taken
+ *   before the editor's global shortcuts (which step keyframes and frames with
+ *   the arrows elsewhere).
+ *
  * A press that moves less than CLICK_SLOP_PX is reported as a click instead.
  *
  * Precision: the view is the orbit target plus the eye's offset from it, and the offset
@@ -29,6 +36,12 @@ const CLICK_SLOP_PX = 4;
 const ORBIT_RAD_PER_PX = 0.006;
 /** Zoom exponent per wheel delta unit: factor = exp(delta · ZOOM_PER_DELTA). */
 const ZOOM_PER_DELTA = 0.0022;
+/** Orbit angle per arrow-key press (radians): 5°. */
+const KEY_ORBIT_RAD = Math.PI / 36;
+/** Pan per Shift+arrow press, as CSS pixels of the viewport at the depth of the surface at the centre. */
+const KEY_PAN_PX = 40;
+/** Zoom factor per + press (− divides by it): the distance shrinks by 20 %. */
+const KEY_ZOOM_FACTOR = 0.8;
 /** Keep the view direction this far (cosine) from the world up to avoid flipping over the pole. */
 const MAX_UP_COSINE = 0.995;
 
@@ -47,6 +60,9 @@ type DragMode = 'orbit' | 'pan';
 
 const WORLD_UP = new THREE.Vector3(0, 1, 0);
 const ORIGIN = new THREE.Vector3();
+const SCREEN_CENTRE = new THREE.Vector2(0, 0);
+/** Arrow key → the drag direction it stands for (x right, y down, in drag units). */
+const ARROW_STEPS: Record<string, readonly [number, number]> = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, -1], ArrowDown: [0, 1] };
 
 export class Navigation {
   /** The orbit target (world units). */
@@ -67,6 +83,7 @@ export class Navigation {
     element.addEventListener('pointerup', this.onPointerUp);
     element.addEventListener('pointercancel', this.onPointerCancel);
     element.addEventListener('wheel', this.onWheel, { passive: false });
+    element.addEventListener('keydown', this.onKeyDown);
     element.addEventListener('contextmenu', (event) => event.preventDefault());
   }
 
@@ -177,6 +194,23 @@ export class Navigation {
     this.hooks.changed();
   };
 
+  private readonly onKeyDown = (event: KeyboardEvent): void => {
+    if (!this.enabled || this.drag || event.ctrlKey || event.metaKey || event.altKey || event.isComposing) return;
+    const arrow = ARROW_STEPS[event.key];
+    if (arrow) {
+      if (event.shiftKey) this.pan(-arrow[0] * KEY_PAN_PX, -arrow[1] * KEY_PAN_PX, this.depthAt(SCREEN_CENTRE));
+      else this.orbitBy(-arrow[0] * KEY_ORBIT_RAD, -arrow[1] * KEY_ORBIT_RAD);
+    } else if (event.key === '+' || event.key === '=') {
+      this.zoomAt(SCREEN_CENTRE, KEY_ZOOM_FACTOR);
+    } else if (event.key === '-' || event.key === '_') {
+      this.zoomAt(SCREEN_CENTRE, 1 / KEY_ZOOM_FACTOR);
+    } else {
+      return;
+    }
+    event.preventDefault();
+    this.hooks.changed();
+  };
+
   /** Scales camera and target about the point under `ndc` by `factor` (< 1 zooms in). */
   zoomAt(ndc: THREE.Vector2, factor: number): void {
     const hit = this.hooks.pick(ndc);
@@ -196,9 +230,13 @@ export class Navigation {
   }
 
   private orbit(dx: number, dy: number): void {
-    const yaw = new THREE.Quaternion().setFromAxisAngle(WORLD_UP, -dx * ORBIT_RAD_PER_PX);
+    this.orbitBy(-dx * ORBIT_RAD_PER_PX, -dy * ORBIT_RAD_PER_PX);
+  }
+
+  /** Turns the view about the target: `yawAngle` about world up, `pitchAngle` about the camera's right axis (radians). */
+  private orbitBy(yawAngle: number, pitchAngle: number): void {
+    const yaw = new THREE.Quaternion().setFromAxisAngle(WORLD_UP, yawAngle);
     const right = new THREE.Vector3(1, 0, 0).applyQuaternion(this.camera.quaternion);
-    let pitchAngle = -dy * ORBIT_RAD_PER_PX;
     const forward = this.forward();
     const upCos = forward.dot(WORLD_UP);
     // Pole guard: refuse the part of a pitch that would tip the view over straight up/down.
