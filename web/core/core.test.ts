@@ -172,6 +172,8 @@ describe('gaps through the facade', () => {
       expect(Math.hypot(out[1]! - k.eye[0], out[2]! - k.eye[1], out[3]! - k.eye[2])).toBeLessThan(1e-9);
     }
     expect(fix.inserted[0]!.reason).toMatch(/gap at 1\.209 s/);
+    expect(fix.inserted[0]!.reason, 'the reason in plain words').toMatch(/the view would jump, turning \d+\.\d° while the eye moves/);
+    expect(fix.inserted[0]!.reason, 'no pyramid-level jargon').not.toMatch(/pyramid|level|B0|B1/);
   });
 
   it('returns inserted keyframes with the eye offset from the POI (full precision) and the absolute eye', () => {

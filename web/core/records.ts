@@ -84,6 +84,17 @@ function vec(a: Float64Array, o: number): Vec3 {
   return [a[o]!, a[o + 1]!, a[o + 2]!];
 }
 
+/**
+ * Why Fix gaps inserted a keyframe, in plain words (the Path panel shows it): where the view
+ * would have jumped and by how much. The cause — one of the spline's in-between rotations
+ * reaching 180° and flipping to the other way round (Sec. 4.5) — is said without its pyramid level.
+ */
+export function gapRepairReason(side: 'just before' | 'just after', gap: Gap): string {
+  return `Repairs the gap at ${gap.time.toFixed(3)} s (placed ${side} it): without it the view would jump, turning ` +
+    `${gap.rotationJumpDeg.toFixed(1)}° while the eye moves ${gap.eyeJump.toPrecision(3)} in an instant, ` +
+    'because a rotation between the neighbouring keyframes would flip to the other way round.';
+}
+
 /** The result of `fix_gaps`: `[passes, N, M]`, N keyframe + gap records, M gap records. */
 export function unpackFix(a: Float64Array): GapFix {
   const [iterations, nInserted, nRemaining] = [a[0]!, a[1]!, a[2]!];
@@ -103,8 +114,7 @@ export function unpackFix(a: Float64Array): GapFix {
       up: vec(a, o + KEY.up),
       fov: a[o + KEY.vfov]! / DEG,
       gap,
-      reason: `${side} the gap at ${gap.time.toFixed(3)} s (pyramid level ${gap.level}: its rotation passes 180°; ` +
-        `eye jumps ${gap.eyeJump.toPrecision(3)}, view turns ${gap.rotationJumpDeg.toFixed(1)}°)`,
+      reason: gapRepairReason(side, gap),
     });
   }
   const base = 3 + nInserted * record;
