@@ -227,3 +227,26 @@ for (const size of [{ width: 1280, height: 720 }, { width: 1920, height: 1080 }]
     await editor.page.screenshot({ path: `${SHOTS}/layout-${size.width}x${size.height}.png` });
   });
 }
+
+for (const width of [1280, 1600, 1920]) {
+  test(`the timeline ruler and the speed plot show the same time steps, the last label inside the track (${width} px)`, async ({ editor }) => {
+    await editor.page.setViewportSize({ width, height: 900 });
+    await openSample(editor, 'solar');
+    const plot = editor.page.getByTestId('speed-plot');
+    const track = editor.page.getByTestId('timeline-track');
+    const rulerValues = async () => (await track.locator('.tick').allTextContents()).map((t) => Number(t.replace(/\s*s$/, '')));
+    // Both redraw on the next frame after the resize; wait for the plot's axis to match its width.
+    const compare = async () => {
+      const plotTicks = ((await plot.getAttribute('data-time-ticks')) ?? '').split(' ').map(Number);
+      const ruler = await rulerValues();
+      return plotTicks.join() === ruler.join() ? 'same' : `plot axis ${plotTicks.join(', ')} vs ruler ${ruler.join(', ')}`;
+    };
+    await expect.poll(compare).toBe('same');
+    expect((await rulerValues()).length, 'ruler labels').toBeGreaterThanOrEqual(2);
+    const trackBox = (await track.boundingBox())!;
+    for (const tick of await track.locator('.tick').all()) {
+      const box = (await tick.boundingBox())!;
+      expect(box.x + box.width, `right edge of ruler label "${await tick.textContent()}" vs the track's end`).toBeLessThanOrEqual(trackBox.x + trackBox.width + 0.5);
+    }
+  });
+}

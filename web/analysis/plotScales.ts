@@ -65,6 +65,18 @@ export function niceTicks(lo: number, hi: number, count: number): number[] {
   return ticks;
 }
 
+/** CSS pixels per time label on the timeline ruler and on the speed plot's time axis. */
+export const TIME_LABEL_SPACING_PX = 70;
+
+/**
+ * How many time ticks an axis `widthPx` wide asks for. The timeline ruler and the speed plot's
+ * time axis (which lines up with the ruler) both ask `niceTicks` with this count over the same
+ * range, so they show the same steps at every width.
+ */
+export function timeTickCount(widthPx: number): number {
+  return Math.max(2, Math.floor(widthPx / TIME_LABEL_SPACING_PX));
+}
+
 /** Powers of 10 inside [lo, hi] (every m-th if there are too many); with fewer than 2, also 2× and 5×; else linear ticks. */
 export function logTicks(lo: number, hi: number, count: number): number[] {
   const first = Math.ceil(Math.log10(lo) - 1e-9);

@@ -12,6 +12,7 @@ import type { Action, ActionId } from '../actions';
 import type { Commands } from '../commands';
 import type { Playback } from '../playback';
 import { keyframeLabels } from '../../model/document';
+import { formatTick, niceTicks, timeTickCount } from '../../analysis/plotScales';
 import { stepFrame, timeToFrame } from '../../model/time';
 import { el, formatSeconds, replaceChildren } from '../dom';
 import { actionButton } from './actionButton';
@@ -29,12 +30,6 @@ export function visibleRange(first: number, last: number, count: number): [numbe
   return [start, last + Math.max(1, span * 0.08)];
 }
 
-/** "Nice" ruler spacing (1, 2, 5 × 10^n seconds) for about `target` labels. */
-function rulerStep(span: number, target: number): number {
-  const raw = span / target;
-  const pow = 10 ** Math.floor(Math.log10(raw));
-  return [1, 2, 5, 10].map((m) => m * pow).find((s) => s >= raw) ?? 10 * pow;
-}
 
 export function createTimeline(commands: Commands, playback: Playback, actions: readonly Action[]): HTMLElement {
   const { editor } = commands;
@@ -145,6 +140,8 @@ export function createTimeline(commands: Commands, playback: Playback, actions: 
 
   let renderedKeys: unknown[] = [];
   const markerById = new Map<string, HTMLElement>();
+  // The ruler's labels follow its width (timeTickCount): a resize redraws them.
+  new ResizeObserver(() => editor.requestRefresh()).observe(ruler);
   editor.onRefresh(() => {
     const keys = editor.doc.keyframes;
     const [t0, t1] = editor.pathRange;
@@ -166,13 +163,15 @@ export function createTimeline(commands: Commands, playback: Playback, actions: 
     span.style.left = percent(t0);
     span.style.width = `${((t1 - t0) / (range[1] - range[0])) * 100}%`;
     replaceChildren(gapTicks, ...editor.gaps.map((g) => el('span', { className: 'gap-tick', style: `left:${percent(editor.playbackTimeOfPathTime(g.time))}`, title: `Gap at ${formatSeconds(g.time)} (keyframe time)` })));
-    const key = [keys, editor.state.selectedId, range[0], range[1], editor.warp];
+    const rulerWidth = ruler.clientWidth;
+    const key = [keys, editor.state.selectedId, range[0], range[1], editor.warp, rulerWidth];
     if (key.every((v, i) => v === renderedKeys[i])) return;
     renderedKeys = key;
-    const step = rulerStep(range[1] - range[0], 10);
-    const ticks: HTMLElement[] = [];
-    for (let s = Math.ceil(range[0] / step) * step; s <= range[1] + 1e-9; s += step) ticks.push(el('span', { className: 'tick', style: `left:${percent(s)}`, text: `${Number(s.toFixed(6))}s` }));
+    // The speed plot's time axis asks for the same count over the same range and width (plotScales.ts).
+    const ticks = niceTicks(range[0], range[1], timeTickCount(rulerWidth)).map((s) => el('span', { className: 'tick', style: `left:${percent(s)}`, text: `${formatTick(s)} s` }));
     replaceChildren(ruler, ...ticks);
+    // A label that would stick out past the track's end sits on the left of its tick instead.
+    for (const tick of ticks) tick.classList.toggle('tick-end', tick.offsetLeft + tick.offsetWidth > rulerWidth);
     // Markers are kept per keyframe id (a marker being dragged holds the pointer capture).
     const labels = keyframeLabels(keys);
     const live = new Set(keys.map((k) => k.id));

@@ -9,7 +9,7 @@
  * element has role="img", aria-label "Image-flow speed plot" and
  * data-testid="speed-plot"; the hover readout is mirrored to an aria-live region.
  */
-import { formatTick, linearScale, logScale, nearestIndex, positiveExtent, shouldUseLogY, type Scale } from '../../analysis/plotScales';
+import { formatTick, linearScale, timeTickCount, logScale, nearestIndex, positiveExtent, shouldUseLogY, type Scale } from '../../analysis/plotScales';
 
 export interface SpeedSeries {
   method: string;
@@ -213,7 +213,10 @@ export class SpeedPlot {
     }
     ctx.textAlign = 'center';
     ctx.textBaseline = 'top';
-    for (const t of x.ticks(Math.max(2, Math.floor((width - MARGIN.left - MARGIN.right) / 70)))) {
+    const timeTicks = x.ticks(timeTickCount(width - MARGIN.left - MARGIN.right));
+    // What the axis shows, readable without pixels (the timeline ruler shows the same steps).
+    this.element.dataset.timeTicks = timeTicks.join(' ');
+    for (const t of timeTicks) {
       const px = crisp(x.toPixel(t));
       line(ctx, px, MARGIN.top, px, bottom, THEME.grid);
       ctx.fillStyle = THEME.dim;
