@@ -174,9 +174,13 @@ test('Cancel stops a render at once: no download, the editor keeps working, and 
 
   const dialog = await openRenderDialog(editor);
   await choose(dialog, { format: 'MP4 (H.264)', resolution: '640×360 (360p)' });
+  const before = (await dialog.boundingBox())!;
   await dialog.getByRole('button', { name: 'Render', exact: true }).click();
   const progress = editor.page.getByRole('progressbar', { name: 'Render progress' });
   await expect.poll(async () => Number(await progress.getAttribute('aria-valuenow')), { timeout: 60_000 }).toBeGreaterThanOrEqual(5);
+  // The progress bar has its place from the start: the dialog does not jump when it appears.
+  const during = (await dialog.boundingBox())!;
+  expect([during.y, during.height], 'dialog top and height while rendering vs before').toEqual([before.y, before.height]);
   // While it renders, the fields are locked and a click beside the dialog does not end it.
   await expect(dialog.getByRole('combobox', { name: 'Format' })).toBeDisabled();
   await editor.page.mouse.click(5, 400);
