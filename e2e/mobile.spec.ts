@@ -164,9 +164,12 @@ test('a player link on a phone: touch-sized controls in the window, tap and drag
   const drawn = await canvas.evaluate((c: HTMLCanvasElement) => ({ width: c.width, height: c.height, cssHeight: c.clientHeight }));
   expect(drawn.cssHeight).toBe(390);
   expect(drawn.width / drawn.height, 'canvas backing store aspect = window aspect').toBeCloseTo(844 / 390, 2);
-  // Sideways the picture spans the height: its width is the height times the shot's aspect.
+  // Sideways the picture spans the height above the control bar (the bar never covers it, 8 px
+  // apart): its width is that height times the shot's aspect.
   const sideways = await drawnPicture(page);
-  expect(Math.abs(sideways.width - 390 * aspect), `picture width ${sideways.width} vs ${390 * aspect}`).toBeLessThan(1.5);
+  const barTop = (await page.getByRole('toolbar', { name: 'Player' }).boundingBox())!.y;
+  expect(Math.abs(sideways.height - (barTop - 8)), `picture height ${sideways.height} vs the space above the bar ${barTop - 8}`).toBeLessThan(1.5);
+  expect(Math.abs(sideways.width - (barTop - 8) * aspect), `picture width ${sideways.width} vs ${(barTop - 8) * aspect}`).toBeLessThan(1.5);
   for (const [name, control] of Object.entries(controls)) await expectInsideWindow(page, `${name} sideways`, (await control.boundingBox())!);
   await page.screenshot({ path: 'test-results/e2e/mobile-player-landscape.png' });
   expect(await page.locator('body').innerText()).not.toMatch(/NaN|undefined/);

@@ -49,11 +49,36 @@ export interface PlayerHandle {
 /** The editor's background colour (the camera view shows the scene on it). */
 const BACKGROUND = 0x24272d;
 
-/** Where the letterboxed picture sits in a window of `width × height` CSS px. */
-function fullWindow(width: number, height: number, aspect: number): InsetRect {
-  const pw = Math.min(width, height * aspect);
+/** CSS px between the bottom of the picture and the top of the control bar. */
+const CONTROLS_GAP_PX = 8;
+
+type Rect = InsetRect['picture'];
+
+/**
+ * Where the letterboxed picture sits in a window of `width × height` CSS px: as large as the
+ * shot's aspect allows inside `area` (the window less the safe-area insets and the control
+ * bar), centred there, so the controls never cover the picture (a phone held sideways gets a
+ * smaller picture above the bar rather than a bar over its bottom).
+ */
+export function playerLayout(width: number, height: number, aspect: number, area: Rect): InsetRect {
+  const pw = Math.max(1, Math.min(area.width, area.height * aspect));
   const ph = pw / aspect;
-  return { box: { x: 0, y: 0, width, height }, picture: { x: (width - pw) / 2, y: (height - ph) / 2, width: pw, height: ph } };
+  return { box: { x: 0, y: 0, width, height }, picture: { x: area.x + (area.width - pw) / 2, y: area.y + (area.height - ph) / 2, width: pw, height: ph } };
+}
+
+/** The part of `root` the picture may use: inside `safeArea` (an element inset by the safe-area insets) and above `controls`. */
+function pictureArea(root: HTMLElement, safeArea: HTMLElement, controls: HTMLElement): Rect {
+  const origin = root.getBoundingClientRect();
+  const safe = safeArea.getBoundingClientRect();
+  const top = safe.top - origin.top;
+  const bottom = Math.min(safe.bottom, controls.getBoundingClientRect().top - CONTROLS_GAP_PX) - origin.top;
+  return { x: safe.left - origin.left, y: top, width: safe.width, height: Math.max(1, bottom - top) };
+}
+
+/** Lets the page reach under a phone's notch and home indicator (`env(safe-area-inset-*)` then reports them; styles.css keeps the controls clear). */
+function coverDisplayCutouts(): void {
+  const meta = document.querySelector<HTMLMetaElement>('meta[name="viewport"]');
+  if (meta && !meta.content.includes('viewport-fit')) meta.content = `${meta.content}, viewport-fit=cover`;
 }
 
 function defaultEditorUrl(doc: CameraDocument): string {
@@ -99,7 +124,9 @@ export async function startPlayer(host: HTMLElement, options: PlayerOptions): Pr
   const openButton = editorUrl ? el('a', { className: 'btn btn-text player-open', href: editorUrl, text: 'Open in editor' }) : null;
   const controls = el('div', { className: 'player-controls', role: 'toolbar', 'aria-label': 'Player' }, playButton, slider, clock, openButton);
   const noteLine = note ? el('p', { className: 'player-note', role: 'note', text: note }) : null;
-  const root = el('div', { className: 'player' }, canvas, noteLine, controls);
+  const safeArea = el('div', { className: 'player-safe-area', 'aria-hidden': 'true' });
+  const root = el('div', { className: 'player' }, canvas, safeArea, noteLine, controls);
+  coverDisplayCutouts();
   host.textContent = '';
   host.appendChild(root);
 
@@ -111,7 +138,7 @@ export async function startPlayer(host: HTMLElement, options: PlayerOptions): Pr
     const pose = poseFromSample(sample);
     view.setPose(pose, doc.settings.aspect);
     updateClipPlanes(view.camera, content, Math.max(pose.poiDistance, Number.MIN_VALUE));
-    view.render(renderer, scene, height, fullWindow(width, height, doc.settings.aspect));
+    view.render(renderer, scene, height, playerLayout(width, height, doc.settings.aspect, pictureArea(root, safeArea, controls)));
     slider.value = String(time);
     clock.textContent = `${(time - start).toFixed(2)} / ${(end - start).toFixed(2)} s`;
     const label = playing ? 'Pause' : 'Play';
