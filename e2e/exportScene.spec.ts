@@ -26,6 +26,13 @@ test('Include scene: meshes and the camera animation in one .glb that validates 
   expect(json.meshes?.length ?? 0, 'the tabletop meshes').toBeGreaterThan(5);
   expect(json.cameras).toHaveLength(1);
   expect(json.animations.at(-1)!.channels).toHaveLength(3);
+  // The tabletop's lights: the key and the fill (aimed as on screen), and its hemisphere light
+  // as two directional stand-ins — none dropped, none with "direction may be lost".
+  const lights = (json as { extensions?: { KHR_lights_punctual?: { lights: { type: string; name?: string }[] } } }).extensions?.KHR_lights_punctual?.lights ?? [];
+  expect(lights.map((l) => l.type), 'exported light types').toEqual(['directional', 'directional', 'directional', 'directional']);
+  expect(lights.filter((l) => /\((sky|ground)\)$/.test(l.name ?? '')), 'the hemisphere stand-ins').toHaveLength(2);
+  await expect(editor.status).not.toContainText('direction may be lost');
+  await expect(editor.status).not.toContainText('Only directional');
 
   // three.js, as an app would load the file: GLTFLoader, then AnimationMixer.
   const samples = await editor.samples();
