@@ -122,12 +122,14 @@ async function build(host: HTMLElement): Promise<TestTargets> {
   editor.state.playhead = initial.document.keyframes[0]?.time ?? 0;
 
   // Layout shell.
-  const left = el('aside', { className: 'side side-left' });
+  // Landmarks: one banner (the toolbar inside it, a header may not be a toolbar itself), the
+  // viewport as main, two side panels told apart by name, the timeline and speed regions below.
+  const left = el('aside', { className: 'side side-left', 'aria-label': 'Keyframes' });
   const center = el('main', { className: 'center', 'aria-label': 'Viewport' });
-  const right = el('aside', { className: 'side side-right' });
-  const toolbar = el('header', { className: 'toolbar', role: 'toolbar', 'aria-label': 'Editor toolbar' });
+  const right = el('aside', { className: 'side side-right', 'aria-label': 'Keyframe and path settings' });
+  const toolbar = el('div', { className: 'toolbar', role: 'toolbar', 'aria-label': 'Editor toolbar' });
   const bottom = el('div', { className: 'bottom' });
-  const app = el('div', { className: 'app' }, toolbar, left, center, right, bottom);
+  const app = el('div', { className: 'app' }, el('header', { className: 'toolbar-banner' }, toolbar), left, center, right, bottom);
   host.textContent = '';
   host.appendChild(app);
 
@@ -153,7 +155,7 @@ async function build(host: HTMLElement): Promise<TestTargets> {
   const button = (id: ActionId, text = false, className?: string) => actionButton(actions.find((a) => a.id === id)!, { text, className });
 
   toolbar.append(
-    el('div', { className: 'brand' }, el('span', { className: 'brand-mark', 'aria-hidden': 'true' }), el('span', { text: 'OptFlowCam' })),
+    el('div', { className: 'brand' }, el('span', { className: 'brand-mark', 'aria-hidden': 'true' }), el('h1', { className: 'brand-name', text: 'OptFlowCam' })),
     el('label', { className: 'toolbar-field', for: 'scene-select' }, el('span', { className: 'toolbar-field-name', text: 'Scene' }), scenes.select),
     button('open-scene', true),
     scenes.fileInput,

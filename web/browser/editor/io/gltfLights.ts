@@ -23,7 +23,7 @@ const STAND_IN_LAYER = 31;
 type AimedLight = THREE.DirectionalLight | THREE.SpotLight;
 
 function isAimed(object: THREE.Object3D): object is AimedLight {
-  return (object as AimedLight).isDirectionalLight === true || (object as AimedLight).isSpotLight === true;
+  return (object as THREE.DirectionalLight).isDirectionalLight === true || (object as THREE.SpotLight).isSpotLight === true;
 }
 
 /** Turns `light` to look at its target and makes the target its child at (0, 0, −1); returns the undo. */
