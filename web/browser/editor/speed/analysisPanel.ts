@@ -58,7 +58,8 @@ export interface AnalysisPanel {
 
 export function createAnalysisPanel(editor: Editor, analysis: SpeedAnalysis, actions: readonly Action[], track: HTMLElement): AnalysisPanel {
   const byId = (id: ActionId) => actions.find((a) => a.id === id)!;
-  const summaryList = el('ul', { className: 'speed-summary', 'aria-label': 'Speed summary' });
+  // Focusable: on a short screen the list scrolls, and a keyboard user must be able to scroll it.
+  const summaryList = el('ul', { className: 'speed-summary', 'aria-label': 'Speed summary', tabindex: 0 });
   const side = el(
     'div',
     { className: 'analysis-side' },
