@@ -9,6 +9,7 @@ import { test, expect } from './fixtures';
 import { allViolations, seriousViolations } from './axe';
 
 test('the editor, its dialogs and its keyframe list have no serious or critical axe violation', async ({ editor }) => {
+  test.slow(); // seven full axe runs
   const page = editor.page;
   await editor.options().nth(1).click();
   await editor.nextFrame();
@@ -53,6 +54,7 @@ test('the editor, its dialogs and its keyframe list have no serious or critical 
 });
 
 test('the player and the small-screen notice have no serious or critical axe violation', async ({ editor, browser }) => {
+  test.slow(); // a second browser context, two full axe runs
   await editor.page.context().grantPermissions(['clipboard-read', 'clipboard-write']);
   await editor.button('Copy player link').click();
   await expect(editor.status).toContainText('Player link copied');

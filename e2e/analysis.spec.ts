@@ -243,10 +243,8 @@ for (const width of [1280, 1600, 1920]) {
     };
     await expect.poll(compare).toBe('same');
     expect((await rulerValues()).length, 'ruler labels').toBeGreaterThanOrEqual(2);
-    const trackBox = (await track.boundingBox())!;
-    for (const tick of await track.locator('.tick').all()) {
-      const box = (await tick.boundingBox())!;
-      expect(box.x + box.width, `right edge of ruler label "${await tick.textContent()}" vs the track's end`).toBeLessThanOrEqual(trackBox.x + trackBox.width + 0.5);
-    }
+    const trackRight = await track.evaluate((t) => t.getBoundingClientRect().right);
+    const labels = await track.locator('.tick').evaluateAll((ticks) => ticks.map((t) => ({ text: t.textContent, right: t.getBoundingClientRect().right })));
+    for (const label of labels) expect(label.right, `right edge of ruler label "${label.text}" vs the track's end`).toBeLessThanOrEqual(trackRight + 0.5);
   });
 }
