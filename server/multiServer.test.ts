@@ -77,7 +77,7 @@ describe.runIf(RUNNABLE)('two share servers on one PostgreSQL and one SeaweedFS'
     await Promise.all([a?.stop(), b?.stop()]);
     await services?.dispose();
     if (dataRoot) rmSync(dataRoot, { recursive: true, force: true });
-  });
+  }, 60_000); // the servers' shutdown grace, then SeaweedFS's (10 s) and PostgreSQL's
 
   test('both are healthy; publish on one, open and delete on the other', async () => {
     for (const s of [a, b]) expect((await request(s, 'GET', '/api/health')).json()).toEqual({ status: 'ok', database: 'ok', store: 'ok' });
@@ -97,7 +97,8 @@ describe.runIf(RUNNABLE)('two share servers on one PostgreSQL and one SeaweedFS'
       Array.from({ length: 50 }, async (_, i) => {
         const [to, from] = i % 2 === 0 ? [a, b] : [b, a];
         const headers = client();
-        const scene = sizedGlb(20_000 + i * 50, 100 + (i % 40));
+        // 40 distinct scenes: publishes i and i + 40 share one (the dedup under concurrency).
+        const scene = sizedGlb(20_000 + (i % 40) * 50, 100 + (i % 40));
         const put = await putScene(to, scene, undefined, headers);
         const response = await publish(to, fileDocument(scene, 20 + i), headers);
         return { put: put.status, status: response.status, id: response.json().id as string, fov: 20 + i, from, sha: sha256Hex(scene) };

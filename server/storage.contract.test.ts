@@ -19,9 +19,10 @@ let services: SharedServices;
 beforeAll(async () => {
   services = await startSharedServices(COMBOS);
 }, 180_000);
+// SeaweedFS may take its whole SIGTERM grace (10 s, then SIGKILL) to stop, beside PostgreSQL.
 afterAll(async () => {
   await services?.dispose();
-});
+}, 60_000);
 
 test('PostgreSQL and SeaweedFS are installed (required in CI)', () => {
   if (!IN_CI && !(HAS_POSTGRES && HAS_SEAWEEDFS)) console.warn(`storage.contract.test.ts: some backends skipped: ${[skipReason({ index: 'postgres', blobs: 'files' }), skipReason({ index: 'sqlite', blobs: 's3' })].filter(Boolean).join('; ')}`);
