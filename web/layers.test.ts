@@ -1,6 +1,6 @@
 /**
  * The line between headless and browser code (ARCHITECTURE.md, "Layers"):
- * web/core, web/model, web/analysis, web/export, web/gltf, web/import and web/server run in Node with no DOM —
+ * web/core, web/model, web/analysis, web/export, web/gltf, web/import, web/splat and web/server run in Node with no DOM —
  * the CLI, a server and a renderer page reuse them — so they import only each
  * other and a short list of platform-neutral packages, never three.js, web/app
  * or web/render. (tsconfig.headless.json separately type-checks them without
@@ -21,6 +21,8 @@ const HEADLESS: Record<string, readonly string[]> = {
   'web/export': ['fflate'],
   'web/gltf': [],
   'web/import': [],
+  // Splat and point-cloud file checks (gzip/zip headers, SPZ v4's Zstandard streams).
+  'web/splat': ['fflate', 'fzstd'],
   // The share server runs on Node: its platform modules and the embedded database, never the DOM.
   'web/server': ['better-sqlite3', 'node:crypto', 'node:fs', 'node:fs/promises', 'node:http', 'node:net', 'node:os', 'node:path'],
 };
