@@ -13,7 +13,7 @@ import {
 
 export const RENDER_USAGE =
   'usage: npm run render -- <project.json> [--out file.mp4|.webm|.zip] [--size WxH|360p|720p|1080p|1440p|2160p] [--format mp4|webm|png-zip] ' +
-  '[--codec avc|vp9|av1] [--quality draft|standard|high|maximum] [--frames A:B] [--scene file.glb] [--show-paths]';
+  '[--codec avc|vp9|av1] [--quality draft|standard|high|maximum] [--frames A:B] [--scene file.glb|capture.spz] [--show-paths]';
 
 /** A bad command line or a request the document cannot satisfy (exit code 2). */
 export class RenderUsageError extends Error {}
@@ -95,7 +95,7 @@ export function parseRenderArgs(argv: readonly string[]): RenderArgs {
     else throw new RenderUsageError(`unexpected argument "${a}" (one project file only)`);
   }
   if (args.input === undefined) throw new RenderUsageError('missing <project.json>');
-  if (args.scene !== undefined && !/\.(glb|gltf)$/i.test(args.scene)) throw new RenderUsageError(`--scene must be a .glb or .gltf file; got "${args.scene}"`);
+  if (args.scene !== undefined && !/\.(glb|gltf|ply|spz|splat|ksplat|sog|pcd)$/i.test(args.scene)) throw new RenderUsageError(`--scene must be a .glb/.gltf, a splat (.ply, .spz, .splat, .ksplat, .sog) or a point cloud (.ply, .pcd); got "${args.scene}"`);
   return args as RenderArgs;
 }
 

@@ -4,7 +4,8 @@
 //   wasm through the TypeScript facade in Node, and three.js CatmullRomCurve3 (scripts/bench/facade.ts);
 //   the editor's re-sampling per pointer move in headless Chromium (scripts/bench/editor.mjs);
 //   the video renderer in headless Chromium (scripts/bench/render.mjs): frames per second, MB;
-//   a publish + open round trip of a 5 MB scene through the share server (scripts/bench/publish.ts).
+//   a publish + open round trip of a 5 MB scene through the share server (scripts/bench/publish.ts);
+//   Gaussian splats: a 1M-splat .spz load, a 200k-splat render (scripts/bench/splats.mjs).
 // The last line printed is one JSON object: milliseconds, except keys ending in _fps / _mb and ratios.
 import { spawnSync } from 'node:child_process';
 import { existsSync, readFileSync } from 'node:fs';
@@ -73,6 +74,9 @@ Object.assign(results, await runBundled('publish'));
 console.error('bench: video renderer in headless Chromium (a few minutes)…');
 Object.assign(results, JSON.parse(run('node', ['scripts/bench/render.mjs']).trim().split('\n').pop()));
 results.ratio_render_vs_render_only_720p = results.render_720p_fps / results.render_only_720p_fps;
+console.error('bench: Gaussian splats in headless Chromium (1M-splat load, 200k-splat render)…');
+Object.assign(results, JSON.parse(run('node', ['scripts/bench/splats.mjs']).trim().split('\n').pop()));
+results.ratio_splat_render_vs_render_only_720p = results.splat_render_720p_fps / results.splat_render_only_720p_fps;
 
 const ratio = results.wasm_spline_6key_200 / results.threejs_catmullrom_eye_poi_6key_200;
 results.ratio_wasm_vs_threejs_6key_200 = ratio;

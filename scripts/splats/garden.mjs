@@ -150,7 +150,8 @@ export function ballGaussians(count, shDegree = 0, seed = 7) {
     const band = Math.abs(u) < 0.2;
     const rgb = band ? [0.15, 0.35, 0.95] : [0.98, 0.55, 0.1];
     for (let k = 0; k < rest; k++) sh[k] = 0.02 * (rand() - 0.5);
-    const size = Math.max(0.004, 2.2 / Math.sqrt(count));
+    // Dense enough that the 1σ ellipsoids (what Spark's raycast hits) cover the shell.
+    const size = Math.max(0.004, 3.4 / Math.sqrt(count));
     surfaceSplat(set, rand, n, n, size, 0.2, shade(rgb, n, 0.6), 0.95, sh);
   }
   return set;

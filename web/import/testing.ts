@@ -36,7 +36,7 @@ export function sampleSceneSurface(sceneId: string, rec: Recording): (number | n
     const out: (number | null | undefined)[] = rec.frames.map(() => undefined);
     for (const i of surfaceProbes(rec.frames.length, rec.fps)) {
       const f = rec.frames[i]!;
-      out[i] = surfaceDistance(content.root, new THREE.Vector3(...f.eye), new THREE.Vector3(...f.forward));
+      out[i] = surfaceDistance(content, new THREE.Vector3(...f.eye), new THREE.Vector3(...f.forward));
     }
     return out;
   } finally {

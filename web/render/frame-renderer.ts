@@ -42,6 +42,8 @@ export interface ShotStage {
   overlay?: ShotOverlay | null;
   /** Wraps every draw, e.g. to hide the editor's own overlays and gizmo, and restores them. */
   isolate?: (draw: () => void) => void;
+  /** Resolves when the scene's asynchronous parts (a splat sort) are final for this renderer and camera (SceneContent.settle). */
+  settle?: (renderer: THREE.WebGLRenderer, scene: THREE.Scene, camera: THREE.Camera) => Promise<void>;
 }
 
 /** Thrown when the renderer's WebGL context is gone (GPU reset, out of memory); the renderer is then unusable. */
@@ -134,9 +136,7 @@ export class FrameRenderer {
     const { width, height } = this.size;
     if (width === 0) throw new Error('FrameRenderer.render: call setSize first');
     if (this.lost) throw new ContextLostError();
-    const pose = poseFromSample(frames, index);
-    applyPose(this.camera, pose, width / height);
-    updateClipPlanes(this.camera, stage.clip, Math.max(pose.poiDistance, Number.MIN_VALUE));
+    this.pose(stage, frames, index);
     const overlay = stage.overlay ?? null;
     const draw = () => {
       if (overlay) {
@@ -157,6 +157,26 @@ export class FrameRenderer {
     const pixels = out && out.length >= this.bottomUp.length ? out : new Uint8Array(this.bottomUp.length);
     flipRows(this.bottomUp, pixels, width, height);
     return pixels;
+  }
+
+  /**
+   * Waits until what frame `index` shows is final — the stage's `settle` (a splat sort for exactly
+   * this frame's camera) — so that `render` right after it never draws the previous frame's
+   * sort. Free for stages without asynchronous parts. Call it before each `render`.
+   */
+  async prepare(stage: ShotStage, frames: Float64Array, index: number): Promise<void> {
+    if (!stage.settle) return;
+    if (this.size.width === 0) throw new Error('FrameRenderer.prepare: call setSize first');
+    this.pose(stage, frames, index);
+    await stage.settle(this.renderer, stage.scene, this.camera);
+  }
+
+  /** Sets the camera to frame `index`'s pose, with that frame's near and far planes. */
+  private pose(stage: ShotStage, frames: Float64Array, index: number): void {
+    const pose = poseFromSample(frames, index);
+    applyPose(this.camera, pose, this.size.width / this.size.height);
+    updateClipPlanes(this.camera, stage.clip, Math.max(pose.poiDistance, Number.MIN_VALUE));
+    this.camera.updateMatrixWorld();
   }
 
   /** Shrinks the drawing buffer to 1×1 (frees its memory) until the next setSize. */

@@ -20,7 +20,7 @@ export function sceneContext(onScreen: SceneContent | null, rec: Recording): Poi
   const direction = new THREE.Vector3();
   for (const i of surfaceProbes(rec.frames.length, rec.fps)) {
     const f = rec.frames[i]!;
-    surface[i] = surfaceDistance(content.root, origin.set(...f.eye), direction.set(...f.forward));
+    surface[i] = surfaceDistance(content, origin.set(...f.eye), direction.set(...f.forward));
   }
   return { surface, bounds: content.bounds };
 }

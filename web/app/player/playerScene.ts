@@ -6,10 +6,10 @@
 import type * as THREE from 'three';
 import type { CameraDocument } from '../../model/document';
 import { errorMessage } from '../../model/errors';
-import { buildSampleScene, isSampleSceneId } from '../../render/scenes/index';
 import type { SceneContent } from '../../render/scenes/scene-content';
 import { buildEmptyStage } from '../sceneLoading/emptyStage';
-import { openGltfFiles } from '../sceneLoading/gltfScene';
+import { openSceneFiles } from '../sceneLoading/openScene';
+import { isKnownSampleId, loadSampleScene } from '../sceneLoading/sampleScene';
 
 export interface PlayerScene {
   content: SceneContent;
@@ -28,14 +28,20 @@ async function fileFrom(scene: File | string, name: string): Promise<File> {
 export async function playerScene(doc: CameraDocument, scene: File | string | null, renderer: THREE.WebGLRenderer): Promise<PlayerScene> {
   const ref = doc.scene;
   if (ref.kind === 'sample') {
-    if (isSampleSceneId(ref.id)) return { content: buildSampleScene(ref.id), note: null };
+    if (isKnownSampleId(ref.id)) {
+      try {
+        return { content: await loadSampleScene(ref.id, renderer), note: null };
+      } catch (error) {
+        return { content: buildEmptyStage(), note: `The sample scene "${ref.id}" could not be loaded: ${errorMessage(error)}` };
+      }
+    }
     return { content: buildEmptyStage(), note: `The shot was made for the sample scene "${ref.id}", which this player does not have.` };
   }
   if (ref.kind === 'none') return { content: buildEmptyStage(), note: null };
   if (!scene) return { content: buildEmptyStage(), note: `The shot was made for the scene file "${ref.name}", which a link cannot carry; open the shot in the editor and open that file with Open scene….` };
   try {
     const file = await fileFrom(scene, ref.name);
-    const opened = await openGltfFiles([{ path: file.name, file }], renderer);
+    const opened = await openSceneFiles([{ path: file.name, file }], renderer);
     if (opened.sha256 !== ref.sha256) {
       opened.content.dispose();
       return { content: buildEmptyStage(), note: `The scene file "${file.name}" is not the one the shot was made for (its checksum differs).` };

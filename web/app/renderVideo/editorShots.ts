@@ -30,7 +30,7 @@ export function viewportStage(viewport: Viewport, doc: CameraDocument, frames: F
   const overlay = showPaths ? new MakingOfOverlay(frames, doc.keyframes, doc.settings.aspect) : null;
   return {
     frames,
-    stage: { scene: viewport.scene, clip: content, overlay, isolate: (draw) => viewport.withoutEditingOverlays(draw) },
+    stage: { scene: viewport.scene, clip: content, overlay, isolate: (draw) => viewport.withoutEditingOverlays(draw), settle: content.settle?.bind(content) },
     dispose: () => overlay?.dispose(),
   };
 }
@@ -102,6 +102,7 @@ export class EditorShots {
     renderer.setSize(request.size.width, request.size.height);
     const shot = viewportStage(this.viewport, doc, this.frames(doc), request.showPaths);
     try {
+      await renderer.prepare(shot.stage, shot.frames, frame);
       const pixels = renderer.render(shot.stage, shot.frames, frame);
       return await new PngEncoder(request.size.width, request.size.height).encode(pixels);
     } finally {

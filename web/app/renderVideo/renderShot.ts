@@ -50,6 +50,8 @@ export async function renderShot(job: RenderJob): Promise<Blob> {
   try {
     for (let frame = range.first; frame <= range.last; frame++) {
       if (signal?.aborted) throw cancelledError();
+      await renderer.prepare(stage, frames, frame);
+      if (signal?.aborted) throw cancelledError();
       pixels = renderer.render(stage, frames, frame, pixels);
       await sink.add(pixels, frame);
       onProgress?.(meter.tick(performance.now()));

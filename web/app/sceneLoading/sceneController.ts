@@ -8,7 +8,6 @@
  */
 
 import type { CameraDocument, SceneRef } from '../../model/document';
-import { buildSampleScene } from '../../render/scenes/index';
 import type { Editor } from '../editor';
 import type { Viewport } from '../viewport/viewport';
 import { el } from '../dom';
@@ -17,15 +16,22 @@ import { sanitizeSceneFileName } from '../../model/sceneFileName';
 import { confirmDialog } from '../dialogs/confirmDialog';
 import { buildEmptyStage, realScene } from './emptyStage';
 import type { SceneContent } from '../../render/scenes/scene-content';
-import { openGltfFiles, SceneOpenError, type ChosenFile } from './gltfScene';
+import { SceneOpenError, type ChosenFile } from './gltfScene';
+import { isSplatChoice, openSceneFiles } from './openScene';
+import { loadSampleScene } from './sampleScene';
+import { LoadProgress } from './loadProgress';
+import { LoadCancelled } from './readFile';
+import { formatBytes } from '../../gltf/limits';
 import { dropContents, droppedFiles } from './droppedFiles';
 import { baseName } from '../../gltf/uri';
 import { isDocumentFileName } from '../io/documentFile';
 import { loadSceneManifest, type SceneListing, type SceneManifest } from './sceneCatalog';
 
 const OTHER_OPTION = '__current-file__';
-/** What the file chooser offers: scene files and what a .gltf refers to (buffers, textures). */
-const SCENE_FILE_TYPES = '.glb,.gltf,.bin,.png,.jpg,.jpeg,.webp,.avif,.ktx2,model/gltf-binary,model/gltf+json';
+/** What the file chooser offers: scene files (glTF, splats, point clouds) and what a .gltf refers to (buffers, textures). */
+const SCENE_FILE_TYPES = '.glb,.gltf,.bin,.png,.jpg,.jpeg,.webp,.avif,.ktx2,.ply,.spz,.splat,.ksplat,.sog,.pcd,model/gltf-binary,model/gltf+json';
+/** Splat files above this get the hint to convert them to .spz/.sog (smaller to publish, faster to open). */
+const SUGGEST_COMPACT_BYTES = 100 * 1024 * 1024;
 
 export class SceneController {
   readonly select: HTMLSelectElement;
@@ -39,6 +45,7 @@ export class SceneController {
   openCameraPathFile: ((file: File) => void) | null = null;
   /** The scene file last opened or received (Publish uploads it; a document naming its hash shows it). */
   private sceneFile: { file: File; sha256: string } | null = null;
+  private readonly progress: LoadProgress;
 
   constructor(
     private readonly editor: Editor,
@@ -57,6 +64,7 @@ export class SceneController {
       this.fileInput.value = '';
       if (files.length > 0) void this.openFiles(files);
     });
+    this.progress = new LoadProgress(viewport.element);
     this.installDrop(viewport.element);
     editor.onRefresh(() => this.syncSelect());
   }
@@ -96,7 +104,7 @@ export class SceneController {
     if (file) {
       const token = ++this.loadToken;
       try {
-        const opened = await openGltfFiles([{ path: file.name, file }], this.viewport.renderer);
+        const opened = await this.withProgress(file.name, (progress) => openSceneFiles([{ path: file.name, file }], this.viewport.renderer, progress));
         if (token !== this.loadToken) return opened.content.dispose();
         this.viewport.setContent(opened.content, true);
         return;
@@ -106,7 +114,10 @@ export class SceneController {
     }
     if (scene.kind === 'sample') {
       try {
-        this.viewport.setContent(buildSampleScene(scene.id), manifestView === null);
+        const token = ++this.loadToken;
+        const content = await this.withProgress(scene.id, (progress) => loadSampleScene(scene.id, this.viewport.renderer, progress));
+        if (token !== this.loadToken) return content.dispose();
+        this.viewport.setContent(content, manifestView === null);
         if (manifestView) this.viewport.goTo(manifestView);
         return;
       } catch (error) {
@@ -125,7 +136,7 @@ export class SceneController {
     let content;
     try {
       manifest = await loadSceneManifest(id);
-      content = buildSampleScene(id);
+      content = await this.withProgress(manifest.name, (progress) => loadSampleScene(id, this.viewport.renderer, progress));
     } catch (error) {
       editor.setStatus(`Could not load scene "${id}": ${errorMessage(error)}`, 'error');
       this.syncSelect();
@@ -178,9 +189,10 @@ export class SceneController {
    */
   async openFiles(files: readonly ChosenFile[]): Promise<void> {
     const token = ++this.loadToken;
-    this.editor.setStatus(files.length === 1 ? `Opening "${sanitizeSceneFileName(files[0]!.file.name)}"…` : `Opening the scene among ${files.length} files…`);
+    const first = sanitizeSceneFileName(files[0]!.file.name);
+    this.editor.setStatus(files.length === 1 ? `Opening "${first}"…` : `Opening the scene among ${files.length} files…`);
     try {
-      const opened = await openGltfFiles(files, this.viewport.renderer);
+      const opened = await this.withProgress(files.length === 1 ? first : `${files.length} files`, (progress) => openSceneFiles(files, this.viewport.renderer, progress));
       if (token !== this.loadToken) return opened.content.dispose();
       const name = sanitizeSceneFileName(opened.name);
       this.viewport.setContent(opened.content, true);
@@ -188,12 +200,29 @@ export class SceneController {
       this.setSceneRef({ kind: 'file', name, sha256: opened.sha256 }, `Open scene ${name}`);
       const r = opened.content.bounds.radius;
       const withFiles = opened.resources.length > 0 ? ` with ${listNames(opened.resources)}` : '';
-      this.editor.setStatus(`Opened "${name}"${withFiles} (radius ${r.toPrecision(3)} units). Your keyframes were kept.`, 'success');
+      const splats = 'count' in opened.content ? ` ${(opened.content.count as number).toLocaleString('en-US')} splats,` : '';
+      const big = isSplatChoice(files) && opened.file.size > SUGGEST_COMPACT_BYTES && !/\.(spz|sog)$/i.test(name) ? ` It is ${formatBytes(opened.file.size)}: converted to .spz or .sog (e.g. splat-transform in.ply out.spz) it opens and publishes several times faster.` : '';
+      this.editor.setStatus(`Opened "${name}"${withFiles} (${splats} radius ${r.toPrecision(3)} units). Your keyframes were kept.${big}`, 'success');
     } catch (error) {
+      if (error instanceof LoadCancelled) {
+        if (token === this.loadToken) this.editor.setStatus(`Opening "${first}" was cancelled. The current scene is unchanged.`, 'info');
+        this.syncSelect();
+        return;
+      }
       const name = error instanceof SceneOpenError && error.fileName ? ` "${error.fileName}"` : '';
       this.editor.setStatus(`Could not open the scene${name}: ${asSentence(errorMessage(error))} The current scene is unchanged.`, 'error');
     }
     this.syncSelect();
+  }
+
+  /** Runs an open with the loading bar shown (file name, bytes, Cancel); the bar goes when it settles. */
+  private async withProgress<T>(label: string, open: (progress: Parameters<typeof openSceneFiles>[2] & object) => Promise<T>): Promise<T> {
+    const signal = this.progress.begin(label);
+    try {
+      return await open({ reading: (loaded, total) => this.progress.reading(loaded, total), step: (text) => this.progress.step(text), signal });
+    } finally {
+      this.progress.end(signal);
+    }
   }
 
   private installDrop(target: HTMLElement): void {

@@ -105,7 +105,7 @@ export class Viewport {
     this.canvas.addEventListener('pointercancel', () => this.gizmo.cancel());
 
     this.navigation = new Navigation(this.camera, this.canvas, {
-      pick: (ndc) => pickSurface(this.content?.root ?? null, this.camera, ndc),
+      pick: (ndc) => pickSurface(this.content, this.camera, ndc, this.canvas.clientHeight),
       changed: () => this.requestRender(),
       click: (ndc, event) => this.onClick(ndc, event),
       ignorePress: (event) => this.gizmo.hovered || this.gizmo.dragging || (event.button === 0 && this.editor.state.pickingPoi),
@@ -157,6 +157,7 @@ export class Viewport {
       this.content.dispose();
     }
     this.content = content;
+    content.setRedraw?.(() => this.requestRender());
     this.scene.add(content.root);
     this.scheduleCollisionSearch();
     if (frame) this.frameContent();
@@ -165,7 +166,7 @@ export class Viewport {
 
   frameContent(): void {
     if (!this.content) return;
-    const b = this.content.bounds;
+    const b = this.content.focus ?? this.content.bounds;
     this.navigation.frameSphere(new THREE.Vector3(...b.center), b.radius);
   }
 
@@ -188,7 +189,7 @@ export class Viewport {
    */
   captureView(): KeyframeCamera {
     const { target, offset } = this.navigation;
-    const hit = pickSurface(this.content?.root ?? null, this.camera, new THREE.Vector2(0, 0));
+    const hit = pickSurface(this.content, this.camera, new THREE.Vector2(0, 0), this.canvas.clientHeight);
     const poi = hit ?? target.clone();
     const eyeOffset = target.clone().sub(poi).add(offset);
     const up = new THREE.Vector3(0, 1, 0).applyQuaternion(this.camera.quaternion);
@@ -222,7 +223,7 @@ export class Viewport {
   private onClick(ndc: THREE.Vector2, event: PointerEvent): void {
     const rect = this.canvas.getBoundingClientRect();
     if (this.editor.state.pickingPoi) {
-      const hit = pickSurface(this.content?.root ?? null, this.camera, ndc);
+      const hit = pickSurface(this.content, this.camera, ndc, this.canvas.clientHeight);
       if (hit) this.handlers.pickPoi(toVec3(hit));
       else this.editor.setStatus('No surface under the cursor — click on the scene geometry, or press Escape to cancel.', 'warning');
       return;

@@ -29,6 +29,21 @@ export const SAMPLE_SCENE_IDS = Object.keys(BUILDERS) as readonly SampleSceneId[
 /** The scene a new document opens with. */
 export const DEFAULT_SAMPLE_SCENE_ID: SampleSceneId = 'tabletop';
 
+/**
+ * Sample scenes shipped as a captured file in public/scenes/ (made by a script in scripts/, not
+ * built here): the browser opens them like a user's file (web/app/sceneLoading/sampleScene.ts).
+ */
+export const FILE_SAMPLE_SCENES = { garden: 'garden.spz' } as const;
+
+export type FileSampleSceneId = keyof typeof FILE_SAMPLE_SCENES;
+
+/** The file-backed sample ids, in menu order after the built ones. */
+export const FILE_SAMPLE_SCENE_IDS = Object.keys(FILE_SAMPLE_SCENES) as readonly FileSampleSceneId[];
+
+export function isFileSampleSceneId(id: string): id is FileSampleSceneId {
+  return Object.hasOwn(FILE_SAMPLE_SCENES, id);
+}
+
 export function isSampleSceneId(id: string): id is SampleSceneId {
   return Object.hasOwn(BUILDERS, id);
 }

@@ -4,7 +4,7 @@ import * as THREE from 'three';
 import { describe, expect, it } from 'vitest';
 import { eyeOf, parseDocument, type CameraDocument, type Keyframe } from '../../model/document';
 import { deepZoomLevelFrame, deepZoomDirection } from './deep-zoom';
-import { SAMPLE_SCENE_IDS } from './index';
+import { FILE_SAMPLE_SCENE_IDS, SAMPLE_SCENE_IDS } from './index';
 import { SOLAR_BODIES } from './solar';
 
 const dir = fileURLToPath(new URL('../../../public/scenes/', import.meta.url));
@@ -22,7 +22,7 @@ const v = (a: readonly number[]) => new THREE.Vector3(a[0], a[1], a[2]);
 describe('scene manifests', () => {
   it('index.json lists exactly the builders, in order, with names and descriptions', () => {
     const index = readJson('index.json') as { id: string; name: string; description: string }[];
-    expect(index.map((e) => e.id)).toEqual([...SAMPLE_SCENE_IDS]);
+    expect(index.map((e) => e.id)).toEqual([...SAMPLE_SCENE_IDS, ...FILE_SAMPLE_SCENE_IDS]);
     for (const entry of index) {
       expect(entry.name.length, entry.id).toBeGreaterThan(0);
       expect(entry.description.length, entry.id).toBeGreaterThan(10);
@@ -30,7 +30,7 @@ describe('scene manifests', () => {
     }
   });
 
-  for (const id of SAMPLE_SCENE_IDS) {
+  for (const id of [...SAMPLE_SCENE_IDS, ...FILE_SAMPLE_SCENE_IDS]) {
     it(`${id}.json: valid version-1 document for sample "${id}", ≥ 2 user keyframes, a sane initial view`, () => {
       const m = manifest(id);
       expect(m.id).toBe(id);

@@ -21,6 +21,22 @@ export interface SceneContent extends ClipScene {
   root: THREE.Object3D;
   /** Frees every geometry, material and texture below `root`. Call once, after removing `root`. */
   dispose(): void;
+  /** What framing aims at (a capture's dense core, without its sky and floaters); `bounds` when absent. */
+  focus?: SceneBounds;
+  /**
+   * The nearest point where the world-space `ray` meets the parts that are not meshes (Gaussian
+   * splats, point clouds), or null; `pixelAngle` is the angular size of one pixel (radians), for
+   * thresholds that scale with distance. Meshes are raycast by the caller as before.
+   */
+  pick?(ray: THREE.Ray, pixelAngle: number): THREE.Vector3 | null;
+  /**
+   * Resolves when `renderer` drawing `scene` through `camera` shows the final picture for the
+   * camera's current pose (a splat sort done for exactly that pose). A frame that is read back
+   * (video, Render frame) awaits it; the interactive viewport does not.
+   */
+  settle?(renderer: THREE.WebGLRenderer, scene: THREE.Scene, camera: THREE.Camera): Promise<void>;
+  /** Drawing on demand? `redraw` is called when the content changed by itself (a sort finished). */
+  setRedraw?(redraw: () => void): void;
 }
 
 /** Disposes geometries, materials and the textures the materials reference, below `root`. */

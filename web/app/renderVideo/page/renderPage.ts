@@ -15,10 +15,10 @@ import { sampleExportFrames } from '../../../export/exportDocument';
 import { sampleCount } from '../../../core/layout';
 import { FrameRenderer } from '../../../render/frame-renderer';
 import { SHOT_BACKGROUND } from '../../../render/renderer';
-import { buildSampleScene } from '../../../render/scenes/index';
+import { loadSampleScene } from '../../sceneLoading/sampleScene';
+import { openSceneFiles } from '../../sceneLoading/openScene';
 import type { SceneContent } from '../../../render/scenes/scene-content';
 import { buildEmptyStage } from '../../sceneLoading/emptyStage';
-import { openGltfFiles } from '../../sceneLoading/gltfScene';
 import { downloadBlob } from '../../io/download';
 import type { FrameSink } from '../frameSink';
 import { MakingOfOverlay } from '../makingOfOverlay';
@@ -86,10 +86,10 @@ async function sceneFor(doc: CameraDocument, override: PageRenderInput['scene'],
         return { path, file: new File([await response.arrayBuffer()], path.split('/').pop()!) };
       }),
     );
-    return (await openGltfFiles(files, renderer.webgl)).content;
+    return (await openSceneFiles(files, renderer.webgl)).content;
   }
   const scene = doc.scene;
-  if (scene.kind === 'sample') return buildSampleScene(scene.id);
+  if (scene.kind === 'sample') return loadSampleScene(scene.id, renderer.webgl);
   if (scene.kind === 'file') throw new Error(`the document was made for the scene file "${scene.name}"; pass it with --scene`);
   return buildEmptyStage();
 }
@@ -113,7 +113,7 @@ async function render(input: PageRenderInput, core: Awaited<ReturnType<typeof lo
     const mode = input.mode ?? 'download';
     const sink = mode === 'render-only' ? new DiscardSink() : await createSink(request, doc.settings.fps);
     const started = performance.now();
-    const file = await renderShot({ renderer, stage: { scene, clip: content, overlay }, frames, range: input.range, sink, onProgress: (p) => window.__optflowcamRenderProgress?.(p) });
+    const file = await renderShot({ renderer, stage: { scene, clip: content, overlay, settle: content.settle?.bind(content) }, frames, range: input.range, sink, onProgress: (p) => window.__optflowcamRenderProgress?.(p) });
     const seconds = (performance.now() - started) / 1000;
     if (mode === 'download') downloadBlob(input.fileName, file);
     return { frames: input.range.last - input.range.first + 1, bytes: file.size, seconds };
