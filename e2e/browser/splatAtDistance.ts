@@ -5,10 +5,10 @@
  * then render and read back) from a camera at the same place relative to the splats.
  */
 import * as THREE from 'three';
-import { FrameRenderer } from '../../web/render/frame-renderer';
-import { SHOT_BACKGROUND } from '../../web/render/renderer';
-import { openSceneFiles } from '../../web/app/sceneLoading/openScene';
-import { SAMPLE_STRIDE } from '../../web/core/layout';
+import { FrameRenderer } from '../../web/browser/render/frameRenderer';
+import { SHOT_BACKGROUND } from '../../web/browser/render/renderer';
+import { openSceneFiles } from '../../web/browser/render/sceneLoading/openScene';
+import { SAMPLE_STRIDE } from '../../web/headless/core/layout';
 
 export async function renderSplatAt(bytes: number[], name: string, offset: number, width: number, height: number): Promise<number[]> {
   const renderer = new FrameRenderer();
