@@ -49,7 +49,7 @@ export function gardenGaussians(count = 160_000, seed = 18) {
 
   // Ground: grass with soil patches, denser near the boulder (where the capture looked).
   for (let i = 0, n = share(0.42); i < n; i++) {
-    const r = 7.5 * Math.sqrt(rand()) ** 1.6;
+    const r = 12.5 * Math.sqrt(rand()) ** 1.6;
     const a = rand() * Math.PI * 2;
     const x = r * Math.cos(a);
     const z = r * Math.sin(a);
@@ -57,7 +57,7 @@ export function gardenGaussians(count = 160_000, seed = 18) {
     const soil = noise(0.9 * x + 4, 0, 0.9 * z - 2) > 0.45;
     const base = soil ? [0.42, 0.31, 0.2] : [0.3 + 0.12 * noise(2 * x, 0, 2 * z), 0.5 + 0.1 * noise(3 * z, 0, x), 0.18];
     const nrm = normalize([-0.1 * noise(x, 1, z), 1, -0.1 * noise(z, 2, x)]);
-    surfaceSplat(set, rand, [x, y, z], nrm, 0.025 + 0.03 * (r / 7.5), 0.12, shade(jitter(rand, base, 0.12), nrm, 0.6), 0.85 + 0.15 * rand());
+    surfaceSplat(set, rand, [x, y, z], nrm, 0.025 + 0.05 * (r / 12.5) ** 1.5, 0.12, shade(jitter(rand, base, 0.12), nrm, 0.6), 0.85 + 0.15 * rand());
   }
   // The boulder: a lumpy ellipsoid with grey stone, lichen and moss on top, darker underneath.
   for (let i = 0, n = share(0.3); i < n; i++) {
@@ -104,13 +104,13 @@ export function gardenGaussians(count = 160_000, seed = 18) {
     const x = r * Math.cos(a);
     const z = r * Math.sin(a);
     const q = quatMultiply(quatAxisAngle([0, 1, 0], rand() * Math.PI), quatAxisAngle([1, 0, 0], 0.25 * (rand() - 0.5)));
-    set.push([x, groundHeight(x, z) + 0.05, z], [0.006, 0.06 + 0.04 * rand(), 0.003], q, jitter(rand, [0.36, 0.58, 0.2], 0.15), 0.9);
+    set.push([x, groundHeight(x, z) + 0.02, z], [0.005, 0.022 + 0.018 * rand(), 0.003], q, jitter(rand, [0.3, 0.5, 0.17], 0.12), 0.75);
   }
   // Background: a hedge ring and a sky dome of large soft splats, as captures have at their edges.
   for (let i = 0, n = share(0.03); i < n; i++) {
     const a = rand() * Math.PI * 2;
     const r = 11 + 2 * rand();
-    const p = [r * Math.cos(a), 1.3 * rand() ** 0.7, r * Math.sin(a)];
+    const p = [r * Math.cos(a), -0.2 + 2 * rand() ** 0.7, r * Math.sin(a)];
     const s = 0.12 + 0.15 * rand();
     set.push(p, [s, s, s], [1, 0, 0, 0], jitter(rand, [0.12, 0.24, 0.1], 0.08), 0.7);
   }
