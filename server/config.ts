@@ -37,7 +37,8 @@ export interface ServerConfig {
 export const MiB = 1024 * 1024;
 
 export const DEFAULT_LIMITS: ServerLimits = {
-  maxSceneBytes: 256 * MiB,
+  // A 500 MB capture (.ply) fits; the editor opens splat files up to 1 GiB (web/headless/splat/limits.ts).
+  maxSceneBytes: 1024 * MiB,
   // The same cap as a share link's unpacked document (web/headless/export/share.ts MAX_INFLATED_BYTES).
   maxDocumentBytes: 1 * MiB,
   publish: { burst: 60, perHour: 120 },
@@ -69,7 +70,7 @@ Options:
   --data DIR            where shots and scenes are stored (default ./data)
   --port N              TCP port (default ${DEFAULT_PORT}; 0 picks a free one)
   --host ADDRESS        interface to listen on (default ${DEFAULT_HOST}; 0.0.0.0 for a team)
-  --max-upload SIZE     largest scene file accepted (default 256M; K, M, G suffixes)
+  --max-upload SIZE     largest scene file accepted (default 1G; K, M, G suffixes)
   --max-document SIZE   largest camera document accepted (default 1M)
   --publish-limit N     publishes per client and hour, after a burst of 60 (default 120)
   --trust-proxy         take client addresses from X-Forwarded-For (behind your own proxy)

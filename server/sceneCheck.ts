@@ -7,7 +7,10 @@
  * a reference to another file or a web address is refused with a message that names it.
  */
 
-export type SceneFormat = 'glb' | 'gltf';
+import { checkSplatScene, type SplatSceneFormat } from './splatCheck';
+
+/** glTF (this file) or a splat/point-cloud format (splatCheck.ts). */
+export type SceneFormat = 'glb' | 'gltf' | SplatSceneFormat;
 
 /** `not-gltf`: some other kind of file; `invalid`: glTF, but broken or not self-contained. */
 export type SceneCheck = { ok: true; format: SceneFormat } | { ok: false; reason: 'not-gltf' | 'invalid'; message: string };
@@ -32,7 +35,9 @@ export async function checkScene(read: ReadAt, size: number): Promise<SceneCheck
   if (head.length >= 4 && view.getUint32(0, true) === GLB_MAGIC) return checkGlb(read, view, size);
   const first = new TextDecoder().decode(head).replace(UTF8_BOM, '').trimStart()[0];
   if (first === '{') return checkGltfJson(await read(0, size), 'gltf');
-  return fail('The scene is neither a GLB (binary glTF) nor a glTF JSON file; only glTF 2.0 scenes can be published.', 'not-gltf');
+  const splat = await checkSplatScene(read, size);
+  if (splat) return splat;
+  return fail('The scene is neither glTF 2.0 (GLB or JSON) nor a splat or point-cloud file (.ply, .spz, .splat, .ksplat, .sog, .pcd); only those can be published.', 'not-gltf');
 }
 
 async function checkGlb(read: ReadAt, view: DataView, size: number): Promise<SceneCheck> {

@@ -15,12 +15,16 @@ import { join } from 'node:path';
 import type { SceneFormat } from './sceneCheck';
 import type { SceneRecord, ShotIndex, ShotRecord } from './storage';
 
-const SCHEMA_VERSION = 1;
+/** 2: scenes may also be splat and point-cloud files (the format list below). */
+const SCHEMA_VERSION = 2;
+
+/** The `format` values the scenes table admits (SceneFormat). */
+const FORMATS = "('glb', 'gltf', 'ply', 'spz', 'sog', 'pcd', 'ksplat', 'splat')";
 
 const SCHEMA = `
 CREATE TABLE IF NOT EXISTS scenes (
   sha256 TEXT PRIMARY KEY NOT NULL,
-  format TEXT NOT NULL CHECK (format IN ('glb', 'gltf')),
+  format TEXT NOT NULL CHECK (format IN ${FORMATS}),
   bytes INTEGER NOT NULL,
   claimed_at INTEGER NOT NULL
 ) WITHOUT ROWID;
@@ -68,6 +72,28 @@ function lockDataDir(dataDir: string): Database.Database {
   }
 }
 
+/**
+ * Version 1 → 2: the scenes table's CHECK admits the splat and point formats. SQLite cannot
+ * alter a CHECK, so the table is rebuilt in one transaction (rows copied, foreign keys off
+ * while the table is replaced, checked after).
+ */
+function migrateFromVersion1(db: Database.Database): void {
+  db.pragma('foreign_keys = OFF');
+  try {
+    db.transaction(() => {
+      db.exec(`CREATE TABLE scenes_v2 (sha256 TEXT PRIMARY KEY NOT NULL, format TEXT NOT NULL CHECK (format IN ${FORMATS}), bytes INTEGER NOT NULL, claimed_at INTEGER NOT NULL) WITHOUT ROWID;
+        INSERT INTO scenes_v2 SELECT sha256, format, bytes, claimed_at FROM scenes;
+        DROP TABLE scenes;
+        ALTER TABLE scenes_v2 RENAME TO scenes;`);
+      const broken = db.pragma('foreign_key_check') as unknown[];
+      if (broken.length > 0) throw new Error(`the scenes table could not be migrated: ${broken.length} shots lost their scene`);
+      db.pragma('user_version = 2');
+    })();
+  } finally {
+    db.pragma('foreign_keys = ON');
+  }
+}
+
 export class SqliteShotIndex implements ShotIndex {
   private readonly lock: Database.Database;
   private readonly db: Database.Database;
@@ -87,6 +113,7 @@ export class SqliteShotIndex implements ShotIndex {
       this.lock.close();
       throw new Error(`${path} was written by a newer share server (schema ${version}; this one reads ${SCHEMA_VERSION}). Upgrade the server; the data is untouched.`);
     }
+    if (version === 1) migrateFromVersion1(this.db);
     this.db.exec(SCHEMA);
     this.db.pragma(`user_version = ${SCHEMA_VERSION}`);
     const db = this.db;

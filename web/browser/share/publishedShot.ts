@@ -38,6 +38,7 @@ export async function loadPublishedShot(id: string, onSceneProgress: Progress = 
   const actual = await sha256Hex(bytes);
   if (actual !== sha256) throw new ShareApiError(`The scene "${name}" arrived damaged (its SHA-256 is ${actual.slice(0, 12)}…, not ${sha256.slice(0, 12)}…).`, 0, 'bad-scene');
   // The scene opens through the same path as a file from disk, which goes by the extension.
-  const fileName = /\.(glb|gltf)$/i.test(name) ? name : `${name}.${shot.scene.format}`;
-  return { id: shot.id, createdAt: shot.createdAt, document, sceneFile: new File([bytes], fileName, { type: shot.scene.format === 'glb' ? 'model/gltf-binary' : 'model/gltf+json' }) };
+  // The document's own name when it ends in the stored format's extension (scene.sha256 is what is checked).
+  const fileName = /\.(glb|gltf|ply|spz|sog|pcd|ksplat|splat)$/i.test(name) ? name : `${name}.${shot.scene.format}`;
+  return { id: shot.id, createdAt: shot.createdAt, document, sceneFile: new File([bytes], fileName, { type: shot.scene.format === 'glb' ? 'model/gltf-binary' : shot.scene.format === 'gltf' ? 'model/gltf+json' : 'application/octet-stream' }) };
 }

@@ -29,7 +29,8 @@ export interface ShotResponse {
   playerUrl: string;
   /** Untrusted: validate with parseDocument. */
   document: unknown;
-  scene: { sha256: string; format: 'glb' | 'gltf'; bytes: number; url: string } | null;
+  /** format: the stored scene's kind, glTF or a splat/point format (server/sceneCheck.ts SceneFormat). */
+  scene: { sha256: string; format: 'glb' | 'gltf' | 'ply' | 'spz' | 'sog' | 'pcd' | 'ksplat' | 'splat'; bytes: number; url: string } | null;
 }
 
 export type Progress = (done: number, total: number) => void;

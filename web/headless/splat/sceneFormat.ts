@@ -127,7 +127,7 @@ export function inspectSplatOrPointFile(name: string, b: Uint8Array): SceneFileK
 }
 
 /** A .splat row holds a position and linear scales: check the first rows are finite numbers (a renamed file is not). */
-function checkSplatRows(b: Uint8Array, count: number): void {
+export function checkSplatRows(b: Uint8Array, count: number): void {
   const v = new DataView(b.buffer, b.byteOffset, b.length);
   for (let i = 0; i < Math.min(count, 64); i++) {
     for (let k = 0; k < 6; k++) {

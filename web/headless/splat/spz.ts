@@ -66,17 +66,26 @@ function parseHeader(b: Uint8Array, container: SpzHeader['container']): SpzHeade
  * length must be the size the header implies. Throws an Error with a user-facing message.
  */
 export function readSpzHeader(bytes: Uint8Array): SpzHeader {
-  if (isSpzV4(bytes)) {
-    if (bytes.length < V4_HEADER_BYTES) throw new Error('It is too short to hold an SPZ header (a truncated file).');
-    const header = parseHeader(bytes, 'zstd');
-    tableOfContents(bytes, header);
+  return readSpzHeaderFrom(bytes, bytes.length, bytes.subarray(Math.max(0, bytes.length - 4)));
+}
+
+/**
+ * The same check from parts of a file (the share server reads uploads in windows): `head` its
+ * first bytes (the header and v4's table of contents; 64 KiB is plenty), `size` its length,
+ * `tail` its last 4 bytes (the gzip trailer of v2/v3).
+ */
+export function readSpzHeaderFrom(head: Uint8Array, size: number, tail: Uint8Array): SpzHeader {
+  if (isSpzV4(head)) {
+    if (size < V4_HEADER_BYTES || head.length < V4_HEADER_BYTES) throw new Error('It is too short to hold an SPZ header (a truncated file).');
+    const header = parseHeader(head, 'zstd');
+    tableOfContents(head, header, size);
     return header;
   }
-  if (!isGzip(bytes)) throw new Error('It is neither gzip-wrapped (SPZ v2/v3) nor starts with "NGSP" (SPZ v4), so it is not an SPZ file.');
-  const head = gunzipHead(bytes, V3_HEADER_BYTES);
-  const header = parseHeader(head, 'gzip');
+  if (!isGzip(head)) throw new Error('It is neither gzip-wrapped (SPZ v2/v3) nor starts with "NGSP" (SPZ v4), so it is not an SPZ file.');
+  const header = parseHeader(gunzipHead(head, V3_HEADER_BYTES), 'gzip');
   const expected = V3_HEADER_BYTES + spzBlockSizes(header).reduce((a, b) => a + b, 0);
-  const trailer = new DataView(bytes.buffer, bytes.byteOffset + bytes.length - 4, 4).getUint32(0, true);
+  if (tail.length < 4 || size < 22) throw new Error('It is too short to hold its gzip stream (a truncated file).');
+  const trailer = new DataView(tail.buffer, tail.byteOffset + tail.length - 4, 4).getUint32(0, true);
   if (trailer !== expected % 2 ** 32) throw new Error(`It ends early: its header announces ${header.count.toLocaleString('en-US')} splats but the gzip stream does not close where they would end (a truncated file).`);
   return header;
 }
@@ -87,13 +96,13 @@ interface TocEntry {
   uncompressed: number;
 }
 
-function tableOfContents(bytes: Uint8Array, header: SpzHeader): TocEntry[] {
+function tableOfContents(bytes: Uint8Array, header: SpzHeader, size = bytes.length): TocEntry[] {
   const v = new DataView(bytes.buffer, bytes.byteOffset, bytes.length);
   const streams = v.getUint8(15);
   const tocOffset = v.getUint32(16, true);
   const sizes = spzBlockSizes(header);
   if (streams !== sizes.length) throw new Error(`Its header lists ${streams} data streams where SPZ v4 with SH degree ${header.shDegree} has ${sizes.length} (a damaged file).`);
-  if (tocOffset < V4_HEADER_BYTES || tocOffset + streams * TOC_ENTRY_BYTES > bytes.length) throw new Error('It ends before its table of contents (a truncated file).');
+  if (tocOffset < V4_HEADER_BYTES || tocOffset + streams * TOC_ENTRY_BYTES > Math.min(size, bytes.length)) throw new Error('It ends before its table of contents (a truncated file).');
   let offset = tocOffset + streams * TOC_ENTRY_BYTES;
   const entries: TocEntry[] = [];
   for (let i = 0; i < streams; i++) {
@@ -103,7 +112,7 @@ function tableOfContents(bytes: Uint8Array, header: SpzHeader): TocEntry[] {
     entries.push({ offset, compressed, uncompressed });
     offset += compressed;
   }
-  if (offset > bytes.length) throw new Error(`It ends early: its streams need ${offset.toLocaleString('en-US')} bytes and the file has ${bytes.length.toLocaleString('en-US')} (a truncated file).`);
+  if (offset > size) throw new Error(`It ends early: its streams need ${offset.toLocaleString('en-US')} bytes and the file has ${size.toLocaleString('en-US')} (a truncated file).`);
   return entries;
 }
 

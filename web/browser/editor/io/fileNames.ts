@@ -37,7 +37,7 @@ export function safeStem(name: string): string {
 export function sceneStem(doc: CameraDocument): string {
   const scene = doc.scene;
   if (scene.kind === 'sample') return safeStem(scene.id);
-  if (scene.kind === 'file') return safeStem(scene.name.replace(/\.(glb|gltf)$/i, ''));
+  if (scene.kind === 'file') return safeStem(scene.name.replace(/\.(glb|gltf|compressed\.ply|ply|spz|sog|pcd|ksplat|splat)$/i, ''));
   return 'untitled';
 }
 
