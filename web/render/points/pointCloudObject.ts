@@ -69,6 +69,8 @@ export function buildPointCloud(points: DecodedPoints, name: string, style: Poin
     chunk.position.set(centre[0]!, centre[1]!, centre[2]!);
     chunk.name = `points ${k}`;
     chunk.onBeforeRender = (renderer) => trackPixelRatio(renderer);
+    // Picking goes through the tree (`pick`); three's Points.raycast would loop over every point.
+    chunk.raycast = () => {};
     root.add(chunk);
   });
   starts[chunks.length] = count;

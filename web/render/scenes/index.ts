@@ -7,6 +7,7 @@ import { buildFig4Gap } from './fig4-gap';
 import { buildGallery } from './gallery';
 import { buildRover } from './rover';
 import { buildSolar } from './solar';
+import { buildStarField } from './star-field';
 import { buildTabletop } from './tabletop';
 import type { SceneContent } from './scene-content';
 
@@ -19,6 +20,7 @@ const BUILDERS = {
   'fig4-gap': buildFig4Gap,
   'deep-zoom': buildDeepZoom,
   solar: buildSolar,
+  'star-field': buildStarField,
 } as const satisfies Record<string, () => SceneContent>;
 
 export type SampleSceneId = keyof typeof BUILDERS;

@@ -6,6 +6,7 @@ import { eyeOf, parseDocument, type CameraDocument, type Keyframe } from '../../
 import { deepZoomLevelFrame, deepZoomDirection } from './deep-zoom';
 import { SAMPLE_SCENE_IDS } from './index';
 import { SOLAR_BODIES } from './solar';
+import { GALACTIC_CENTRE, HOME_STARS } from './star-field';
 
 const dir = fileURLToPath(new URL('../../../public/scenes/', import.meta.url));
 const readJson = (name: string): unknown => JSON.parse(readFileSync(dir + name, 'utf8'));
@@ -74,5 +75,14 @@ describe('scene manifests', () => {
     expect(v(a.eyeOffset).length() / parsec).toBeCloseTo(3.9, 1);
     expect(v(eyeOf(b)).distanceTo(SOLAR_BODIES.sun.position) / 3.22e9).toBeCloseTo(1, 3);
     expect(v(c.poi).distanceTo(SOLAR_BODIES.planet.position) / SOLAR_BODIES.planet.radius).toBeLessThan(1e-3);
+  });
+
+  it('star-field: from 1.5e-4 ly (10 AU) beside the home star to the whole galaxy, a zoom of more than 1e9', () => {
+    const keys = manifest('star-field').document.keyframes;
+    const first = keys[0]!;
+    const last = keys[keys.length - 1]!;
+    expect(v(first.poi).toArray()).toEqual([...HOME_STARS[0].position]);
+    expect(v(last.poi).toArray()).toEqual([...GALACTIC_CENTRE]);
+    expect(v(last.eyeOffset).length() / v(first.eyeOffset).length()).toBeGreaterThan(1e9);
   });
 });

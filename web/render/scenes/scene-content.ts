@@ -21,6 +21,12 @@ export interface SceneContent extends ClipScene {
   root: THREE.Object3D;
   /** Frees every geometry, material and texture below `root`. Call once, after removing `root`. */
   dispose(): void;
+  /**
+   * The nearest point where the world-space `ray` meets the parts that are not meshes (Gaussian
+   * splats, point clouds), or null; `pixelAngle` is the angular size of one pixel (radians), for
+   * thresholds that scale with distance. Meshes are raycast by the caller as before.
+   */
+  pick?(ray: THREE.Ray, pixelAngle: number): THREE.Vector3 | null;
 }
 
 /** Disposes geometries, materials and the textures the materials reference, below `root`. */

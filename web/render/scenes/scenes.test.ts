@@ -14,12 +14,13 @@ function meshBox(root: THREE.Object3D): THREE.Box3 {
 }
 
 describe('sample scene builders', () => {
-  it('lists six scenes with tabletop as the default', () => {
-    expect([...SAMPLE_SCENE_IDS]).toEqual(['tabletop', 'gallery', 'rover', 'fig4-gap', 'deep-zoom', 'solar']);
+  it('lists seven scenes with tabletop as the default', () => {
+    expect([...SAMPLE_SCENE_IDS]).toEqual(['tabletop', 'gallery', 'rover', 'fig4-gap', 'deep-zoom', 'solar', 'star-field']);
     expect(DEFAULT_SAMPLE_SCENE_ID).toBe('tabletop');
   });
 
-  for (const id of SAMPLE_SCENE_IDS) {
+  // The star field is points only: star-field.test.ts checks its build, bounds and disposal.
+  for (const id of SAMPLE_SCENE_IDS.filter((id) => id !== 'star-field')) {
     it(`${id}: builds in node, bounds enclose every mesh, dispose frees everything`, () => {
       const content = buildSampleScene(id);
       const box = meshBox(content.root);
