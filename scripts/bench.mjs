@@ -4,6 +4,7 @@
 //   wasm through the TypeScript facade in Node, and three.js CatmullRomCurve3 (scripts/bench/facade.ts);
 //   the editor's re-sampling per pointer move in headless Chromium (scripts/bench/editor.mjs);
 //   the video renderer in headless Chromium (scripts/bench/render.mjs): frames per second, MB;
+//   a 10 M-point cloud's viewport frame and POI pick in headless Chromium (scripts/bench/points.mjs);
 //   a publish + open round trip of a 5 MB scene through the share server (scripts/bench/publish.ts).
 // The last line printed is one JSON object: milliseconds, except keys ending in _fps / _mb and ratios.
 import { spawnSync } from 'node:child_process';
@@ -67,6 +68,9 @@ if (existsSync(join(root, 'scripts', 'bench', 'editor.mjs'))) {
   const editorOut = run('node', ['scripts/bench/editor.mjs']);
   Object.assign(results, JSON.parse(editorOut.trim().split('\n').pop()));
 }
+
+console.error('bench: point clouds (10 M points) in headless Chromium…');
+Object.assign(results, JSON.parse(run('node', ['scripts/bench/points.mjs']).trim().split('\n').pop()));
 
 console.error('bench: publish + open of a 5 MB scene through the share server…');
 Object.assign(results, await runBundled('publish'));

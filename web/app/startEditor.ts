@@ -21,6 +21,7 @@ import { Playback } from './playback';
 import { createActions, installShortcuts, type ActionId } from './actions';
 import { Viewport } from './viewport/viewport';
 import { SceneController } from './sceneLoading/sceneController';
+import { createPointSizeControl } from './panels/pointSizeControl';
 import { loadSceneIndex, loadSceneManifest, type SceneListing, type SceneManifest } from './sceneLoading/sceneCatalog';
 import { UserFacingError } from './errorCard';
 import { asSentence, errorMessage } from '../model/errors';
@@ -150,6 +151,7 @@ async function build(host: HTMLElement): Promise<TestTargets> {
   scenes.openCameraPathFile = (file) => void importPath.importFile(file);
   const shots = new EditorShots(editor, viewport);
   const actions = createActions({ commands, paths, playback, openScene: () => scenes.chooseFile(), io, importPath, openRenderDialog: () => openRenderDialog(app, editor, shots) });
+  const pointSize = createPointSizeControl(commands, viewport);
   const button = (id: ActionId, text = false, className?: string) => actionButton(actions.find((a) => a.id === id)!, { text, className });
 
   toolbar.append(
@@ -157,6 +159,7 @@ async function build(host: HTMLElement): Promise<TestTargets> {
     el('label', { className: 'toolbar-field', for: 'scene-select' }, el('span', { className: 'toolbar-field-name', text: 'Scene' }), scenes.select),
     button('open-scene', true),
     scenes.fileInput,
+    pointSize.element,
     el('span', { className: 'toolbar-sep', 'aria-hidden': 'true' }),
     button('undo'),
     button('redo'),
@@ -223,6 +226,7 @@ async function build(host: HTMLElement): Promise<TestTargets> {
   });
   editor.onRefresh(() => {
     refreshActionButtons();
+    pointSize.refresh();
     pickHint.hidden = !editor.state.pickingPoi;
     center.classList.toggle('picking', editor.state.pickingPoi);
   });

@@ -1,5 +1,5 @@
 import { describe, it, expect } from 'vitest';
-import { DEFAULT_PREFERENCES, PREFERENCES_KEY, loadPreferences, savePreferences } from './preferences';
+import { DEFAULT_PREFERENCES, POINT_SIZE_LIMITS, PREFERENCES_KEY, loadPreferences, savePreferences } from './preferences';
 import { FakeStorage } from './storage.testing';
 
 describe('preferences', () => {
@@ -9,7 +9,7 @@ describe('preferences', () => {
 
   it('round-trips, storing only known fields', () => {
     const storage = new FakeStorage();
-    const prefs = { cameraView: true, loop: false, helpSeen: true, compare: true, speedHeatmap: false };
+    const prefs = { cameraView: true, loop: false, helpSeen: true, compare: true, speedHeatmap: false, pointSize: 3.5 };
     savePreferences(storage, { ...prefs, extra: 1 } as typeof prefs);
     expect(JSON.parse(storage.items.get(PREFERENCES_KEY)!)).toEqual(prefs);
     expect(loadPreferences(storage)).toEqual(prefs);
@@ -23,6 +23,14 @@ describe('preferences', () => {
     expect(loadPreferences(storage)).toEqual(DEFAULT_PREFERENCES);
     storage.items.set(PREFERENCES_KEY, '[true]');
     expect(loadPreferences(storage)).toEqual(DEFAULT_PREFERENCES);
+  });
+
+  it('keeps a point size only inside its range', () => {
+    const storage = new FakeStorage();
+    for (const [saved, loaded] of [[5, 5], [POINT_SIZE_LIMITS.max + 1, 2], [0, 2], ['4', 2], [Number.NaN, 2]] as const) {
+      storage.items.set(PREFERENCES_KEY, JSON.stringify({ pointSize: saved }));
+      expect(loadPreferences(storage).pointSize, `saved ${String(saved)}`).toBe(loaded);
+    }
   });
 
   it('never throws on full or disabled storage', () => {

@@ -161,6 +161,8 @@ export class Viewport {
     this.scheduleCollisionSearch();
     if (frame) this.frameContent();
     this.requestRender();
+    // Panels that depend on what the scene holds ("Point size" for point clouds) look again.
+    this.editor.requestRefresh();
   }
 
   frameContent(): void {

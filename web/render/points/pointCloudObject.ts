@@ -24,6 +24,17 @@ export interface PointStyle extends Partial<Omit<PointMaterialOptions, 'vertexCo
   color?: THREE.ColorRepresentation;
 }
 
+const chunkObjects = new WeakSet<THREE.Object3D>();
+
+/** True when `root` holds a point cloud's chunks (the editor shows "Point size" then). */
+export function containsPointCloud(root: THREE.Object3D): boolean {
+  let found = false;
+  root.traverse((object) => {
+    found ||= chunkObjects.has(object);
+  });
+  return found;
+}
+
 /** Builds the drawable, pickable cloud. Throws a user-facing Error when no point has a finite position. */
 export function buildPointCloud(points: DecodedPoints, name: string, style: PointStyle = {}): PointCloud {
   const { positions, colors, count, sizes } = compactFinite(points, style.sizes);
@@ -71,6 +82,7 @@ export function buildPointCloud(points: DecodedPoints, name: string, style: Poin
     chunk.onBeforeRender = (renderer) => trackPixelRatio(renderer);
     // Picking goes through the tree (`pick`); three's Points.raycast would loop over every point.
     chunk.raycast = () => {};
+    chunkObjects.add(chunk);
     root.add(chunk);
   });
   starts[chunks.length] = count;

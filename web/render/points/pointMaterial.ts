@@ -15,26 +15,25 @@
  * drawn without tone mapping: their colours are the capture's.
  */
 import * as THREE from 'three';
+import { POINT_SIZE_LIMITS } from '../../model/preferences';
 import { dotAlphaTexture } from '../dot-texture';
 
-/** Default smallest on-screen diameter of a point, CSS px (the "Point size" control). */
-export const DEFAULT_POINT_SIZE_PX = 2;
-/** Range of the "Point size" control, CSS px. */
-export const POINT_SIZE_RANGE_PX = { min: 0.5, max: 12 } as const;
+const DEFAULT_POINT_SIZE_PX = POINT_SIZE_LIMITS.default;
+
 /** The largest diameter a point grows to up close, as a multiple of the floor. */
 export const POINT_CAP_FACTOR = 24;
 /** The dimmest a fading point gets below the floor (fraction of its colour). */
 export const POINT_MIN_FADE = 0.02;
 
 const shared = {
-  pointFloorPx: { value: DEFAULT_POINT_SIZE_PX },
-  pointCapPx: { value: DEFAULT_POINT_SIZE_PX * POINT_CAP_FACTOR },
+  pointFloorPx: { value: DEFAULT_POINT_SIZE_PX as number },
+  pointCapPx: { value: (DEFAULT_POINT_SIZE_PX as number) * POINT_CAP_FACTOR },
   pointPixelRatio: { value: 1 },
 };
 
-/** Sets the smallest on-screen diameter (CSS px) of every point cloud's points; clamped to POINT_SIZE_RANGE_PX. */
+/** Sets the smallest on-screen diameter (CSS px) of every point cloud's points; clamped to POINT_SIZE_LIMITS. */
 export function setPointSizePx(px: number): void {
-  const value = Math.min(POINT_SIZE_RANGE_PX.max, Math.max(POINT_SIZE_RANGE_PX.min, Number.isFinite(px) ? px : DEFAULT_POINT_SIZE_PX));
+  const value = Math.min(POINT_SIZE_LIMITS.max, Math.max(POINT_SIZE_LIMITS.min, Number.isFinite(px) ? px : DEFAULT_POINT_SIZE_PX));
   shared.pointFloorPx.value = value;
   shared.pointCapPx.value = value * POINT_CAP_FACTOR;
 }

@@ -77,7 +77,7 @@ describe('scene manifests', () => {
     expect(v(c.poi).distanceTo(SOLAR_BODIES.planet.position) / SOLAR_BODIES.planet.radius).toBeLessThan(1e-3);
   });
 
-  it('star-field: from 1.5e-4 ly (10 AU) beside the home star to the whole galaxy, a zoom of more than 1e9', () => {
+  it('star-field: from 1e-4 ly (6 AU) beside the home star to the whole galaxy, a zoom of more than 1e9', () => {
     const keys = manifest('star-field').document.keyframes;
     const first = keys[0]!;
     const last = keys[keys.length - 1]!;

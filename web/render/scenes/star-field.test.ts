@@ -37,8 +37,8 @@ describe('star field', () => {
     expect(points).toBeLessThanOrEqual(c.neighbourhood + c.disc + c.bulge + c.clusters * c.clusterStars + HOME_STARS.length);
     expect(content.bounds.radius).toBeGreaterThan(5e4);
     expect(content.bounds.radius).toBeLessThan(2e5);
-    // From 10 AU, the ray through the home star hits it, not a star behind it.
-    const eye = new THREE.Vector3(-4e-5, 5e-5, 1.35e-4);
+    // From 6 AU, the ray through the home star hits it, not a star behind it.
+    const eye = new THREE.Vector3(-2.7e-5, 3.3e-5, 9e-5);
     const home = content.pick!(new THREE.Ray(eye, eye.clone().negate().normalize()), 1e-3);
     // Where the GPU draws it: its chunk's f64 origin plus a float32 offset, well under a pixel (1e-3 rad) off.
     expect(home!.length() / eye.length()).toBeLessThan(1e-4);

@@ -1,8 +1,8 @@
 /**
  * The "star-field" sample: a procedural galaxy of about a million stars in light years (ly), Y up,
  * the galactic plane y ≈ 0, the home star at the origin. In the paper's spirit (Fig. 9, Gaia Sky):
- * one default path zooms from 8e-4 ly (50 AU) beside a star to 2e5 ly above the whole galaxy,
- * a factor of 2.5e8 in distance and 1e9 in view width.
+ * one default path zooms from 1e-4 ly (6 AU) beside a star to 1.2e5 ly above the whole galaxy,
+ * a factor of 1.2e9 in distance (and view width).
  *
  * Populations (counts in STAR_FIELD_COUNTS), all from one seeded generator (deterministic):
  * - the home system: a Sun-like star at the origin with a K companion 23 AU away and a red dwarf
@@ -239,7 +239,7 @@ export function buildStarField(): SceneContent {
   return content;
 }
 
-/** Distance (ly) from `eye` to the nearest home star, so the near plane follows the camera in to 50 AU. */
+/** Distance (ly) from `eye` to the nearest home star, so the near plane follows the camera in to a few AU. */
 function nearestHomeStar(eye: THREE.Vector3): number {
   let best = Infinity;
   for (const star of HOME_STARS) best = Math.min(best, Math.hypot(eye.x - star.position[0], eye.y - star.position[1], eye.z - star.position[2]));
