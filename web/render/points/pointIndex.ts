@@ -38,18 +38,24 @@ export function buildPointTree(positions: Float64Array, count: number, attribute
   const left = new Int32Array(capacity).fill(-1);
   const right = new Int32Array(capacity).fill(-1);
   let nodeCount = 0;
+  // Attributes follow through one permutation applied at the end (cheaper than swapping each in the hot loop).
+  const order = attributes.length > 0 ? new Uint32Array(count).map((_, i) => i) : null;
   const swap = (a: number, b: number) => {
-    for (let c = 0; c < 3; c++) {
-      const t = positions[3 * a + c]!;
-      positions[3 * a + c] = positions[3 * b + c]!;
-      positions[3 * b + c] = t;
-    }
-    for (const { array, itemSize } of attributes) {
-      for (let c = 0; c < itemSize; c++) {
-        const t = array[itemSize * a + c]!;
-        array[itemSize * a + c] = array[itemSize * b + c]!;
-        array[itemSize * b + c] = t;
-      }
+    const a3 = 3 * a;
+    const b3 = 3 * b;
+    const x = positions[a3]!;
+    const y = positions[a3 + 1]!;
+    const z = positions[a3 + 2]!;
+    positions[a3] = positions[b3]!;
+    positions[a3 + 1] = positions[b3 + 1]!;
+    positions[a3 + 2] = positions[b3 + 2]!;
+    positions[b3] = x;
+    positions[b3 + 1] = y;
+    positions[b3 + 2] = z;
+    if (order) {
+      const t = order[a]!;
+      order[a] = order[b]!;
+      order[b] = t;
     }
   };
   /** Reorders [lo, hi) so that point k has the k-th smallest coordinate `axis` (Hoare's selection). */
@@ -106,6 +112,15 @@ export function buildPointTree(positions: Float64Array, count: number, attribute
     select(start, end, mid, axis);
     left[id] = addNode(start, mid);
     right[id] = addNode(mid, end);
+  }
+  if (order) {
+    for (const { array, itemSize } of attributes) {
+      const source = array.slice(0, count * itemSize);
+      for (let i = 0; i < count; i++) {
+        const from = order[i]! * itemSize;
+        for (let c = 0; c < itemSize; c++) array[i * itemSize + c] = source[from + c]!;
+      }
+    }
   }
   return { boxes, ranges, left, right, nodeCount };
 }
