@@ -8,10 +8,10 @@
  *   pick(n)            n picks through random pixels of the view (ms each).
  */
 import * as THREE from 'three';
-import { buildPointCloud } from '../../../web/render/points/pointCloudObject';
-import type { PointCloud } from '../../../web/render/points/pointCloud';
-import { createRenderer, SHOT_BACKGROUND } from '../../../web/render/renderer';
-import { seededRandom } from '../../../web/render/scenes/procedural';
+import { buildPointCloud } from '../../../web/browser/render/points/pointCloudObject';
+import type { PointCloud } from '../../../web/browser/render/points/pointCloud';
+import { createRenderer, SHOT_BACKGROUND } from '../../../web/browser/render/renderer';
+import { seededRandom } from '../../../web/browser/render/scenes/procedural';
 
 const canvas = document.getElementById('view') as HTMLCanvasElement;
 const renderer = createRenderer(canvas);
