@@ -101,7 +101,8 @@ for (const scene of SCENES) {
     // Measured (1280×720 page, SwiftShader): 147 (solar) … >1100 colours; drawn share 0.0046 (solar: stars and
     // glyphs on black) and ≥ 0.42 elsewhere. A blank canvas has 1 colour and share 0.
     expect(s.distinctColours).toBeGreaterThan(60);
-    expect(s.nonDominantShare).toBeGreaterThan(scene.id === 'solar' ? 0.002 : 0.2);
+    // The star field opens 6 AU from a star: a sparse picture like solar's (e2e/starField.spec.ts checks it closely).
+    expect(s.nonDominantShare).toBeGreaterThan(scene.id === 'solar' || scene.id === 'star-field' ? 0.002 : 0.2);
     expect(pageErrors).toEqual([]);
   });
 }

@@ -5,7 +5,7 @@
  * `window.__optflowcamPoints`:
  *   build(count)       builds the cloud (the time is reported, not benchmarked);
  *   frame()            one frame: render + a 1-pixel readPixels so the GPU has finished (ms);
- *   pick(n)            n picks through random pixels of the view (ms each).
+ *   pick(b, n)         b batches of n picks through random pixels of the view (ms per pick, per batch).
  */
 import * as THREE from 'three';
 import { buildPointCloud } from '../../../web/browser/render/points/pointCloudObject';
@@ -56,18 +56,24 @@ function frame(): number {
   return performance.now() - start;
 }
 
-function pick(n: number): { ms: number[]; hits: number } {
+/**
+ * `batches` × `perBatch` picks through random pixels of the view; ms per pick for each batch
+ * (a batch is timed as a whole: the page is not cross-origin isolated, so performance.now is coarse).
+ */
+function pick(batches: number, perBatch: number): { ms: number[]; hits: number } {
   const random = seededRandom(7);
   const raycaster = new THREE.Raycaster();
   const pixelAngle = THREE.MathUtils.degToRad(camera.fov) / 720;
   const ms: number[] = [];
   let hits = 0;
-  for (let i = 0; i < n; i++) {
-    raycaster.setFromCamera(new THREE.Vector2(random() * 1.6 - 0.8, random() * 1.6 - 0.8), camera);
+  for (let b = 0; b < batches; b++) {
+    const rays = Array.from({ length: perBatch }, () => {
+      raycaster.setFromCamera(new THREE.Vector2(random() * 1.6 - 0.8, random() * 1.6 - 0.8), camera);
+      return raycaster.ray.clone();
+    });
     const start = performance.now();
-    const hit = cloud!.pick(raycaster.ray, pixelAngle);
-    ms.push(performance.now() - start);
-    if (hit) hits++;
+    for (const ray of rays) if (cloud!.pick(ray, pixelAngle)) hits++;
+    ms.push((performance.now() - start) / perBatch);
   }
   return { ms, hits };
 }
