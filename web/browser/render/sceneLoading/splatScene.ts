@@ -1,13 +1,17 @@
 /**
- * Opening a Gaussian-splat file as the scene: the file is read (with progress), checked by its
- * content (web/splat/sceneFormat.ts: the format, a truncated file, the limits), SPZ v4 rewritten
- * as v3 for Spark (web/splat/spz.ts), then decoded by Spark (web/render/splats/splatContent.ts).
+ * Opening a Gaussian-splat or point-cloud file as the scene: the file is read (with progress),
+ * checked by its content (web/headless/splat/sceneFormat.ts: the format — a .ply with Gaussian
+ * properties is splats, one with only positions and colours a point cloud —, a truncated file,
+ * the limits); splats go to Spark (SPZ v4 rewritten as v3 first: web/headless/splat/spz.ts,
+ * then web/browser/render/splats/splatContent.ts), point clouds to the points reader
+ * (web/browser/render/points/pointCloudContent.ts).
  * Identified in the document like a glTF: the file's name and SHA-256.
  */
 import type * as THREE from 'three';
 import { inspectSplatOrPointFile, type SplatFormat } from '../../../headless/splat/sceneFormat';
 import { spzV4ToV3 } from '../../../headless/splat/spz';
 import { buildSplatContent, SplatFileType } from '../splats/splatContent';
+import { pointCloudContent } from '../points/pointCloudContent';
 import { errorMessage } from '../../../headless/model/errors';
 import { MAX_SPLAT_FILE_BYTES } from '../../../headless/splat/limits';
 import { formatBytes } from '../../../headless/gltf/limits';
@@ -46,9 +50,13 @@ export async function openSplatFile(file: File, _renderer: THREE.WebGLRenderer, 
   }
   try {
     const kind = inspectSplatOrPointFile(name, bytes);
-    if (kind.kind !== 'splat') throw new Error('It is a point cloud, not Gaussian splats.');
     const sha256 = await sha256Hex(bytes);
     if (progress.signal?.aborted) throw new LoadCancelled();
+    if (kind.kind === 'points') {
+      progress.step('Building the point cloud…');
+      return { content: pointCloudContent(bytes, name), file, name, sha256, resources: [] };
+    }
+    if (kind.kind !== 'splat') throw new Error('It is not a splat or point-cloud file.');
     progress.step(`Decoding ${kind.count.toLocaleString('en-US')} splats…`);
     const sparkBytes = kind.format === 'spz' && kind.spzVersion === 4 ? spzV4ToV3(bytes) : bytes;
     const content = await buildSplatContent(sparkBytes, SPARK_TYPE[kind.format], name);
