@@ -241,3 +241,47 @@ function withPadding(glb: Buffer, extra: number): Buffer {
   const bin = glb.subarray(binStart + 8, binStart + 8 + glb.readUInt32LE(binStart));
   return makeGlb(json, Buffer.concat([bin, Buffer.alloc(extra, 7)]));
 }
+
+/** Share of `image` in the splat ball's orange (judged by hue; the ball is lit by its own baked shading). */
+function splatOrangeShare(image: Image): number {
+  let n = 0;
+  const { rgba } = image;
+  for (let i = 0; i < rgba.length; i += 4) if (rgba[i]! > 150 && rgba[i]! > rgba[i + 1]! + 40 && rgba[i + 1]! > rgba[i + 2]! + 20) n++;
+  return n / (rgba.length / 4);
+}
+
+test('a splat scene (.spz, SPZ v4) → Publish → a fresh browser opens the link with the same keyframes and the splats rendered', async ({ page, browser, pageErrors }, testInfo) => {
+  test.setTimeout(240_000);
+  const spz = join(FIXTURES, 'splats', 'ball.spz');
+  const editor = await openEditor(page);
+  await openSceneFile(editor, spz);
+  await expect(editor.status).toContainText('Opened "ball.spz"', { timeout: 60_000 });
+  await editor.clearKeyframes();
+  await editor.orbit(40, 10);
+  await editor.button('Add keyframe').click();
+  await editor.orbit(-80, -10);
+  await editor.button('Add keyframe').click();
+  const published = await editor.document();
+  expect(published.scene).toMatchObject({ kind: 'file', name: 'ball.spz' });
+  const { url } = await publish(editor);
+  await expect(editor.page.getByRole('dialog', { name: 'Publish' })).toContainText('The scene "ball.spz" was uploaded with it.');
+  await editor.page.getByRole('button', { name: 'Done' }).click();
+  const stored = await server.service.index.scene((published.scene as { sha256: string }).sha256);
+  expect(stored).toMatchObject({ format: 'spz', bytes: readFileSync(spz).length });
+
+  const other = await freshPage(browser);
+  try {
+    const viewer = await openEditor(other.page, new URL(url).pathname);
+    await expect(viewer.status).toContainText('Opened the published shot', { timeout: 60_000 });
+    expect(await viewer.document()).toEqual(published);
+    await expect
+      .poll(async () => {
+        await viewer.nextFrame();
+        return splatOrangeShare((await screenshotImage(viewer.canvas, testInfo.outputPath('published-splat.png'))).image);
+      }, { message: 'the splat ball is rendered in the opened shot', timeout: 30_000 })
+      .toBeGreaterThan(0.02);
+  } finally {
+    await other.close();
+  }
+  expect(pageErrors).toEqual([]);
+});

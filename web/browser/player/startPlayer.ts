@@ -118,6 +118,16 @@ export async function startPlayer(host: HTMLElement, options: PlayerOptions): Pr
     playButton.setAttribute('aria-label', label);
     playButton.replaceChildren(icon(playing ? 'pause' : 'play', 'fill'));
   };
+  // Content that changes by itself (a splat sort finishing) asks for a frame while paused.
+  let redrawQueued = false;
+  content.setRedraw?.(() => {
+    if (playing || redrawQueued) return;
+    redrawQueued = true;
+    requestAnimationFrame(() => {
+      redrawQueued = false;
+      if (!playing) render();
+    });
+  });
   const tick = (now: number) => {
     time = Math.min(end, time + (now - last) / 1000);
     last = now;
