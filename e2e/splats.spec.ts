@@ -113,7 +113,7 @@ test('the POI under the screen centre is on the splat surface (Spark raycast), n
 });
 
 test('Render video of the splat sample at 640×360: every frame decodes, none blank, no sort flicker', async ({ editor }) => {
-  test.setTimeout(600_000);
+  test.setTimeout(900_000);
   requireFfmpeg();
   await editor.page.getByRole('combobox', { name: 'Scene' }).selectOption('garden');
   const confirm = editor.page.getByRole('dialog').getByRole('button', { name: 'Load sample path' });
@@ -126,7 +126,8 @@ test('Render video of the splat sample at 640×360: every frame decodes, none bl
   await expect(dialog.getByRole('combobox', { name: 'Format' })).toBeEnabled();
   await dialog.getByRole('combobox', { name: 'Format' }).selectOption({ label: 'MP4 (H.264)' });
   await dialog.getByRole('combobox', { name: 'Resolution' }).selectOption({ label: '640×360 (360p)' });
-  const FRAMES = 45;
+  // SwiftShader draws the garden's full-screen splats on the CPU (about 20 s a 640×360 frame here): 12 frames.
+  const FRAMES = 12;
   await dialog.getByRole('combobox', { name: 'Frames' }).selectOption('range');
   await dialog.getByRole('spinbutton', { name: 'From frame' }).fill('0');
   await dialog.getByRole('spinbutton', { name: 'To frame' }).fill(String(FRAMES - 1));

@@ -7,14 +7,14 @@
 //   splat_peak_heap_mb          peak JS heap (ArrayBuffer backing stores included, CDP
 //                               Runtime.getHeapUsage every 100 ms) during those loads;
 //   splat_render_720p_fps       frames per second at 1280×720, H.264, of the garden sample's path
-//                               with 200,000 splats (every frame waits for its sort);
+//                               around a 200,000-splat ball (every frame waits for its sort);
 //   splat_render_only_720p_fps  the same frames rendered and read back, nothing encoded.
 // The two speeds alternate ABBA. Prints one JSON object.
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { dirname, join, relative, resolve } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 import { ensureCli } from '../../cli/build.mjs';
-import { ballGaussians, gardenGaussians } from '../splats/garden.mjs';
+import { ballGaussians } from '../splats/garden.mjs';
 import { writeGaussianPly } from '../splats/gaussians.mjs';
 import { splatTransform } from '../splats/splatTransform.mjs';
 
@@ -22,7 +22,7 @@ const root = resolve(dirname(fileURLToPath(import.meta.url)), '..', '..');
 const dir = join(root, 'node_modules', '.cache', 'optflowcam-bench', 'splats');
 mkdirSync(dir, { recursive: true });
 const HEAP_SAMPLE_MS = 100;
-const SPEED_FRAMES = { first: 0, last: 29 };
+const SPEED_FRAMES = { first: 0, last: 9 };
 const SPEED_RUNS = ['render-only', 'encode', 'encode', 'render-only'];
 
 /** `name`.spz with the Gaussians of `make()`, converted once by splat-transform (cached). */
@@ -37,7 +37,9 @@ function spzFixture(name, make) {
 }
 console.error('bench: splat fixtures (splat-transform, cached)…');
 const million = spzFixture('ball-1m', () => ballGaussians(1_000_000, 0));
-const garden = spzFixture('garden-200k', () => gardenGaussians(200_000));
+// A compact subject (a 200k-splat shell of radius 1 at the garden's boulder): SwiftShader shades
+// every covered pixel on the CPU, so the garden's full-screen ground would measure overdraw, not the pipeline.
+const garden = spzFixture('ball-200k', () => ballGaussians(200_000, 0));
 
 const manifest = JSON.parse(readFileSync(join(root, 'public', 'scenes', 'garden.json'), 'utf8'));
 const documentText = JSON.stringify(manifest.document);
