@@ -242,6 +242,13 @@ function withPadding(glb: Buffer, extra: number): Buffer {
   return makeGlb(json, Buffer.concat([bin, Buffer.alloc(extra, 7)]));
 }
 
+test('a player link to a shot that does not exist (or was deleted) says so, not "could not start"', async ({ page }, testInfo) => {
+  await page.goto(`${server.url}/s/AAAAAAAAAAAAAAAA?player`);
+  await expect(page.getByRole('heading', { name: 'This shot does not exist (or was deleted)' })).toBeVisible();
+  await expect(page.getByRole('alert')).toContainText('There is no published shot "AAAAAAAAAAAAAAAA" on this server.');
+  await expect(page.getByText('could not start')).toHaveCount(0);
+  await page.screenshot({ path: testInfo.outputPath('missing-shot-player.png') });
+});
 /** Share of `image` in the splat ball's orange (judged by hue; the ball is lit by its own baked shading). */
 function splatOrangeShare(image: Image): number {
   let n = 0;
