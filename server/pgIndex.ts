@@ -38,6 +38,10 @@ export const MIGRATIONS: readonly string[] = [
      created_at BIGINT NOT NULL
    );
    CREATE INDEX shots_by_scene ON shots(scene_sha256);`,
+  // 2: scenes may also be splat and point-cloud files (server/splatCheck.ts). PostgreSQL names the
+  // column's inline CHECK scenes_format_check.
+  `ALTER TABLE scenes DROP CONSTRAINT scenes_format_check;
+   ALTER TABLE scenes ADD CONSTRAINT scenes_format_check CHECK (format IN ('glb', 'gltf', 'ply', 'spz', 'sog', 'pcd', 'ksplat', 'splat'));`,
 ];
 export const SCHEMA_VERSION = MIGRATIONS.length;
 
