@@ -50,7 +50,7 @@ const { server, origin } = await serveApp(root);
 const browser = await launchBrowser();
 try {
   const page = await browser.newPage();
-  await page.goto(`${origin}/web/app/renderVideo/page/index.html`);
+  await page.goto(`${origin}/web/browser/renderPage/index.html`);
   await page.waitForFunction(() => window.__optflowcamRender !== undefined, undefined, { timeout: 120_000 });
   await page.evaluate(() => window.__optflowcamRender.ready);
   const run = (scene, size, range, mode) =>
