@@ -53,6 +53,8 @@ export interface ShotStage {
   overlay?: ShotOverlay | null;
   /** Wraps every draw, e.g. to hide the editor's own overlays and gizmo, and restores them. */
   isolate?: (draw: () => void) => void;
+  /** Resolves when the scene's asynchronous parts (a splat sort) are final for this renderer and camera (SceneContent.settle). */
+  settle?: (renderer: THREE.WebGLRenderer, scene: THREE.Scene, camera: THREE.Camera) => Promise<void>;
 }
 
 /** How frames are drawn beyond their size (web/app/renderVideo/renderLook.ts says what each means). */
@@ -215,14 +217,8 @@ export class FrameRenderer {
 
   /** Draws one sample at the drawing size and reads it back into `bottomUp`. */
   private draw(stage: ShotStage, samples: Float64Array, index: number): void {
-    const { supersample: k, transparent, projection, docAspect, aspectKeep } = this.look;
-    const [drawWidth, drawHeight] = [this.size.width * k, this.size.height * k];
-    const pose = poseFromSample(samples, index);
-    const aspect = drawWidth / drawHeight;
-    applyPose(this.camera, pose, aspect);
-    this.camera.fov = THREE.MathUtils.radToDeg(keptVerticalFov(pose.vfovRad, docAspect, aspect, aspectKeep));
-    this.camera.updateProjectionMatrix();
-    const planes = updateClipPlanes(this.camera, stage.clip, Math.max(pose.poiDistance, Number.MIN_VALUE));
+    const { supersample: k, transparent } = this.look;
+    const { pose, planes, drawWidth, drawHeight } = this.poseCamera(stage, samples, index);
     const overlay = stage.overlay ?? null;
     const scene = stage.scene;
     const background = scene.background;
@@ -249,6 +245,32 @@ export class FrameRenderer {
     gl.readPixels(0, 0, drawWidth, drawHeight, gl.RGBA, gl.UNSIGNED_BYTE, this.bottomUp);
     if (this.lost) throw new ContextLostError();
     if (!transparent && k === 1) opaque(this.bottomUp);
+  }
+
+  /**
+   * Waits until what frame `index` shows is final — the stage's `settle` (a splat sort for exactly
+   * this frame's camera) — so that `render` right after it never draws the previous frame's
+   * sort. Free for stages without asynchronous parts. Call it before each `render`.
+   */
+  async prepare(stage: ShotStage, frames: Float64Array, index: number): Promise<void> {
+    if (!stage.settle) return;
+    if (this.size.width === 0) throw new Error('FrameRenderer.prepare: call setSize first');
+    this.poseCamera(stage, frames, index);
+    await stage.settle(this.renderer, stage.scene, this.camera);
+  }
+
+  /** Sets the camera to sample `index`'s pose at the drawing size and look (kept FOV), with that sample's near and far planes. */
+  private poseCamera(stage: ShotStage, samples: Float64Array, index: number) {
+    const { supersample: k, docAspect, aspectKeep } = this.look;
+    const [drawWidth, drawHeight] = [this.size.width * k, this.size.height * k];
+    const pose = poseFromSample(samples, index);
+    const aspect = drawWidth / drawHeight;
+    applyPose(this.camera, pose, aspect);
+    this.camera.fov = THREE.MathUtils.radToDeg(keptVerticalFov(pose.vfovRad, docAspect, aspect, aspectKeep));
+    this.camera.updateProjectionMatrix();
+    const planes = updateClipPlanes(this.camera, stage.clip, Math.max(pose.poiDistance, Number.MIN_VALUE));
+    this.camera.updateMatrixWorld();
+    return { pose, planes, drawWidth, drawHeight };
   }
 
   /** Shrinks the drawing buffer to 1×1 (frees its memory) until the next setSize. */

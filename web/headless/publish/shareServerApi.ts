@@ -36,7 +36,8 @@ export const shotPath = (id: string) => `/s/${id}`;
 /** A published shot's player link: the shot alone. */
 export const playerPath = (id: string) => `${shotPath(id)}?player`;
 
-export type SceneFileFormat = 'glb' | 'gltf';
+/** glTF, or a splat or point-cloud format (server/splatCheck.ts). */
+export type SceneFileFormat = 'glb' | 'gltf' | 'ply' | 'spz' | 'sog' | 'pcd' | 'ksplat' | 'splat';
 
 /** `GET /api/info`. */
 export interface ShareServiceInfo {

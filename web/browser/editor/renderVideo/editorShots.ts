@@ -33,7 +33,7 @@ export function viewportStage(viewport: Viewport, doc: CameraDocument, frames: F
   const overlay = showPaths ? new MakingOfOverlay(frames, doc.keyframes, doc.settings.aspect) : null;
   return {
     frames,
-    stage: { scene: viewport.scene, clip: content, overlay, isolate: (draw) => viewport.withoutEditingOverlays(draw) },
+    stage: { scene: viewport.scene, clip: content, overlay, isolate: (draw) => viewport.withoutEditingOverlays(draw), settle: content.settle?.bind(content) },
     dispose: () => overlay?.dispose(),
   };
 }
@@ -112,7 +112,9 @@ export class EditorShots {
     const shot = viewportStage(this.viewport, doc, this.frames(doc), request.showPaths);
     try {
       const samples = shotSamples(doc, this.editor.core!, shot.frames, { first: frame, last: frame }, request.look);
-      const pixels = renderer.render(shot.stage, samples.samples, samples.indices(frame));
+      const indices = samples.indices(frame);
+      await renderer.prepare(shot.stage, samples.samples, indices[0]!);
+      const pixels = renderer.render(shot.stage, samples.samples, indices);
       return await new PngEncoder(request.size.width, request.size.height).encode(pixels);
     } finally {
       shot.dispose();

@@ -108,7 +108,7 @@ export class Viewport {
     this.canvas.addEventListener('pointercancel', () => this.gizmo.cancel());
 
     this.navigation = new Navigation(this.camera, this.canvas, {
-      pick: (ndc) => pickSurface(this.content?.root ?? null, this.camera, ndc),
+      pick: (ndc) => pickSurface(this.content, this.camera, ndc, this.canvas.clientHeight),
       changed: () => this.requestRender(),
       click: (ndc, event) => this.onClick(ndc, event),
       ignorePress: (event) => this.gizmo.hovered || this.gizmo.dragging || (event.button === 0 && this.editor.state.pickingPoi),
@@ -160,15 +160,18 @@ export class Viewport {
       this.content.dispose();
     }
     this.content = content;
+    content.setRedraw?.(() => this.requestRender());
     this.scene.add(content.root);
     this.scheduleCollisionSearch();
     if (frame) this.frameContent();
     this.requestRender();
+    // Panels that depend on what the scene holds ("Point size" for point clouds) look again.
+    this.editor.requestRefresh();
   }
 
   frameContent(): void {
     if (!this.content) return;
-    const b = this.content.bounds;
+    const b = this.content.focus ?? this.content.bounds;
     this.navigation.frameSphere(new THREE.Vector3(...b.center), b.radius);
   }
 
@@ -191,7 +194,7 @@ export class Viewport {
    */
   captureView(): KeyframeCamera {
     const { target, offset } = this.navigation;
-    const hit = pickSurface(this.content?.root ?? null, this.camera, new THREE.Vector2(0, 0));
+    const hit = pickSurface(this.content, this.camera, new THREE.Vector2(0, 0), this.canvas.clientHeight);
     const poi = hit ?? target.clone();
     const eyeOffset = target.clone().sub(poi).add(offset);
     const up = new THREE.Vector3(0, 1, 0).applyQuaternion(this.camera.quaternion);
@@ -232,7 +235,7 @@ export class Viewport {
       return;
     }
     if (this.editor.state.pickingPoi) {
-      const hit = pickSurface(this.content?.root ?? null, this.camera, ndc);
+      const hit = pickSurface(this.content, this.camera, ndc, this.canvas.clientHeight);
       if (hit) this.handlers.pickPoi(toVec3(hit));
       else this.editor.setStatus('No surface under the cursor — click on the scene geometry, or press Escape to cancel.', 'warning');
       return;

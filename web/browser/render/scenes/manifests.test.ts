@@ -4,8 +4,9 @@ import * as THREE from 'three';
 import { describe, expect, it } from 'vitest';
 import { eyeOf, parseDocument, type CameraDocument, type Keyframe } from '../../../headless/model/document';
 import { deepZoomLevelFrame, deepZoomDirection } from './deepZoom';
-import { SAMPLE_SCENE_IDS } from './index';
+import { FILE_SAMPLE_SCENE_IDS, SAMPLE_SCENE_IDS } from './index';
 import { SOLAR_BODIES } from './solar';
+import { GALACTIC_CENTRE, HOME_STARS } from './starField';
 
 const dir = fileURLToPath(new URL('../../../../public/scenes/', import.meta.url));
 const readJson = (name: string): unknown => JSON.parse(readFileSync(dir + name, 'utf8'));
@@ -22,7 +23,7 @@ const v = (a: readonly number[]) => new THREE.Vector3(a[0], a[1], a[2]);
 describe('scene manifests', () => {
   it('index.json lists exactly the builders, in order, with names and descriptions', () => {
     const index = readJson('index.json') as { id: string; name: string; description: string }[];
-    expect(index.map((e) => e.id)).toEqual([...SAMPLE_SCENE_IDS]);
+    expect(index.map((e) => e.id)).toEqual([...SAMPLE_SCENE_IDS, ...FILE_SAMPLE_SCENE_IDS]);
     for (const entry of index) {
       expect(entry.name.length, entry.id).toBeGreaterThan(0);
       expect(entry.description.length, entry.id).toBeGreaterThan(10);
@@ -30,7 +31,7 @@ describe('scene manifests', () => {
     }
   });
 
-  for (const id of SAMPLE_SCENE_IDS) {
+  for (const id of [...SAMPLE_SCENE_IDS, ...FILE_SAMPLE_SCENE_IDS]) {
     it(`${id}.json: valid version-1 document for sample "${id}", ≥ 2 user keyframes, a sane initial view`, () => {
       const m = manifest(id);
       expect(m.id).toBe(id);
@@ -74,5 +75,14 @@ describe('scene manifests', () => {
     expect(v(a.eyeOffset).length() / parsec).toBeCloseTo(3.9, 1);
     expect(v(eyeOf(b)).distanceTo(SOLAR_BODIES.sun.position) / 3.22e9).toBeCloseTo(1, 3);
     expect(v(c.poi).distanceTo(SOLAR_BODIES.planet.position) / SOLAR_BODIES.planet.radius).toBeLessThan(1e-3);
+  });
+
+  it('star-field: from 1e-4 ly (6 AU) beside the home star to the whole galaxy, a zoom of more than 1e9', () => {
+    const keys = manifest('star-field').document.keyframes;
+    const first = keys[0]!;
+    const last = keys[keys.length - 1]!;
+    expect(v(first.poi).toArray()).toEqual([...HOME_STARS[0].position]);
+    expect(v(last.poi).toArray()).toEqual([...GALACTIC_CENTRE]);
+    expect(v(last.eyeOffset).length() / v(first.eyeOffset).length()).toBeGreaterThan(1e9);
   });
 });

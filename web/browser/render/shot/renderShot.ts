@@ -51,7 +51,11 @@ export async function renderShot(job: RenderJob): Promise<Blob> {
   try {
     for (let frame = range.first; frame <= range.last; frame++) {
       if (signal?.aborted) throw cancelledError();
-      pixels = renderer.render(stage, shot.samples, shot.indices(frame), pixels);
+      const indices = shot.indices(frame);
+      // A splat sort for this frame's camera (the first sub-frame's under motion blur) before drawing it.
+      await renderer.prepare(stage, shot.samples, indices[0]!);
+      if (signal?.aborted) throw cancelledError();
+      pixels = renderer.render(stage, shot.samples, indices, pixels);
       await sink.add(pixels, frame);
       onProgress?.(meter.tick(performance.now()));
       await yieldToPage();
