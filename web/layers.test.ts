@@ -1,6 +1,6 @@
 /**
  * The line between headless and browser code (ARCHITECTURE.md, "Layers"):
- * web/headless/ (core, model, analysis, export, gltf, import, renderOptions) and server/ run in Node with no DOM —
+ * web/headless/ (core, model, analysis, export, gltf, import, renderOptions, splat) and server/ run in Node with no DOM —
  * the CLI, a server and a renderer page reuse them — so they import only each
  * other and a short list of platform-neutral packages, never three.js
  * or web/browser. (tsconfig.headless.json separately type-checks them without
@@ -22,6 +22,8 @@ const HEADLESS: Record<string, readonly string[]> = {
   'web/headless/gltf': [],
   'web/headless/import': [],
   'web/headless/renderOptions': [],
+  // Splat and point-cloud file checks (gzip/zip headers, SPZ v4's Zstandard streams).
+  'web/headless/splat': ['fflate', 'fzstd'],
   // The share server runs on Node: its platform modules and the embedded database, never the DOM.
   'server': ['better-sqlite3', 'node:crypto', 'node:fs', 'node:fs/promises', 'node:http', 'node:net', 'node:os', 'node:path'],
 };
