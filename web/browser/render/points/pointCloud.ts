@@ -17,6 +17,8 @@ export interface PointCloud {
   count: number;
   /** Axis-aligned bounds of the points, scene units. */
   bounds: THREE.Box3;
+  /** Typical distance between neighbouring points, scene units (the points' world size). */
+  spacing: number;
   /**
    * The point nearest along `ray` among those within PICK_RADIUS_PX screen pixels of it
    * (`pixelAngle`: the angle one screen pixel subtends, radians), or null. Uses the k-d tree.

@@ -47,8 +47,9 @@ export function buildPointCloud(points: DecodedPoints, name: string, style: Poin
   const local = new Float32Array(count * 3);
   const origins = new Float64Array(chunks.length * 3);
   const starts = new Uint32Array(chunks.length + 1);
+  const spacing = pointSpacing(tree);
   const material = pointMaterial({
-    worldSize: style.worldSize ?? (sizes ? 1 : pointSpacing(tree)),
+    worldSize: style.worldSize ?? (sizes ? 1 : spacing),
     sizeAttribute: sizes !== null,
     fadeBelowFloor: style.fadeBelowFloor,
     additive: style.additive,
@@ -92,6 +93,7 @@ export function buildPointCloud(points: DecodedPoints, name: string, style: Poin
     object: root,
     count,
     bounds,
+    spacing,
     pick(ray, pixelAngle) {
       const cone: ConeRay = { ox: ray.origin.x, oy: ray.origin.y, oz: ray.origin.z, dx: ray.direction.x, dy: ray.direction.y, dz: ray.direction.z };
       const length = Math.hypot(cone.dx, cone.dy, cone.dz);

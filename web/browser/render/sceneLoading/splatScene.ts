@@ -1,5 +1,6 @@
 /**
- * Opening a Gaussian-splat file as the scene: the file is read (with progress), checked by its
+ * Opening a Gaussian-splat file (or a plain point cloud: .ply without Gaussians, .pcd — built by
+ * web/browser/render/points/pointCloud.ts) as the scene: the file is read (with progress), checked by its
  * content (web/splat/sceneFormat.ts: the format, a truncated file, the limits), SPZ v4 rewritten
  * as v3 for Spark (web/splat/spz.ts), then decoded by Spark (web/render/splats/splatContent.ts).
  * Identified in the document like a glTF: the file's name and SHA-256.
@@ -13,6 +14,8 @@ import { MAX_SPLAT_FILE_BYTES } from '../../../headless/splat/limits';
 import { formatBytes } from '../../../headless/gltf/limits';
 import { SceneOpenError, sha256Hex, type OpenedScene } from './gltfScene';
 import { LoadCancelled, readFileWithProgress } from './readFile';
+import { pointCloudFromFile } from '../points/pointCloud';
+import { pointCloudContent } from '../points/pointCloudScene';
 
 /** Spark's name for each of our formats (a .compressed.ply is a PLY to Spark). */
 const SPARK_TYPE: Record<SplatFormat, SplatFileType> = {
@@ -46,9 +49,15 @@ export async function openSplatFile(file: File, _renderer: THREE.WebGLRenderer, 
   }
   try {
     const kind = inspectSplatOrPointFile(name, bytes);
-    if (kind.kind !== 'splat') throw new Error('It is a point cloud, not Gaussian splats.');
+    if (kind.kind === 'gltf') throw new Error('It is a glTF file, not Gaussian splats or points.');
     const sha256 = await sha256Hex(bytes);
     if (progress.signal?.aborted) throw new LoadCancelled();
+    if (kind.kind === 'points') {
+      progress.step('Building the point cloud…');
+      const whole = bytes.byteOffset === 0 && bytes.byteLength === bytes.buffer.byteLength ? bytes.buffer : bytes.slice().buffer;
+      const content = pointCloudContent(pointCloudFromFile(whole as ArrayBuffer, name));
+      return { content, file, name, sha256, resources: [] };
+    }
     progress.step(`Decoding ${kind.count.toLocaleString('en-US')} splats…`);
     const sparkBytes = kind.format === 'spz' && kind.spzVersion === 4 ? spzV4ToV3(bytes) : bytes;
     const content = await buildSplatContent(sparkBytes, SPARK_TYPE[kind.format], name);
