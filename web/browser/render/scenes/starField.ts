@@ -186,7 +186,7 @@ function starGlowTexture(size = 64): THREE.DataTexture {
   for (let y = 0; y < size; y++) {
     for (let x = 0; x < size; x++) {
       const r = Math.hypot(x + 0.5 - size / 2, y + 0.5 - size / 2) / (size / 2);
-      const a = Math.min(1, Math.exp(-r * r * 9) + 0.9 * Math.max(0, 1 - r * 3.2)) * Math.max(0, Math.min(1, (1 - r) * 6));
+      const a = Math.min(1, Math.exp(-r * r * 5.5) + 0.9 * Math.max(0, 1 - r * 2.8)) * Math.max(0, Math.min(1, (1 - r) * 5));
       data.fill(Math.round(255 * a), 4 * (y * size + x), 4 * (y * size + x) + 4);
     }
   }
