@@ -26,6 +26,7 @@ import { dropContents, droppedFiles } from '../render/sceneLoading/droppedFiles'
 import { baseName } from '../../headless/gltf/uri';
 import { isDocumentFileName } from './io/documentFile';
 import { loadSceneManifest, type SceneListing, type SceneManifest } from '../render/sceneLoading/sceneCatalog';
+import { containsPointCloud } from '../render/points/pointCloudObject';
 
 const OTHER_OPTION = '__current-file__';
 /** What the file chooser offers: scene files (glTF, splats, point clouds) and what a .gltf refers to (buffers, textures). */
@@ -200,9 +201,10 @@ export class SceneController {
       this.setSceneRef({ kind: 'file', name, sha256: opened.sha256 }, `Open scene ${name}`);
       const r = opened.content.bounds.radius;
       const withFiles = opened.resources.length > 0 ? ` with ${listNames(opened.resources)}` : '';
-      const splats = 'count' in opened.content ? ` ${(opened.content.count as number).toLocaleString('en-US')} splats,` : '';
-      const big = isSplatChoice(files) && opened.file.size > SUGGEST_COMPACT_BYTES && !/\.(spz|sog)$/i.test(name) ? ` It is ${formatBytes(opened.file.size)}: converted to .spz or .sog (e.g. splat-transform in.ply out.spz) it opens and publishes several times faster.` : '';
-      this.editor.setStatus(`Opened "${name}"${withFiles} (${splats} radius ${r.toPrecision(3)} units). Your keyframes were kept.${big}`, 'success');
+      const points = containsPointCloud(opened.content.root);
+      const splats = 'count' in opened.content ? `${(opened.content.count as number).toLocaleString('en-US')} ${points ? 'points' : 'splats'}, ` : '';
+      const big = isSplatChoice(files) && !points && opened.file.size > SUGGEST_COMPACT_BYTES && !/\.(spz|sog)$/i.test(name) ? ` It is ${formatBytes(opened.file.size)}: converted to .spz or .sog (e.g. splat-transform in.ply out.spz) it opens and publishes several times faster.` : '';
+      this.editor.setStatus(`Opened "${name}"${withFiles} (${splats}radius ${r.toPrecision(3)} units). Your keyframes were kept.${big}`, 'success');
     } catch (error) {
       if (error instanceof LoadCancelled) {
         if (token === this.loadToken) this.editor.setStatus(`Opening "${first}" was cancelled. The current scene is unchanged.`, 'info');

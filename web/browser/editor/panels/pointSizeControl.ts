@@ -21,7 +21,8 @@ export function createPointSizeControl(commands: Commands, viewport: Viewport): 
     'aria-label': 'Point size',
     title: 'Smallest on-screen size of a point (px); nearer points grow to 24× this',
   });
-  const value = el('output', { className: 'toolbar-field-value', for: 'point-size' });
+  // A plain span: an <output> is a live "status" region, and the status line is the editor's one.
+  const value = el('span', { className: 'toolbar-field-value', 'aria-hidden': 'true' });
   const element = el('label', { className: 'toolbar-field', for: 'point-size' }, el('span', { className: 'toolbar-field-name', text: 'Point size' }), input, value);
   const show = (px: number) => {
     input.value = String(px);
