@@ -1,7 +1,7 @@
 /**
  * The Star field sample (issue 18): about a million stars open from the Scene select and render
  * at both ends of the default zoom (1.2e9) — the home star big and bright at the centre from
- * 6 AU, the whole galaxy in the camera view at the end — the "Point size" control changes how
+ * 6 AU, stars in the camera view half-way, the whole galaxy at the end — the "Point size" control changes how
  * the stars are drawn and is kept as a preference, and the page has no errors. Screenshots
  * are kept under test-results/star-field/ for a person to look at.
  */
@@ -83,11 +83,19 @@ test('Star field: a star up close, the galaxy at the end of the zoom, Point size
   const toggle = app.button('Camera view');
   await toggle.click();
   await expect(toggle).toHaveAttribute('aria-pressed', 'true');
-  await app.button('Go to end').click();
-  await app.nextFrame();
   const inset = page.getByTestId('camera-view-inset');
   const box = (await inset.boundingBox())!;
-  const end = (await screenshotImage(page, join(SHOTS, 'end-camera-view.png'), { x: box.x + 2, y: box.y + 2, width: box.width - 4, height: box.height - 4 })).image;
+  const clip = { x: box.x + 2, y: box.y + 2, width: box.width - 4, height: box.height - 4 };
+  // The middle of the path (8 s of 16: between the neighbourhood and the local disc): stars, not an empty view.
+  await app.timeSlider.press('Home');
+  for (let i = 0; i < 8; i++) await app.timeSlider.press('PageUp');
+  await expect.poll(async () => Math.round(await app.playhead())).toBe(8);
+  await app.nextFrame();
+  const middle = (await screenshotImage(page, join(SHOTS, 'middle-camera-view.png'), clip)).image;
+  expect(stats(middle).distinctColours, 'middle: stars in the camera view').toBeGreaterThan(20);
+  await app.button('Go to end').click();
+  await app.nextFrame();
+  const end = (await screenshotImage(page, join(SHOTS, 'end-camera-view.png'), clip)).image;
   const endStats = stats(end);
   expect(endStats.nonDominantShare, 'share of the inset the galaxy covers').toBeGreaterThan(0.1);
   expect(brightNear(end, end.width / 2, end.height / 2, end.height * 0.1, 200), 'bright bulge at the centre').toBeGreaterThan(10);

@@ -118,10 +118,9 @@ function neighbourhood(out: StarWriter, random: Random): void {
     const z = 2 * random() - 1;
     const phi = 2 * Math.PI * random();
     const s = Math.sqrt(1 - z * z);
-    // Beyond a few hundred ly the neighbourhood flattens into the disc.
-    const flatten = Math.min(1, 300 / r);
+    // Round out to the disc's scale height, flattened into the disc beyond it.
     const x = r * s * Math.cos(phi);
-    const y = r * z * Math.max(flatten, DISC_SCALE_HEIGHT / r);
+    const y = z * Math.min(r, DISC_SCALE_HEIGHT);
     const zz = r * s * Math.sin(phi);
     if (Math.hypot(x, y, zz) < 1) continue; // keep the home system's own space clear
     out.addStar(random, x, y, zz, 'field');
