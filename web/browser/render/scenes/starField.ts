@@ -118,10 +118,9 @@ function neighbourhood(out: StarWriter, random: Random): void {
     const z = 2 * random() - 1;
     const phi = 2 * Math.PI * random();
     const s = Math.sqrt(1 - z * z);
-    // Beyond a few hundred ly the neighbourhood flattens into the disc.
-    const flatten = Math.min(1, 300 / r);
+    // Round out to the disc's scale height, flattened into the disc beyond it.
     const x = r * s * Math.cos(phi);
-    const y = r * z * Math.max(flatten, DISC_SCALE_HEIGHT / r);
+    const y = z * Math.min(r, DISC_SCALE_HEIGHT);
     const zz = r * s * Math.sin(phi);
     if (Math.hypot(x, y, zz) < 1) continue; // keep the home system's own space clear
     out.addStar(random, x, y, zz, 'field');
@@ -186,7 +185,7 @@ function starGlowTexture(size = 64): THREE.DataTexture {
   for (let y = 0; y < size; y++) {
     for (let x = 0; x < size; x++) {
       const r = Math.hypot(x + 0.5 - size / 2, y + 0.5 - size / 2) / (size / 2);
-      const a = Math.min(1, Math.exp(-r * r * 9) + 0.9 * Math.max(0, 1 - r * 3.2)) * Math.max(0, Math.min(1, (1 - r) * 6));
+      const a = Math.min(1, Math.exp(-r * r * 5.5) + 0.9 * Math.max(0, 1 - r * 2.8)) * Math.max(0, Math.min(1, (1 - r) * 5));
       data.fill(Math.round(255 * a), 4 * (y * size + x), 4 * (y * size + x) + 4);
     }
   }
