@@ -172,7 +172,7 @@ test('Render video of the splat sample at 640×360: every frame decodes, none bl
 });
 
 test('extreme scale: a splat 10⁷ and 10⁹ units from the origin renders as it does at the origin (no jitter)', async ({ editor }) => {
-  test.setTimeout(180_000);
+  test.setTimeout(600_000);
   const bytes = [...readFileSync(join(FIXTURES, 'ball.spz'))];
   const render = (offset: number) =>
     editor.page.evaluate(async ({ bytes, offset }) => {

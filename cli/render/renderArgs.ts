@@ -122,7 +122,7 @@ export function parseRenderArgs(argv: readonly string[]): RenderArgs {
     else throw new RenderUsageError(`unexpected argument "${a}" (one project file only)`);
   }
   if (args.input === undefined) throw new RenderUsageError('missing <project.json>');
-  if (args.scene !== undefined && !/\.(glb|gltf|ply|spz|splat|ksplat|sog|pcd)$/i.test(args.scene)) throw new RenderUsageError(`--scene must be a .glb/.gltf, a splat (.ply, .spz, .splat, .ksplat, .sog) or a point cloud (.ply, .pcd); got "${args.scene}"`);
+  if (args.scene !== undefined && !/\.(glb|gltf|ply|spz|splat|ksplat|sog|pcd)$/i.test(args.scene)) throw new RenderUsageError(`--scene must be a .glb or .gltf, a splat (.ply, .spz, .splat, .ksplat, .sog) or a point cloud (.ply, .pcd); got "${args.scene}"`);
   return args as RenderArgs;
 }
 
