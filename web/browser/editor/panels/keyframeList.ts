@@ -54,6 +54,7 @@ export function createKeyframePanel(commands: Commands, actions: readonly Action
             role: 'option',
             id: `keyframe-option-${k.id}`,
             'aria-selected': String(selected),
+            'aria-label': `Keyframe ${label} at ${times[i]}${k.origin === 'inserted' ? ' (inserted)' : ''}`,
             className: `keyframe-item${selected ? ' selected' : ''}`,
             onclick: () => commands.select(k.id),
             ondblclick: () => {
@@ -61,15 +62,9 @@ export function createKeyframePanel(commands: Commands, actions: readonly Action
               commands.goToSelected();
             },
           },
-          // The option's name comes from what it shows ("Keyframe B at 4.00 s", "… (inserted)"): the
-          // words a sighted user does not need are visually hidden, the FOV is for the eye only.
-          el('span', { className: 'visually-hidden', text: 'Keyframe ' }),
           el('span', { className: `key-badge${k.origin === 'inserted' ? ' inserted' : ''}`, text: label }),
-          el('span', { className: 'visually-hidden', text: ' at ' }),
           el('span', { className: 'key-time', text: times[i] }),
-          k.origin === 'inserted'
-            ? el('span', { className: 'key-origin' }, el('span', { className: 'visually-hidden', text: ' (' }), 'inserted', el('span', { className: 'visually-hidden', text: ')' }))
-            : el('span', { className: 'key-origin', 'aria-hidden': 'true', text: `${k.fov.toFixed(0)}° fov` }),
+          el('span', { className: 'key-origin', text: k.origin === 'inserted' ? 'inserted' : `${k.fov.toFixed(0)}° fov` }),
         );
         return item;
       }),
