@@ -9,9 +9,9 @@
 import { copyFileSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import type { Page } from '@playwright/test';
 import { EditorPage, expect, test } from './fixtures';
 import { screenshotImage, type Image } from './pixels';
+import { collectErrors, openSceneFile } from './sceneFiles';
 
 const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..');
 const FIXTURES = join(ROOT, 'e2e/fixtures/points');
@@ -21,17 +21,6 @@ mkdirSync(OUT, { recursive: true });
 const SPHERES = { 'sphere.ply': [1e7, 0, 1e7], 'sphere.pcd': [0, 0, 0] } as const;
 const RADIUS = 2;
 
-function collectErrors(page: Page): string[] {
-  const errors: string[] = [];
-  page.on('pageerror', (e) => errors.push(`pageerror: ${e.message}`));
-  return errors;
-}
-
-async function openSceneFile(editor: EditorPage, path: string): Promise<void> {
-  const chooser = editor.page.waitForEvent('filechooser');
-  await editor.button('Open scene…').click();
-  await (await chooser).setFiles(path);
-}
 
 /** Shares of the canvas in the sphere's red and blue. */
 function sphereShares(image: Image): { red: number; blue: number } {

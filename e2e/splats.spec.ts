@@ -14,9 +14,10 @@
 import { copyFileSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import type { Download, Page } from '@playwright/test';
+import type { Download } from '@playwright/test';
 import { EditorPage, expect, test } from './fixtures';
 import { screenshotImage, type Image } from './pixels';
+import { collectErrors, openSceneFile } from './sceneFiles';
 import { decodeFrame, probe, requireFfmpeg } from './media';
 
 const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..');
@@ -24,17 +25,6 @@ const FIXTURES = join(ROOT, 'e2e/fixtures/splats');
 const OUT = join(ROOT, 'test-results', 'splats');
 mkdirSync(OUT, { recursive: true });
 
-function collectErrors(page: Page): string[] {
-  const errors: string[] = [];
-  page.on('pageerror', (e) => errors.push(`pageerror: ${e.message}`));
-  return errors;
-}
-
-async function openSceneFile(editor: EditorPage, path: string): Promise<void> {
-  const chooser = editor.page.waitForEvent('filechooser');
-  await editor.button('Open scene…').click();
-  await (await chooser).setFiles(path);
-}
 
 /** Shares of the canvas in the ball's orange and its blue band (judged by hue). */
 function ballShares(image: Image): { orange: number; blue: number } {
