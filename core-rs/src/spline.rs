@@ -402,6 +402,13 @@ impl CatmullRom {
                 }
             };
             let sample = Level1 { seg, t, a };
+            // Pairs stay within a segment, so a segment's samples do not depend on
+            // how many samples came before it (an edit elsewhere leaves them bit for bit).
+            if waiting.as_ref().is_some_and(|w| w.seg != seg) {
+                if let Some(w) = waiting.take() {
+                    self.emit_one(&w, &mut emit);
+                }
+            }
             // Knots take the scalar pyramid, whose geodesics return their endpoints exactly.
             if on_knot {
                 if let Some(w) = waiting.take() {
