@@ -136,8 +136,11 @@ export function actionForKey(actions: readonly Action[], event: KeyboardEvent): 
   return actions.find((a) => a.keys.some((b) => matches(b, event)));
 }
 
-/** Installs the global shortcut handler; text fields keep their keys (Escape still works). */
-export function installShortcuts(actions: readonly Action[], target: Window = window): () => void {
+/**
+ * Installs the global shortcut handler; text fields keep their keys (Escape still works).
+ * `perform` runs the matched action (default: if it is enabled).
+ */
+export function installShortcuts(actions: readonly Action[], perform: (action: Action) => void = (a) => a.enabled() && a.perform(), target: Window = window): () => void {
   const onKey = (event: KeyboardEvent) => {
     if (event.defaultPrevented || event.isComposing) return;
     if (isTextInput(event.target) && event.key !== 'Escape') return;
@@ -148,7 +151,7 @@ export function installShortcuts(actions: readonly Action[], target: Window = wi
     const action = actionForKey(actions, event);
     if (!action) return;
     event.preventDefault();
-    if (action.enabled()) action.perform();
+    perform(action);
   };
   target.addEventListener('keydown', onKey);
   return () => target.removeEventListener('keydown', onKey);

@@ -28,7 +28,7 @@ import { loadSceneIndex, loadSceneManifest, type SceneListing, type SceneManifes
 import { UserFacingError } from '../ui/errorCard';
 import { asSentence, errorMessage } from '../../headless/model/errors';
 import { el } from '../ui/dom';
-import { actionButton, refreshActionButtons } from './panels/actionButton';
+import { actionButton, performAction, refreshActionButtons } from './panels/actionButton';
 import { createKeyframePanel } from './panels/keyframeList';
 import { createInspector } from './panels/inspector';
 import { createInterpolationPanel } from './panels/interpolationPanel';
@@ -239,7 +239,7 @@ async function build(host: HTMLElement): Promise<TestTargets> {
 
   await scenes.showDocumentScene(initial.manifest?.initialView ?? null);
   save();
-  installShortcuts(actions);
+  installShortcuts(actions, performAction);
   // The startup message keeps the buttons of a failed first save (e.g. an unreadable autosave that could not be backed up).
   if (initial.message) editor.setStatus(initial.message.text, initial.message.tone, autosaveUi.actions());
   else if (editor.gaps.length > 0) editor.setStatus(gapMessage(editor), 'warning');

@@ -21,9 +21,7 @@ export function actionButton(action: Action, options: ActionButtonOptions = {}):
     type: 'button',
     className: `btn${options.text ? ' btn-text' : ' btn-icon'}${options.className ? ` ${options.className}` : ''}`,
     'data-action': action.id,
-    onclick: () => {
-      if (action.enabled()) action.perform();
-    },
+    onclick: () => performAction(action),
   });
   if (action.icon) button.appendChild(icon(action.icon));
   if (options.text) button.appendChild(el('span', { className: 'btn-label' }));
@@ -52,6 +50,16 @@ function updateButton(button: HTMLButtonElement, action: Action): void {
   }
   button.disabled = !reason && !action.enabled();
   if (action.pressed) button.setAttribute('aria-pressed', String(action.pressed()));
+}
+
+/**
+ * Performs `action` if it is enabled, then refreshes every action button at once: a
+ * toggle shows its new state immediately, not at the next animation frame (the
+ * editor's refresh), which a busy GPU can hold back for seconds.
+ */
+export function performAction(action: Action): void {
+  if (action.enabled()) action.perform();
+  refreshActionButtons();
 }
 
 /** Re-reads label, enabled and pressed state of every action button still in the page. */
