@@ -183,6 +183,9 @@ test('an extreme-scale path: Export glTF warns about float32 and offers the orig
 
 test.describe('share links', () => {
   test('Copy share link → a fresh browser opens the same document, and the fragment is removed', async ({ editor, browser }) => {
+    // Two editors at once (this one and a fresh browser context), each drawing with SwiftShader: on a
+    // loaded 2-core machine they outlast the 90 s default (both timed out at 90 s under 2 workers, 2026-12-20).
+    test.slow();
     await editor.page.context().grantPermissions(['clipboard-read', 'clipboard-write']);
     const shared = await editDocument(editor);
     await editor.button('Copy share link').click();
@@ -200,6 +203,9 @@ test.describe('share links', () => {
   });
 
   test('next to different autosaved work the link asks first; declining keeps the work, accepting opens it', async ({ editor, browser }) => {
+    // Two editors at once (this one and a fresh browser context), each drawing with SwiftShader: on a
+    // loaded 2-core machine they outlast the 90 s default (both timed out at 90 s under 2 workers, 2026-12-20).
+    test.slow();
     const shared = await editDocument(editor);
     const link = `${E2E_ORIGIN}/${encodeShareFragment(shared)}`;
 
