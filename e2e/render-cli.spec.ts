@@ -132,3 +132,32 @@ test('bad look flags exit 2 with a message and write nothing', async () => {
   }
   expect(existsSync(out)).toBe(false);
 });
+
+test('npm run render -- doc.json --scene capture.spz renders a splat scene, each frame after its sort', async () => {
+  test.slow(); // starts vite and Chromium; SwiftShader draws the garden's splats on the CPU
+  const project = projectFile('garden');
+  const zip = join(OUT, 'garden.zip');
+  const run = await render([project, '--scene', join(ROOT, 'public', 'scenes', 'garden.spz'), '--out', zip, '--size', '320x180', '--frames', '0:1']);
+  expect(run.code, run.stderr).toBe(0);
+  expect(run.stdout).toMatch(/^wrote .*garden\.zip: PNG sequence \(\.zip\) 320×180, frames 0–1 of 0–/);
+  const entries = unzipSync(new Uint8Array(readFileSync(zip)));
+  expect(Object.keys(entries).sort()).toEqual(['frame_0000.png', 'frame_0001.png']);
+  for (const name of Object.keys(entries)) {
+    const png = decodePng(Buffer.from(entries[name]!));
+    expect([png.width, png.height]).toEqual([320, 180]);
+    // The garden fills the frame with texture (boulder, grass, hedge); a frame without splats is the flat background.
+    let sum = 0;
+    let sumSq = 0;
+    let count = 0;
+    for (let i = 0; i < png.rgba.length; i += 4) {
+      for (let c = 0; c < 3; c++) {
+        const v = png.rgba[i + c]!;
+        sum += v;
+        sumSq += v * v;
+        count++;
+      }
+    }
+    const mean = sum / count;
+    expect(Math.sqrt(sumSq / count - mean * mean), `${name}: pixel spread`).toBeGreaterThan(20);
+  }
+});

@@ -214,7 +214,8 @@ export class SplatSentinel extends THREE.Mesh {
     const eye = camera.getWorldPosition(new THREE.Vector3());
     for (let attempt = 0; attempt < SETTLE_ATTEMPTS; attempt++) {
       await spark.generateAt(scene, camera, true);
-      while (spark.sorting || spark.sortDirty || (spark.sortTimeoutId as unknown as number) !== -1) await nextTask();
+      // Spark marks "no sort scheduled" with sortTimeoutId === undefined.
+      while (spark.sorting || spark.sortDirty || spark.sortTimeoutId !== undefined) await nextTask();
       // A generation is skipped while a sort of an older mapping runs; then try again.
       const anchor = spark.currentAnchor();
       if (spark.display === spark.current && anchor && anchor.equals(eye)) return;
