@@ -103,11 +103,10 @@ test('the POI under the screen centre is on the splat surface (Spark raycast), n
 });
 
 test('Render video of the splat sample at 640×360: every frame decodes, none blank, no sort flicker', async ({ editor }) => {
+  // SwiftShader (no GPU) draws the garden's splats on the CPU: this test took 3.1 min on the
+  // project's 2-core machine under load (load average 7–10), after each frame's sort stopped
+  // making the viewport draw too (sparkHost: a redraw goes to the sort's own renderer).
   test.setTimeout(900_000);
-  // Under SwiftShader (no GPU) the garden's full-screen splats take 15-25 s a frame in the viewport
-  // and as much in the frame renderer: this run did not finish 12 frames in 15 minutes here. Opt in
-  // where there is a GPU (or time): OPTFLOWCAM_SPLAT_VIDEO=1.
-  test.skip(!process.env.OPTFLOWCAM_SPLAT_VIDEO, 'splat video: set OPTFLOWCAM_SPLAT_VIDEO=1 (too slow under SwiftShader: ~20 s a 640x360 frame)');
   requireFfmpeg();
   await editor.page.getByRole('combobox', { name: 'Scene' }).selectOption('garden');
   const confirm = editor.page.getByRole('dialog').getByRole('button', { name: 'Load sample path' });

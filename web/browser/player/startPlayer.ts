@@ -147,8 +147,8 @@ export async function startPlayer(host: HTMLElement, options: PlayerOptions): Pr
   };
   // Content that changes by itself (a splat sort finishing) asks for a frame while paused.
   let redrawQueued = false;
-  content.setRedraw?.(() => {
-    if (playing || redrawQueued) return;
+  content.setRedraw?.((drawn) => {
+    if (drawn !== renderer || playing || redrawQueued) return;
     redrawQueued = true;
     requestAnimationFrame(() => {
       redrawQueued = false;

@@ -160,7 +160,9 @@ export class Viewport {
       this.content.dispose();
     }
     this.content = content;
-    content.setRedraw?.(() => this.requestRender());
+    content.setRedraw?.((renderer) => {
+      if (renderer === this.renderer) this.requestRender();
+    });
     this.scene.add(content.root);
     this.scheduleCollisionSearch();
     if (frame) this.frameContent();

@@ -35,8 +35,12 @@ export interface SceneContent extends ClipScene {
    * (video, Render frame) awaits it; the interactive viewport does not.
    */
   settle?(renderer: THREE.WebGLRenderer, scene: THREE.Scene, camera: THREE.Camera): Promise<void>;
-  /** Drawing on demand? `redraw` is called when the content changed by itself (a sort finished). */
-  setRedraw?(redraw: () => void): void;
+  /**
+   * Drawing on demand? `redraw` is called with the WebGLRenderer whose picture changed by itself
+   * (a sort for one of its cameras finished): a canvas redraws only for its own renderer, so an
+   * offscreen video render's sorts do not make the viewport draw.
+   */
+  setRedraw?(redraw: (renderer: THREE.WebGLRenderer) => void): void;
 }
 
 /** Disposes geometries, materials and the textures the materials reference, below `root`. */

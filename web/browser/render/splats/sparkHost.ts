@@ -165,7 +165,7 @@ function sparkFor(scene: THREE.Scene, renderer: THREE.WebGLRenderer, camera: THR
   }
   if (!spark) {
     spark = new OwnedSparkRenderer(renderer, camera, () => {
-      for (const sentinel of entry.sentinels) sentinel.redraw?.();
+      for (const sentinel of entry.sentinels) sentinel.redraw?.(renderer);
     });
     entry.renderers.set(camera, spark);
     scene.add(spark);
@@ -178,8 +178,8 @@ function sparkFor(scene: THREE.Scene, renderer: THREE.WebGLRenderer, camera: THR
  * SparkRenderer. An empty geometry, so it draws nothing itself.
  */
 export class SplatSentinel extends THREE.Mesh {
-  /** Asks the owner of the canvas for another frame (a sort finished); set by whoever draws on demand. */
-  redraw: (() => void) | null = null;
+  /** Asks the owner of `renderer`'s canvas for another frame (a sort finished); set by whoever draws on demand. */
+  redraw: ((renderer: THREE.WebGLRenderer) => void) | null = null;
   private readonly scenes = new Set<THREE.Scene>();
 
   constructor() {
@@ -196,7 +196,7 @@ export class SplatSentinel extends THREE.Mesh {
     if (!entry.renderers.has(camera) || entry.renderers.get(camera)!.renderer !== renderer) {
       sparkFor(scene, renderer, camera);
       // The new renderer joins the next frame's draw list.
-      this.redraw?.();
+      this.redraw?.(renderer);
     }
   }
 
