@@ -165,9 +165,10 @@ test('with Constant speed on, selecting and stepping keyframes puts the playhead
   await editor.button('Constant speed').click();
   await expect(editor.button('Constant speed')).toHaveAttribute('aria-pressed', 'true');
   await expect.poll(async () => (await plotState(editor)).keyTimes.length).toBeGreaterThan(2);
-  const keyTimes = (await plotState(editor)).keyTimes;
   const doc = await editor.document();
-  expect(keyTimes[2]).not.toBeCloseTo(doc.keyframes[2]!.time, 3);
+  // The button shows its state at once; the plot's markers move to the playback times when the panels refresh.
+  await expect.poll(async () => (await plotState(editor)).keyTimes[2]).not.toBeCloseTo(doc.keyframes[2]!.time, 3);
+  const keyTimes = (await plotState(editor)).keyTimes;
   await editor.options().nth(2).click();
   await expect.poll(() => editor.playhead()).toBeCloseTo(keyTimes[2]!, 6);
   await editor.page.keyboard.press('ArrowRight');

@@ -65,6 +65,8 @@ export interface StatusMessage {
 export const SAMPLES_PER_SECOND = 60;
 export const MIN_SAMPLES = 200;
 export const MAX_SAMPLES = 20000;
+/** The latest a requested refresh of the panels runs when no animation frame comes first, ms. */
+export const REFRESH_LATEST_MS = 100;
 
 /** Number of uniform samples drawn for a path of `seconds` length. */
 export function sampleCountFor(seconds: number): number {
@@ -193,7 +195,11 @@ export class Editor {
     return () => this.sampledListeners.delete(listener);
   }
 
-  /** Listeners run at most once per animation frame after any change. */
+  /**
+   * Listeners run once after any change: at the next animation frame, or after
+   * {@link REFRESH_LATEST_MS} if no frame comes first (a busy or software GPU can hold frames
+   * back for seconds, and the panels must not wait for the canvas).
+   */
   onRefresh(listener: () => void): () => void {
     this.refreshListeners.add(listener);
     return () => this.refreshListeners.delete(listener);
@@ -202,10 +208,15 @@ export class Editor {
   requestRefresh(): void {
     if (this.refreshScheduled) return;
     this.refreshScheduled = true;
-    requestAnimationFrame(() => {
+    let timer: ReturnType<typeof setTimeout> | undefined;
+    const run = () => {
+      if (!this.refreshScheduled) return;
       this.refreshScheduled = false;
+      clearTimeout(timer);
       for (const listener of this.refreshListeners) listener();
-    });
+    };
+    requestAnimationFrame(run);
+    timer = setTimeout(run, REFRESH_LATEST_MS);
   }
 
   /** Brings the path, warp, display samples and (unless mid-drag) gaps to the current document. */
