@@ -84,6 +84,8 @@ test('Star field: a star up close, the galaxy at the end of the zoom, Point size
   await toggle.click();
   await expect(toggle).toHaveAttribute('aria-pressed', 'true');
   const inset = page.getByTestId('camera-view-inset');
+  // The button shows its state at once; the inset appears with the viewport's next draw.
+  await expect(inset).toBeVisible();
   const box = (await inset.boundingBox())!;
   const clip = { x: box.x + 2, y: box.y + 2, width: box.width - 4, height: box.height - 4 };
   // The middle of the path (8 s of 16: between the neighbourhood and the local disc): stars, not an empty view.
