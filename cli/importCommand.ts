@@ -102,9 +102,11 @@ export function runImport(argv: readonly string[], io: ImportIo): number {
   }
   const { fit } = fitted;
   const seconds = rec.frames[rec.frames.length - 1]!.time - rec.frames[0]!.time;
-  const within = fit.worst <= args.tolerance ? 'within' : 'ABOVE';
-  io.out(`wrote ${out}: ${fit.keys.length} keyframes from ${rec.frames.length} frames at ${Number(rec.fps.toFixed(3))} fps (${seconds.toFixed(3)} s) of ${rec.name}; worst deviation ${fit.worst.toExponential(2)}, ${within} the tolerance ${args.tolerance}`);
-  if (fit.worst > args.tolerance) io.err(`warning: --max-keys ${args.maxKeys} stopped the fit above the tolerance`);
+  const tolerance = fitted.precision?.tolerance ?? args.tolerance;
+  const within = fit.worst <= tolerance ? 'within' : 'ABOVE';
+  if (fitted.precision) io.err(`note: ${fitted.precision.message}`);
+  io.out(`wrote ${out}: ${fit.keys.length} keyframes from ${rec.frames.length} frames at ${Number(rec.fps.toFixed(3))} fps (${seconds.toFixed(3)} s) of ${rec.name}; worst deviation ${fit.worst.toExponential(2)}, ${within} the tolerance ${tolerance}`);
+  if (fit.worst > tolerance) io.err(`warning: --max-keys ${args.maxKeys} stopped the fit above the tolerance`);
   if (fit.gaps > 0) io.err(`warning: the fitted path has ${fit.gaps} gap(s); open it in the editor and use Fix gaps`);
   return EXIT_OK;
 }

@@ -132,7 +132,7 @@ test('Constant speed is an undoable toggle that evens out the perceived speed', 
   await expect(constant).toHaveAttribute('aria-pressed', 'false');
   await constant.click();
   await expect(constant).toHaveAttribute('aria-pressed', 'true');
-  expect((await editor.document()).settings.timing).toEqual({ mode: 'constant-speed', ease: 'none' });
+  expect((await editor.document()).settings.timing).toEqual({ mode: 'constant-speed' });
   await expect.poll(spread).toBeLessThanOrEqual(1.05);
   await expect(editor.status).toContainText('constant perceived speed');
 
@@ -156,7 +156,10 @@ test('Constant speed is an undoable toggle that evens out the perceived speed', 
   const ease = editor.button('Ease in/out');
   await ease.click();
   await expect(ease).toHaveAttribute('aria-pressed', 'true');
-  expect((await editor.document()).settings.timing).toEqual({ mode: 'constant-speed', ease: 'in-out' });
+  // Version 3: the first keyframe eases out, the last one in.
+  const eased = await editor.document();
+  expect(eased.settings.timing).toEqual({ mode: 'constant-speed' });
+  expect([eased.keyframes[0]!.easeOut, eased.keyframes[eased.keyframes.length - 1]!.easeIn]).toEqual([1, 1]);
   await editor.page.keyboard.press('Control+z');
   await expect(ease).toHaveAttribute('aria-pressed', 'false');
 });

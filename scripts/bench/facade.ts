@@ -11,7 +11,7 @@ import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { CatmullRomCurve3, Vector3 } from 'three';
 import { loadCoreSync, type CorePath } from '../../web/core/index';
-import { buildTimeWarp, evenTimes, samplePlayback } from '../../web/analysis/timing';
+import { buildTimeWarp, evenTimes, samplePlayback, timeWarpFromTable } from '../../web/analysis/timing';
 import { keyframesFromVectors, type VectorCamera } from '../../web/core/vectorKeys';
 import { eyeOf, type DocumentSettings, type Keyframe, type Settings, type Timing } from '../../web/model/document';
 // @ts-expect-error -- plain ESM helpers
@@ -108,8 +108,38 @@ function commitCost(timing: Timing): number {
   path.free();
   return time;
 }
-results.wasm_commit_1000key = commitCost({ mode: 'keyframes', ease: 'none' });
-results.wasm_commit_1000key_constant_speed = commitCost({ mode: 'constant-speed', ease: 'none' });
+results.wasm_commit_1000key = commitCost({ mode: 'keyframes' });
+results.wasm_commit_1000key_constant_speed = commitCost({ mode: 'constant-speed' });
+
+/**
+ * Re-timing a 1000-keyframe path (web/analysis/timing.ts) with holds (every 7th keyframe,
+ * 0.5 s), eases (every 5th eases in and out, strength 0.6) and a speed limit (half the
+ * path's peak speed, so it binds): the warp built from the measured arc length (the core's
+ * `arcLengthTable`, measured once outside the timing; see wasm_arclength_1000key) plus the
+ * path times of 100000 display samples — what the editor computes after a timing change.
+ */
+function retimeCost(): { ms: number; extension: number; bound: number } {
+  const keys: Keyframe[] = tour(1000).map((k: Keyframe, i: number) => ({
+    ...k,
+    ...(i % 7 === 3 ? { hold: 0.5 } : {}),
+    ...(i % 5 === 2 ? { easeIn: 0.6, easeOut: 0.6 } : {}),
+  }));
+  const path = core.path(keys, settings);
+  const table = path.arcLengthTable();
+  path.free();
+  let peak = 0;
+  for (let j = 0; j < table.startSpeeds.length; j++) peak = Math.max(peak, table.startSpeeds[j]!, table.endSpeeds[j]!);
+  const timing: Timing = { mode: 'keyframes', maxSpeed: 0.5 * peak };
+  let warp = timeWarpFromTable(keys, timing, table);
+  const ms = medianMs(() => {
+    warp = timeWarpFromTable(keys, timing, table);
+    warp.pathTimes(evenTimes(warp.start, warp.end, SAMPLES_PER_KEY * keys.length));
+  }, { reps: 21 });
+  return { ms, extension: warp.limit!.extension, bound: warp.limit!.bound.length };
+}
+const retime = retimeCost();
+results.timing_retime_1000key_ms = retime.ms;
+console.error(`timing_retime_1000key_ms: ${retime.ms.toFixed(2)} ms (the limit binds in ${retime.bound} stretches and adds ${retime.extension.toFixed(1)} s)`);
 
 // Gap repair on 200 keyframes (one-shot: validation, path, search, insertion passes).
 const keys200: Keyframe[] = tour(200);

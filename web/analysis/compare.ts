@@ -10,7 +10,7 @@
 import type { Core } from '../core/index';
 import { sampleTimes } from '../core/layout';
 import { METHODS, type DocumentSettings, type Keyframe, type Method, type Settings } from '../model/document';
-import { buildTimeWarp, evenTimes, samplePlayback } from './timing';
+import { buildTimeWarp, evenTimes, isIdentityTiming, samplePlayback } from './timing';
 
 /** Samples per method: equally spaced in path time, first and last keyframe times included. */
 export const DEFAULT_COMPARE_SAMPLES = 2048;
@@ -66,11 +66,10 @@ export function compareMethods(
 /**
  * Every method on `keys` with the document's timing applied to each (its own warp),
  * `count` samples at equal playback steps; times and speeds are per playback second.
- * Keyframe timing without easing is exactly {@link compareMethods} (playback time = path time).
+ * Keyframe timing without holds, eases or limit is exactly {@link compareMethods} (playback time = path time).
  */
 export function compareWithTiming(core: Core, keys: readonly Keyframe[], settings: DocumentSettings, count = DEFAULT_COMPARE_SAMPLES): MethodCurve[] {
-  const { mode, ease } = settings.timing;
-  if (mode === 'keyframes' && ease === 'none') return compareMethods(core, keys, settings, count);
+  if (isIdentityTiming(keys, settings.timing)) return compareMethods(core, keys, settings, count);
   return METHODS.map((method) => {
     const methodSettings = { ...settings, method };
     const warp = buildTimeWarp(core, keys, methodSettings);

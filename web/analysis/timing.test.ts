@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { SAMPLE, SAMPLE_STRIDE } from '../core/index';
 import { eyeOf, type DocumentSettings, type Keyframe, type Method, type Timing } from '../model/document';
-import { looking, testKey } from '../model/testing';
+import { easedEnds, looking, testKey } from '../model/testing';
 import { inverseSmootherstep, smootherstep, smootherstepSlope } from './ease';
 import { buildTimeWarp, evenTimes, samplePlayback, type TimeWarp } from './timing';
 import { fig10Keys, loadTestCore, sceneDocument, testSettings } from './testing';
@@ -173,21 +173,22 @@ describe('buildTimeWarp: constant perceived speed', () => {
   it('falls back to keyframe timing for a path that does not move, and for a single keyframe', () => {
     const keys = [testKey('a', 0), testKey('b', 3, { eyeOffset: [0, 1, 5] })];
     const still = buildTimeWarp(core, keys, testSettings({}, { mode: 'constant-speed' }));
-    expect(still.timing).toEqual({ mode: 'keyframes', ease: 'none' });
+    expect(still.timing).toEqual({ mode: 'keyframes' });
     expect(still.pathTime(1.5)).toBe(1.5);
-    const one = buildTimeWarp(core, [testKey('a', 4)], testSettings({}, { mode: 'constant-speed', ease: 'in-out' }));
+    const one = buildTimeWarp(core, easedEnds([testKey('a', 4)]), testSettings({}, { mode: 'constant-speed' }));
     expect([one.start, one.end, one.pathTime(4), one.playbackTimeOfKey(0)]).toEqual([4, 4, 4, 4]);
   });
 });
 
-describe('buildTimeWarp: ease in/out', () => {
-  const timings: Timing[] = [{ mode: 'keyframes', ease: 'in-out' }, { mode: 'constant-speed', ease: 'in-out' }];
+describe('buildTimeWarp: ease in/out (the first key eases out, the last in)', () => {
+  const timings: Timing[] = [{ mode: 'keyframes' }, { mode: 'constant-speed' }];
+  const easedKeys = easedEnds(turnKeys);
 
   it.each(timings)('$mode + in-out: only the timing changes, never the path', (timing) => {
     const settings = testSettings({}, timing);
-    const warp = buildTimeWarp(core, turnKeys, settings);
+    const warp = buildTimeWarp(core, easedKeys, settings);
     const easedCount = 121;
-    const eased = samplePlayback(core, turnKeys, settings, warp, evenTimes(0, 6, easedCount));
+    const eased = samplePlayback(core, easedKeys, settings, warp, evenTimes(0, 6, easedCount));
     const denseCount = 20001;
     const dense = core.sampleUniform(turnKeys, settings, denseCount);
     const eyeGap = (a: Float64Array, i: number, b: Float64Array, j: number) =>
@@ -205,16 +206,16 @@ describe('buildTimeWarp: ease in/out', () => {
   });
 
   it('keyframes + in-out is smootherstep of the normalised time, ends exact, keys hit', () => {
-    const warp = buildTimeWarp(core, turnKeys, testSettings({}, { ease: 'in-out' }));
+    const warp = buildTimeWarp(core, easedKeys, testSettings());
     for (const x of [0.1, 0.25, 0.5, 0.9]) expect(warp.pathTime(6 * x)).toBeCloseTo(6 * smootherstep(x), 12);
     expect([warp.pathTime(0), warp.pathTime(6), warp.pathTime(-1), warp.pathTime(7)]).toEqual([0, 6, 0, 6]);
     turnKeys.forEach((k, i) => expect(warp.pathTime(warp.playbackTimeOfKey(i))).toBeCloseTo(k.time, 12));
   });
 
   it('constant speed + in-out: the speed follows the ease slope, L/duration · e′(x)', () => {
-    const settings = testSettings({}, { mode: 'constant-speed', ease: 'in-out' });
-    const warp = buildTimeWarp(core, turnKeys, settings);
-    const { us, speeds } = playbackSpeeds(turnKeys, settings, warp);
+    const settings = testSettings({}, { mode: 'constant-speed' });
+    const warp = buildTimeWarp(core, easedKeys, settings);
+    const { us, speeds } = playbackSpeeds(easedKeys, settings, warp);
     const cruise = warp.metricLength / 6;
     let worst = 0;
     for (let i = 0; i < us.length; i++) {

@@ -1,66 +1,117 @@
 /**
  * Playback timing: the warp from playback time u to path time t (both seconds).
  *
- * The path (where the camera can be) is the interpolation's; timing only
- * decides *when* it is where, so no warp changes the path's shape. Playback
- * spans the same interval as the keyframes, [first key time, last key time],
- * and every warp keeps both ends exactly.
+ * The path (where the camera can be) is the interpolation's, its knots the keyframes'
+ * `time`s; timing only decides *when* it is where, so no warp changes the path's shape.
  *
- * With x = (u − start) / duration the normalised playback time:
- * - `keyframes`: t = start + duration · e(x);
- * - `constant-speed`: t = S⁻¹(e(x) · L), S the metric arc length (arcLength.ts)
- *   and L the path's metric length, so the image-flow speed is L / duration
- *   everywhere (times the ease's slope);
- * where e is the ease: the identity for `none`, smootherstep for `in-out`.
- * `keyframes` with `none` is the identity: pathTime(u) === u.
+ * Playback is a sequence of **runs** and **holds**. A keyframe is a rest point when it is
+ * the first or the last, or has a hold, an ease in or an ease out; a run is the motion
+ * between two consecutive rest points, a hold the keyframe's `hold` seconds after the
+ * camera arrives at it (the camera stands exactly at that keyframe). In a run from path
+ * time t0 to t1, with x = (u − u0) / P its share of playback time (P its duration) and e
+ * its ease (ease.ts `runEase`: the start key's ease-out and the end key's ease-in):
+ * - `keyframes`: t = t0 + (t1 − t0) · e(x), P = t1 − t0;
+ * - `constant-speed`: t = S⁻¹(S(t0) + e(x) · (S(t1) − S(t0))), S the metric arc length
+ *   (arcLength.ts), P = D · ΔS / L with D = last − first key time and L the path's metric
+ *   length — the image-flow speed is L / D everywhere outside eases;
+ * - with `maxSpeed`, x runs through a piecewise-linear clock that slows the run where
+ *   its speed would exceed the limit (speedLimit.ts): P grows by what the limit needs.
+ * Playback starts at the first key time and ends at the last key time plus every hold
+ * (plus the limit's extension). Keyframe timing without holds, eases and limit is the
+ * exact identity: pathTime(u) === u. A version-2 "Ease in/out" is one run with both
+ * strengths 1: the same smootherstep, bit for bit (migrate.ts).
  */
 import type { Core, CorePath } from '../core/index';
 import { sampleOffset } from '../core/layout';
 import type { DocumentSettings, Keyframe, Timing } from '../model/document';
 import { arcLengthAt, measureArcLength, timeAtArcLength, type ArcLengthTable, type PathMeasurer } from './arcLength';
-import { inverseSmootherstep, smootherstep } from './ease';
+import { runEase, type RunEase } from './ease';
+import { limitRun, type LimitedClock } from './speedLimit';
+
+/** What the speed limit did to a warp. */
+export interface LimitEffect {
+  /** The limit, metric units per second. */
+  readonly maxSpeed: number;
+  /** Seconds the limit added to playback (0 when it never binds). */
+  readonly extension: number;
+  /** Playback intervals [u0, u1] where it binds, in order. */
+  readonly bound: readonly (readonly [number, number])[];
+}
 
 export interface TimeWarp {
   /** The timing this warp implements (as in the document, or the fallback, see {@link buildTimeWarp}). */
   readonly timing: Timing;
-  /** True for keyframe timing without easing: pathTime(u) === u exactly. */
+  /** True for keyframe timing without holds, eases or limit: pathTime(u) === u exactly. */
   readonly identity: boolean;
-  /** First keyframe time, seconds: playback and path both start here. */
+  /** True when it was built from the path's measured arc length (constant speed, a speed limit): it depends on the path's shape, not only on the times. */
+  readonly measured: boolean;
+  /** Playback start, seconds: the first keyframe time. */
   readonly start: number;
-  /** Last keyframe time, seconds: playback and path both end here. */
+  /** Playback end, seconds: the last keyframe time plus every hold and the limit's extension. */
   readonly end: number;
-  /** Metric length of the path (metric units); 0 when not measured (keyframe timing) or fewer than 2 keys. */
+  /** First and last keyframe time (the path's own time range), seconds. */
+  readonly pathStart: number;
+  readonly pathEnd: number;
+  /** Metric length of the path (metric units); 0 when not measured or fewer than 2 keys. */
   readonly metricLength: number;
+  /** The speed limit's effect; null without a limit (or when the path could not be measured). */
+  readonly limit: LimitEffect | null;
   /** Path time (seconds) at playback time `u` (seconds; clamped to [start, end] unless identity). */
   pathTime(u: number): number;
   /** {@link pathTime} of each playback time. */
   pathTimes(us: Float64Array): Float64Array;
-  /** Playback time (seconds) at which the camera is at keyframe `i` (time order). */
+  /** Playback time (seconds) at which the camera arrives at keyframe `i` (time order). */
   playbackTimeOfKey(i: number): number;
+  /** Playback time (seconds) at which the camera leaves keyframe `i`: its arrival plus its hold. */
+  leaveTimeOfKey(i: number): number;
+  /**
+   * Whether keyframe `i` arrives one-for-one with its time (arrival = time + the holds
+   * before it): keyframe timing without a limit, at a rest keyframe or in an uneased run.
+   * Then moving the keyframe's time moves its marker by as much (the timeline drags it).
+   */
+  retimable(i: number): boolean;
 }
 
 /**
- * The warp for `settings.timing` on `keys` (sorted by time, as in a document).
- * `constant-speed` measures the path's arc length in the core (one call; give
- * the CorePath the caller holds for these keys, or a core that builds one;
- * null will do for the other timings, which measure nothing);
- * rebuild the warp whenever the keyframes or the settings change. A path that
- * does not move in the metric (length 0), or fewer than 2 keys, falls back to
- * keyframe timing with the same ease. Throws the core's CoreError on keyframes
- * the core refuses.
+ * The warp for `settings.timing` and the keyframes' holds and eases on `keys` (sorted by
+ * time, as in a document). `constant-speed` and a speed limit measure the path's arc length
+ * in the core (one call; give the CorePath the caller holds for these keys, or a core that
+ * builds one; null will do for the other timings, which measure nothing); rebuild the warp
+ * whenever the keyframes or the settings change. A path that does not move in the metric
+ * (length 0), or fewer than 2 keys, plays keyframe timing with the same holds and eases.
+ * Throws the core's CoreError on keyframes the core refuses.
  */
 export function buildTimeWarp(core: PathMeasurer | CorePath | null, keys: readonly Keyframe[], settings: DocumentSettings): TimeWarp {
-  const { mode, ease } = settings.timing;
-  const start = keys[0]?.time ?? 0;
-  const end = keys[keys.length - 1]?.time ?? start;
-  if (mode === 'constant-speed' && keys.length >= 2 && !core) throw new RangeError('constant-speed timing needs the core to measure the path');
-  const table = mode === 'constant-speed' && keys.length >= 2 && core ? measureArcLength(core, keys, settings) : undefined;
-  if (table && table.total > 0) return arcLengthWarp(keys, table, ease);
-  if (ease === 'none') return identityWarp(keys, start, end);
-  return easedKeyframeWarp(keys, start, end);
+  const timing = settings.timing;
+  const needsTable = keys.length >= 2 && (timing.mode === 'constant-speed' || timing.maxSpeed !== undefined);
+  if (needsTable && !core) {
+    throw new RangeError(`${timing.mode === 'constant-speed' ? 'constant-speed timing' : 'a speed limit'} needs the core to measure the path`);
+  }
+  return timeWarpFromTable(keys, timing, needsTable && core ? measureArcLength(core, keys, settings) : null);
 }
 
-/** `count` playback times from `warp.start` to `warp.end`, equally spaced, both ends exact (count ≥ 2; 1 gives start). */
+/** {@link buildTimeWarp} with the arc length already measured (`table` may be null when neither constant speed nor a limit needs it). */
+export function timeWarpFromTable(keys: readonly Keyframe[], timing: Timing, table: ArcLengthTable | null): TimeWarp {
+  const start = keys[0]?.time ?? 0;
+  const last = keys[keys.length - 1]?.time ?? start;
+  const measured = table !== null && table.total > 0 && keys.length >= 2;
+  const mode = timing.mode === 'constant-speed' && measured ? 'constant-speed' : 'keyframes';
+  const limit = measured && timing.maxSpeed !== undefined ? timing.maxSpeed : undefined;
+  if (mode === 'keyframes' && limit === undefined && !hasHoldsOrEases(keys)) return identityWarp(keys, start, last);
+  return runWarp(keys, { mode, ...(limit === undefined ? {} : { maxSpeed: limit }) }, measured ? table : null);
+}
+
+/** Whether any keyframe holds or eases. */
+export function hasHoldsOrEases(keys: readonly Keyframe[]): boolean {
+  return keys.some((k) => !!k.hold || !!k.easeIn || !!k.easeOut);
+}
+
+/** Whether `timing` with `keys` is the identity warp (keyframe timing, no limit, no holds or eases): playback time is path time. */
+export function isIdentityTiming(keys: readonly Keyframe[], timing: Timing): boolean {
+  return timing.mode === 'keyframes' && timing.maxSpeed === undefined && !hasHoldsOrEases(keys);
+}
+
+/** `count` playback times from `start` to `end`, equally spaced, both ends exact (count ≥ 2; 1 gives start). */
 export function evenTimes(start: number, end: number, count: number): Float64Array {
   const out = new Float64Array(Math.max(0, Math.floor(count)));
   const last = out.length - 1;
@@ -82,72 +133,133 @@ export function samplePlayback(core: Pick<Core, 'samplePath'> | CorePath, keys: 
 }
 
 function identityWarp(keys: readonly Keyframe[], start: number, end: number): TimeWarp {
+  const keyTime = (i: number) => keys[checkedIndex(keys, i)]!.time;
   return {
-    timing: { mode: 'keyframes', ease: 'none' },
+    timing: { mode: 'keyframes' },
     identity: true,
+    measured: false,
     start,
     end,
+    pathStart: start,
+    pathEnd: end,
     metricLength: 0,
+    limit: null,
     pathTime: (u) => u,
     pathTimes: (us) => us.slice(),
-    playbackTimeOfKey: (i) => keyTime(keys, i),
+    playbackTimeOfKey: keyTime,
+    leaveTimeOfKey: keyTime,
+    retimable: () => true,
   };
 }
 
-function easedKeyframeWarp(keys: readonly Keyframe[], start: number, end: number): TimeWarp {
-  const span = end - start;
-  const pathTime = (u: number): number => {
-    const x = fraction(u, start, span);
-    return x <= 0 ? start : x >= 1 ? end : start + span * smootherstep(x);
-  };
-  return {
-    timing: { mode: 'keyframes', ease: 'in-out' },
-    identity: false,
-    start,
-    end,
-    metricLength: 0,
-    pathTime,
-    pathTimes: (us) => us.map(pathTime),
-    playbackTimeOfKey: (i) => fromFraction(inverseSmootherstep(fraction(keyTime(keys, i), start, span)), start, end),
-  };
+/** One run of motion between two rest keyframes (module docs). */
+interface Run {
+  first: number;
+  last: number;
+  t0: number;
+  t1: number;
+  s0: number;
+  s1: number;
+  /** Playback start, seconds. */
+  u0: number;
+  /** Playback duration without the limit, and with it. */
+  base: number;
+  duration: number;
+  ease: RunEase;
+  clock: LimitedClock | null;
 }
 
-function arcLengthWarp(keys: readonly Keyframe[], table: ArcLengthTable, ease: Timing['ease']): TimeWarp {
-  const start = keys[0]!.time;
-  const end = keys[keys.length - 1]!.time;
-  const span = end - start;
-  const total = table.total;
-  const e = ease === 'in-out' ? smootherstep : (x: number) => x;
-  const eInverse = ease === 'in-out' ? inverseSmootherstep : (y: number) => y;
-  const pathTime = (u: number): number => {
-    const x = fraction(u, start, span);
-    return x <= 0 ? start : x >= 1 ? end : timeAtArcLength(table, e(x) * total);
+function isRest(keys: readonly Keyframe[], i: number): boolean {
+  const k = keys[i]!;
+  return i === 0 || i === keys.length - 1 || !!k.hold || !!k.easeIn || !!k.easeOut;
+}
+
+function runWarp(keys: readonly Keyframe[], timing: Timing, table: ArcLengthTable | null): TimeWarp {
+  const n = keys.length;
+  const start = keys[0]?.time ?? 0;
+  const pathEnd = keys[n - 1]?.time ?? start;
+  const span = pathEnd - start;
+  const constant = timing.mode === 'constant-speed' && table !== null;
+  const total = table?.total ?? 0;
+  const runs: Run[] = [];
+  const runOfKey = new Int32Array(n);
+  const hold = (i: number) => keys[i]!.hold ?? 0;
+  // Playback time offset of everything after a hold or a slowed run.
+  let shift = hold(0);
+  let extension = 0;
+  let first = 0;
+  for (let i = 1; i < n; i++) {
+    if (!isRest(keys, i)) continue;
+    const t0 = keys[first]!.time;
+    const t1 = keys[i]!.time;
+    // Arc length at the run's ends (exactly 0 and L at the path's ends).
+    const s0 = table ? arcLengthAt(table, t0) : 0;
+    const s1 = table ? arcLengthAt(table, t1) : 0;
+    const offset = constant ? span * (s0 / total) : t0 - start;
+    const base = constant ? span * ((s1 - s0) / total) : t1 - t0;
+    const ease = runEase(keys[first]!.easeOut ?? 0, keys[i]!.easeIn ?? 0);
+    const clock = table && timing.maxSpeed !== undefined && base > 0
+      ? limitRun({ mode: constant ? 'constant-speed' : 'keyframes', t0, t1, s0, s1, base, ease }, table, timing.maxSpeed)
+      : null;
+    const duration = clock ? clock.duration : base;
+    runs.push({ first, last: i, t0, t1, s0, s1, u0: start + offset + shift, base, duration, ease, clock });
+    for (let k = first; k < i; k++) runOfKey[k] = runs.length - 1;
+    shift += hold(i) + (duration - base);
+    extension += duration - base;
+    first = i;
+  }
+  runOfKey[n - 1] = runs.length - 1;
+  const end = pathEnd + shift;
+  const runEnd = (r: Run) => r.u0 + r.duration;
+
+  const pathTimeInRun = (r: Run, u: number): number => {
+    const x = r.clock ? r.clock.xAt(u - r.u0) : r.base > 0 ? (u - r.u0) / r.base : 1;
+    if (x <= 0) return r.t0;
+    if (x >= 1) return r.t1;
+    const y = r.ease.at(x);
+    return constant ? timeAtArcLength(table, r.s0 + y * (r.s1 - r.s0)) : r.t0 + (r.t1 - r.t0) * y;
   };
-  // Keyframe times are nodes of the table, so their arc lengths are the nodes' values.
-  const keyLengths = keys.map((k) => arcLengthAt(table, k.time));
+  const pathTime = (u: number): number => {
+    if (runs.length === 0 || !(u > runs[0]!.u0)) return start;
+    // The last run starting at or before u; past its end the camera holds at its last key.
+    let lo = 0;
+    let hi = runs.length - 1;
+    while (lo < hi) {
+      const mid = (lo + hi + 1) >>> 1;
+      if (runs[mid]!.u0 <= u) lo = mid;
+      else hi = mid - 1;
+    }
+    const r = runs[lo]!;
+    return u >= runEnd(r) ? r.t1 : pathTimeInRun(r, u);
+  };
+  const arrival = (i: number): number => {
+    checkedIndex(keys, i);
+    if (n < 2 || i === 0) return start;
+    const r = runs[runOfKey[i]!]!;
+    if (i === r.first) return r.u0 - hold(i);
+    if (i === n - 1) return runEnd(r);
+    // A key inside a run: the x at which the run reaches it.
+    const y = constant ? (r.s1 > r.s0 ? (arcLengthAt(table, keys[i]!.time) - r.s0) / (r.s1 - r.s0) : 0) : (keys[i]!.time - r.t0) / (r.t1 - r.t0);
+    const x = r.ease.inverse(y);
+    return r.u0 + (r.clock ? r.clock.wAt(x) : x * r.base);
+  };
+  const bound = runs.flatMap((r) => (r.clock ? r.clock.bound.map(([a, b]) => [r.u0 + a, r.u0 + b] as const) : []));
   return {
-    timing: { mode: 'constant-speed', ease },
+    timing,
     identity: false,
+    measured: table !== null,
     start,
     end,
+    pathStart: start,
+    pathEnd,
     metricLength: total,
+    limit: timing.maxSpeed === undefined ? null : { maxSpeed: timing.maxSpeed, extension, bound },
     pathTime,
     pathTimes: (us) => us.map(pathTime),
-    playbackTimeOfKey: (i) => {
-      const s = keyLengths[checkedIndex(keys, i)]!;
-      return fromFraction(eInverse(s / total), start, end);
-    },
+    playbackTimeOfKey: arrival,
+    leaveTimeOfKey: (i) => arrival(i) + hold(i),
+    retimable: (i) => !constant && timing.maxSpeed === undefined && (isRest(keys, checkedIndex(keys, i)) || runs[runOfKey[i]!]!.ease.identity),
   };
-}
-
-/** (u − start) / span, 0 for an empty span. */
-function fraction(u: number, start: number, span: number): number {
-  return span > 0 ? (u - start) / span : 0;
-}
-
-/** start + x · (end − start), exact at x = 0 and x = 1. */
-function fromFraction(x: number, start: number, end: number): number {
-  return x <= 0 ? start : x >= 1 ? end : start + x * (end - start);
 }
 
 function checkedIndex(keys: readonly Keyframe[], i: number): number {
@@ -155,8 +267,4 @@ function checkedIndex(keys: readonly Keyframe[], i: number): number {
     throw new RangeError(`Keyframe index ${i} is out of range; there are ${keys.length} keyframes.`);
   }
   return i;
-}
-
-function keyTime(keys: readonly Keyframe[], i: number): number {
-  return keys[checkedIndex(keys, i)]!.time;
 }

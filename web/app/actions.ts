@@ -7,6 +7,7 @@
 import type { IconName } from './icons';
 import type { Commands } from './commands';
 import type { PathCommands } from './pathCommands';
+import type { TimingCommands } from './timingCommands';
 import type { Playback } from './playback';
 import type { EditorIo } from './io/editorIo';
 import type { CameraPathImport } from './importPath/cameraPathImport';
@@ -52,6 +53,7 @@ export interface Action {
 export interface ActionContext {
   commands: Commands;
   paths: PathCommands;
+  timing: TimingCommands;
   playback: Playback;
   openScene: () => void;
   io: EditorIo;
@@ -62,7 +64,7 @@ export interface ActionContext {
 const fixed = (text: string) => () => text;
 
 /** Builds the registry for one editor instance. */
-export function createActions({ commands, paths, playback, openScene, io, importPath, openRenderDialog }: ActionContext): Action[] {
+export function createActions({ commands, paths, timing: timingCommands, playback, openScene, io, importPath, openRenderDialog }: ActionContext): Action[] {
   const editor = commands.editor;
   const hasSelection = () => editor.selected !== undefined;
   const hasKeys = () => editor.doc.keyframes.length > 0;
@@ -80,11 +82,11 @@ export function createActions({ commands, paths, playback, openScene, io, import
     { id: 'play-pause', group: 'Playback', label: () => (editor.state.playing ? 'Pause' : 'Play'), shortcut: 'Space', keys: [{ key: ' ' }], enabled: () => playback.canPlay, perform: () => playback.toggle() },
     { id: 'previous-frame', group: 'Playback', label: fixed('Previous frame'), shortcut: 'Shift+←', keys: [{ key: 'ArrowLeft', shift: true }, { key: ',' }], icon: 'stepBack', enabled: hasKeys, perform: () => playback.step(-1) },
     { id: 'next-frame', group: 'Playback', label: fixed('Next frame'), shortcut: 'Shift+→', keys: [{ key: 'ArrowRight', shift: true }, { key: '.' }], icon: 'stepForward', enabled: hasKeys, perform: () => playback.step(1) },
-    { id: 'go-to-start', group: 'Playback', label: fixed('Go to start'), shortcut: 'Home', keys: [{ key: 'Home' }], icon: 'toStart', enabled: hasKeys, perform: () => { playback.pause(); editor.setState({ playhead: editor.pathRange[0] }); } },
-    { id: 'go-to-end', group: 'Playback', label: fixed('Go to end'), shortcut: 'End', keys: [{ key: 'End' }], icon: 'toEnd', enabled: hasKeys, perform: () => { playback.pause(); editor.setState({ playhead: editor.pathRange[1] }); } },
+    { id: 'go-to-start', group: 'Playback', label: fixed('Go to start'), shortcut: 'Home', keys: [{ key: 'Home' }], icon: 'toStart', enabled: hasKeys, perform: () => { playback.pause(); editor.setState({ playhead: editor.playbackRange[0] }); } },
+    { id: 'go-to-end', group: 'Playback', label: fixed('Go to end'), shortcut: 'End', keys: [{ key: 'End' }], icon: 'toEnd', enabled: hasKeys, perform: () => { playback.pause(); editor.setState({ playhead: editor.playbackRange[1] }); } },
     { id: 'loop', group: 'Playback', label: fixed('Loop'), shortcut: 'L', keys: [{ key: 'l' }], icon: 'loop', enabled: () => true, pressed: () => editor.prefs.loop, perform: () => commands.setPreference('loop', !editor.prefs.loop) },
     { id: 'constant-speed', group: 'Playback', label: fixed('Constant speed'), shortcut: 'T', keys: [{ key: 't' }], enabled: notDragging, pressed: () => timing().mode === 'constant-speed', perform: () => paths.changeSettings({ timing: { mode: timing().mode === 'constant-speed' ? 'keyframes' : 'constant-speed' } }) },
-    { id: 'ease-in-out', group: 'Playback', label: fixed('Ease in/out'), shortcut: 'E', keys: [{ key: 'e' }], enabled: notDragging, pressed: () => timing().ease === 'in-out', perform: () => paths.changeSettings({ timing: { ease: timing().ease === 'in-out' ? 'none' : 'in-out' } }) },
+    { id: 'ease-in-out', group: 'Playback', label: fixed('Ease in/out'), shortcut: 'E', keys: [{ key: 'e' }], enabled: () => notDragging() && editor.doc.keyframes.length >= 2, pressed: () => timingCommands.endsEased, perform: () => timingCommands.toggleEndEases() },
     { id: 'compare', group: 'View', label: fixed('Compare'), shortcut: 'M', keys: [{ key: 'm' }], enabled: () => true, pressed: () => editor.prefs.compare, perform: () => commands.setPreference('compare', !editor.prefs.compare) },
     { id: 'speed-heatmap', group: 'View', label: fixed('Speed heatmap'), shortcut: 'H', keys: [{ key: 'h' }], enabled: () => true, pressed: () => editor.prefs.speedHeatmap, perform: () => commands.setPreference('speedHeatmap', !editor.prefs.speedHeatmap) },
     { id: 'camera-view', group: 'View', label: fixed('Camera view'), shortcut: 'C', keys: [{ key: 'c' }], icon: 'camera', enabled: () => true, pressed: () => editor.prefs.cameraView, perform: () => commands.setPreference('cameraView', !editor.prefs.cameraView) },

@@ -221,6 +221,34 @@ export class Commands {
     this.editor.setStatus('Retime cancelled.');
   }
 
+  // --- Timeline hold-bar drag ------------------------------------------------
+
+  holdBegin(id: string): void {
+    this.editor.history.begin(`Hold at keyframe ${this.label(id)}`);
+    this.editor.setState({ selectedId: id });
+    this.activeDrag = { cancel: () => this.holdCancel() };
+  }
+
+  /** Live hold change (seconds, clamped at 0). */
+  holdMove(id: string, seconds: number): void {
+    if (!this.editor.history.inTransaction) return;
+    this.editor.history.update((d) => updateKeyframe(d, id, { hold: Math.max(0, seconds) }));
+  }
+
+  holdCommit(): void {
+    this.activeDrag = null;
+    if (!this.editor.history.inTransaction) return;
+    this.editor.history.commit();
+    const k = this.editor.selected;
+    if (k) this.editor.setStatus(`Keyframe ${this.label(k.id)} holds for ${formatSeconds(k.hold ?? 0)}. Undo reverts it.`, 'success');
+  }
+
+  holdCancel(): void {
+    this.activeDrag = null;
+    if (this.editor.history.inTransaction) this.editor.history.cancel();
+    this.editor.setStatus('Hold change cancelled.');
+  }
+
   /** Escape: cancels a drag, else the POI pick mode, else closes help, else clears the selection. */
   escape(): void {
     const { editor } = this;

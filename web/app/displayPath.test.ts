@@ -14,7 +14,7 @@ import { DisplayPath } from './displayPath';
 const core = loadTestCore();
 const COUNT = 1200;
 
-function tourDoc(n: number, timing: Timing = { mode: 'keyframes', ease: 'none' }): CameraDocument {
+function tourDoc(n: number, timing: Timing = { mode: 'keyframes' }): CameraDocument {
   const keys = Array.from({ length: n }, (_, i) =>
     testKey(`k${i}`, 1.5 * i, looking([4 * Math.cos(i), 1 + 0.2 * i, 4 * Math.sin(i)], [Math.cos(0.7 * i), 0, Math.sin(0.4 * i)])),
   );
@@ -80,7 +80,7 @@ describe('DisplayPath', () => {
     const d = new DisplayPath(core);
     d.update(doc, 'replace', COUNT);
     expect(d.warp!.identity).toBe(true);
-    const constant: CameraDocument = { ...doc, settings: { ...doc.settings, timing: { mode: 'constant-speed', ease: 'none' } } };
+    const constant: CameraDocument = { ...doc, settings: { ...doc.settings, timing: { mode: 'constant-speed' } } };
     d.update(constant, 'apply', COUNT);
     expect(d.warp!.timing.mode).toBe('constant-speed');
     expect(d.changed).toBeNull();

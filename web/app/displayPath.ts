@@ -14,12 +14,12 @@
  *   builds a new CorePath and frees the old one.
  *
  * Timing (web/analysis/timing.ts): one TimeWarp per document change; a live
- * drag (history `update`) keeps the constant-speed warp while the keyframe
- * times stay (the arc length is measured again when the drag commits, on the
- * same CorePath). Keyframe timing's warps depend on the keyframe times only,
- * so they are kept whenever those are.
+ * drag (history `update`) keeps a measured warp (constant speed, a speed limit)
+ * while the keyframe times, holds and eases stay (the arc length is measured
+ * again when the drag commits, on the same CorePath). Other warps depend on
+ * the keyframe times, holds and eases only, so they are kept whenever those are.
  */
-import type { CameraDocument, Keyframe, Timing } from '../model/document';
+import type { CameraDocument, Keyframe } from '../model/document';
 import type { Core, CorePath, Gap, PathChange } from '../core/index';
 import { sampleTime, SAMPLE_STRIDE } from '../core/layout';
 import { buildTimeWarp, evenTimes, samplePlayback, type TimeWarp } from '../analysis/timing';
@@ -30,12 +30,14 @@ export interface SamplesChange {
   last: number;
 }
 
-/** A time warp, the timing and keyframe times it was built for, and its display samples' path times. */
+/** A time warp, the timing it was built for, and its display samples' path times. */
 interface BuiltWarp {
   warp: TimeWarp;
-  /** The document's timing it was built for (the warp itself may be a fallback, e.g. for a path of metric length 0). */
-  timing: Timing;
-  keyTimes: readonly number[];
+  /**
+   * What it was built for (timingSignature: the document's timing, which may differ from the
+   * warp's own fallback, and each keyframe's time, hold and eases).
+   */
+  signature: readonly number[];
   count: number;
   /** Path time of each display sample (not kept for the identity, whose times are the core's uniform grid). */
   pathTimes: Float64Array | null;
@@ -144,10 +146,9 @@ export class DisplayPath {
    */
   private warpFor(doc: CameraDocument, reason: Reason, count: number, change: PathChange | null | undefined): BuiltWarp {
     const built = this.built;
-    const keyTimes = doc.keyframes.map((k) => k.time);
-    const timing = doc.settings.timing;
-    if (built && built.count === count && built.timing.mode === timing.mode && built.timing.ease === timing.ease && sameTimes(built.keyTimes, keyTimes)) {
-      if (doc.settings.timing.mode !== 'constant-speed') return built;
+    const signature = timingSignature(doc);
+    if (built && built.count === count && sameNumbers(built.signature, signature)) {
+      if (!built.warp.measured) return built;
       if (reason === 'update') {
         this.warpStale ||= change !== undefined;
         return built;
@@ -159,7 +160,7 @@ export class DisplayPath {
     }
     const warp = buildTimeWarp(this.path!, doc.keyframes, doc.settings);
     const pathTimes = warp.identity ? null : warp.pathTimes(evenTimes(warp.start, warp.end, count));
-    this.built = { warp, timing, keyTimes, count, pathTimes };
+    this.built = { warp, signature, count, pathTimes };
     this.warpStale = false;
     return this.built;
   }
@@ -203,7 +204,15 @@ function sameSettings(a: CameraDocument, b: CameraDocument): boolean {
   return x.method === y.method && x.rho === y.rho && x.aspect === y.aspect;
 }
 
-function sameTimes(a: readonly number[], b: readonly number[]): boolean {
+/** Everything but the path's shape that a warp depends on: timing mode, speed limit, and per keyframe its time, hold and eases. */
+function timingSignature(doc: CameraDocument): number[] {
+  const { mode, maxSpeed } = doc.settings.timing;
+  const out = [mode === 'constant-speed' ? 1 : 0, maxSpeed ?? -1];
+  for (const k of doc.keyframes) out.push(k.time, k.hold ?? 0, k.easeIn ?? 0, k.easeOut ?? 0);
+  return out;
+}
+
+function sameNumbers(a: readonly number[], b: readonly number[]): boolean {
   return a.length === b.length && a.every((t, i) => t === b[i]);
 }
 

@@ -21,7 +21,7 @@
 
 import { keyframeLabels, sortedByTime, type CameraDocument, type Keyframe } from '../model/document';
 import { History } from '../model/history';
-import { duration } from '../model/time';
+import { playbackDuration } from '../model/time';
 import type { Preferences } from '../model/preferences';
 import { CoreError, type Core, type CorePath, type Gap } from '../core/index';
 import { checkFiniteSamples } from '../core/finiteSamples';
@@ -159,11 +159,17 @@ export class Editor {
     return id === null ? undefined : this.doc.keyframes.find((k) => k.id === id);
   }
 
-  /** [first, last] keyframe time, or [0, 0] without keyframes. */
-  get pathRange(): [number, number] {
+  /**
+   * [start, end] of playback: the time warp's (the first keyframe time to the last plus
+   * every hold and what the speed limit adds); without a path, the keyframe times plus
+   * holds; [0, 0] without keyframes.
+   */
+  get playbackRange(): [number, number] {
     const keys = this.doc.keyframes;
     if (keys.length === 0) return [0, 0];
-    return [keys[0]!.time, keys[keys.length - 1]!.time];
+    const warp = this.warp;
+    if (warp) return [warp.start, warp.end];
+    return [keys[0]!.time, keys[0]!.time + playbackDuration(this.doc)];
   }
 
   setState(patch: Partial<EphemeralState>): void {
@@ -217,7 +223,7 @@ export class Editor {
     this.sampleError = null;
     if (!this.display) return;
     try {
-      this.display.update(doc, reason, this.sampleCountOverride ?? sampleCountFor(duration(doc)));
+      this.display.update(doc, reason, this.sampleCountOverride ?? sampleCountFor(playbackDuration(doc)));
       this.checkDisplaySamples(doc);
     } catch (error) {
       this.sampleError = this.describePathError(error);
@@ -294,11 +300,11 @@ export class Editor {
   playbackTimeOfPathTime(t: number): number {
     const warp = this.warp;
     if (!warp || warp.identity) return t;
-    // pathTime is continuous and nondecreasing on [start, end]: bisect.
+    // pathTime is continuous and nondecreasing on [start, end]: bisect (the first playback time it is there).
     let lo = warp.start;
     let hi = warp.end;
-    if (t <= lo) return lo;
-    if (t >= hi) return hi;
+    if (t <= warp.pathStart) return lo;
+    if (t >= warp.pathEnd) return warp.playbackTimeOfKey(this.doc.keyframes.length - 1);
     for (let i = 0; i < 60 && hi - lo > 1e-12 * (warp.end - warp.start); i++) {
       const mid = 0.5 * (lo + hi);
       if (warp.pathTime(mid) < t) lo = mid;

@@ -4,7 +4,7 @@
  */
 
 import { keyframeLabels, validateSettings, type Parametrization, type Timing } from '../model/document';
-import { addKeyframe, scaleDuration, setKeyframeTimes, updateSettings, deleteKeyframe, type SettingsPatch } from '../model/edit';
+import { addKeyframe, patchedTiming, scaleDuration, setKeyframeTimes, updateSettings, deleteKeyframe, type SettingsPatch } from '../model/edit';
 import type { CameraDocument, Issue } from '../model/document';
 import type { Editor } from './editor';
 import { formatSeconds } from './dom';
@@ -18,10 +18,10 @@ const SETTING_NAMES: Record<keyof SettingsPatch, string> = {
   timing: 'playback timing',
 };
 
-/** E.g. "constant perceived speed, eased in and out". */
+/** E.g. "constant perceived speed, at most 0.5 per second". */
 function describeTiming(timing: Timing): string {
   const mode = timing.mode === 'constant-speed' ? 'constant perceived speed' : 'keyframe times';
-  return timing.ease === 'in-out' ? `${mode}, eased in and out` : mode;
+  return timing.maxSpeed === undefined ? mode : `${mode}, at most ${timing.maxSpeed} per second`;
 }
 
 export class PathCommands {
@@ -30,7 +30,7 @@ export class PathCommands {
   /** Validated settings change (`timing` may be partial); returns the issues (empty on success). */
   changeSettings(patch: SettingsPatch): Issue[] {
     const doc = this.editor.doc;
-    const timing = patch.timing === undefined ? doc.settings.timing : { ...doc.settings.timing, ...patch.timing };
+    const timing = patchedTiming(doc.settings.timing, patch.timing);
     const issues = validateSettings({ ...doc.settings, ...patch, timing });
     if (issues.length > 0) return issues;
     const names = (Object.keys(patch) as (keyof SettingsPatch)[]).map((k) => SETTING_NAMES[k]).join(', ');

@@ -12,7 +12,7 @@ interface FakeState { playhead: number; playing: boolean }
 /** The part of the Editor that Playback reads and writes, over a path from 0 s to 10 s. */
 function fakeEditor(state: FakeState): Editor {
   return {
-    pathRange: [0, 10],
+    playbackRange: [0, 10],
     samples: new Float64Array(1),
     state,
     prefs: { loop: true },

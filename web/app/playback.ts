@@ -17,7 +17,7 @@ export class Playback {
   constructor(private readonly editor: Editor, private readonly onFrame: () => void) {}
 
   get canPlay(): boolean {
-    const [t0, t1] = this.editor.pathRange;
+    const [t0, t1] = this.editor.playbackRange;
     return this.editor.samples !== null && t1 > t0;
   }
 
@@ -28,7 +28,7 @@ export class Playback {
 
   play(): void {
     if (!this.canPlay || this.editor.state.playing) return;
-    const [t0, t1] = this.editor.pathRange;
+    const [t0, t1] = this.editor.playbackRange;
     const start = this.editor.state.playhead >= t1 - 1e-9 || this.editor.state.playhead < t0 ? t0 : this.editor.state.playhead;
     this.editor.setState({ playing: true, playhead: start });
     this.last = performance.now();
@@ -43,7 +43,7 @@ export class Playback {
   /** Moves the playhead by whole frames at the document's fps, within [0, last key]. */
   step(frames: number): void {
     this.pause();
-    const [, t1] = this.editor.pathRange;
+    const [, t1] = this.editor.playbackRange;
     const { fps } = this.editor.doc.settings;
     this.editor.setState({ playhead: stepFrame(this.editor.state.playhead, fps, frames, [0, Math.max(t1, 0)]) });
     this.onFrame();
@@ -52,7 +52,7 @@ export class Playback {
   private readonly tick = (now: number): void => {
     const { editor } = this;
     if (!editor.state.playing) return;
-    const [t0, t1] = editor.pathRange;
+    const [t0, t1] = editor.playbackRange;
     if (!(t1 > t0)) return this.pause();
     // A frame's timestamp is when the frame began, which can precede play(): never step back.
     let t = editor.state.playhead + Math.min(Math.max(now - this.last, 0), MAX_FRAME_STEP_MS) / 1000;

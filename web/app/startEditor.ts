@@ -17,6 +17,7 @@ import { DEFAULT_SAMPLE_SCENE_ID, SAMPLE_SCENE_IDS } from '../render/scenes/inde
 import { Editor } from './editor';
 import { Commands } from './commands';
 import { PathCommands } from './pathCommands';
+import { TimingCommands } from './timingCommands';
 import { Playback } from './playback';
 import { createActions, installShortcuts, type ActionId } from './actions';
 import { Viewport } from './viewport/viewport';
@@ -142,6 +143,7 @@ async function build(host: HTMLElement): Promise<TestTargets> {
   });
   commands = new Commands(editor, viewport, storage);
   const paths = new PathCommands(editor);
+  const timing = new TimingCommands(editor);
   const playback = new Playback(editor, () => viewport.requestRender());
   const scenes = new SceneController(editor, viewport, app, listings);
   const io = new EditorIo(editor, scenes, listings, app);
@@ -149,7 +151,7 @@ async function build(host: HTMLElement): Promise<TestTargets> {
   const importPath = new CameraPathImport(commands, app);
   scenes.openCameraPathFile = (file) => void importPath.importFile(file);
   const shots = new EditorShots(editor, viewport);
-  const actions = createActions({ commands, paths, playback, openScene: () => scenes.chooseFile(), io, importPath, openRenderDialog: () => openRenderDialog(app, editor, shots) });
+  const actions = createActions({ commands, paths, timing, playback, openScene: () => scenes.chooseFile(), io, importPath, openRenderDialog: () => openRenderDialog(app, editor, shots) });
   const button = (id: ActionId, text = false, className?: string) => actionButton(actions.find((a) => a.id === id)!, { text, className });
 
   toolbar.append(
@@ -180,7 +182,7 @@ async function build(host: HTMLElement): Promise<TestTargets> {
     button('help'),
   );
   left.append(createKeyframePanel(commands, actions));
-  right.append(createInspector(commands), createInterpolationPanel(editor, paths, actions), createPathPanel(editor, paths));
+  right.append(createInspector(commands, timing), createInterpolationPanel(editor, paths, timing, actions), createPathPanel(editor, paths));
   const timeline = createTimeline(commands, playback, actions);
   const analysis = installAnalysis(editor, viewport, actions, timeline.querySelector<HTMLElement>('[data-testid="timeline-track"]')!);
   bottom.append(timeline, analysis.panel.element, createStatusLine(editor));

@@ -8,6 +8,7 @@ import { SAMPLE_STRIDE } from '../core/index';
 import { createDocument, eyeOf, keyframeFromView, type CameraDocument, type Keyframe, type Timing, type Vec3 } from '../model/document';
 import { buildTimeWarp } from '../analysis/timing';
 import { loadTestCore, sceneDocument } from '../analysis/testing';
+import { easedEnds } from '../model/testing';
 import { parseBakedJson, type BakedFrame } from './baked';
 import { exportDocument, exportText, frameTimes, type PathSampler } from './exportDocument';
 
@@ -87,7 +88,7 @@ function nearestFrame(frames: readonly BakedFrame[], eye: readonly number[]): nu
 
 describe.each(speedCases)('export with constant-speed timing: speed (%s)', (_name, make) => {
   const keyed = make();
-  const constant = withTiming(keyed, { mode: 'constant-speed', ease: 'none' });
+  const constant = withTiming(keyed, { mode: 'constant-speed' });
 
   test('image-flow speed is constant per frame within 1 %, and was not before', () => {
     const aspect = keyed.settings.aspect;
@@ -100,7 +101,7 @@ describe.each(speedCases)('export with constant-speed timing: speed (%s)', (_nam
 });
 
 describe.each(speedCases)('export with constant-speed timing: keyframes (%s)', (_name, make) => {
-  const constant = withTiming(make(), { mode: 'constant-speed', ease: 'none' });
+  const constant = withTiming(make(), { mode: 'constant-speed' });
 
   test('the time column is playback time and every keyframe is on the frame of its playback time', () => {
     const frames = bakedFrames(constant);
@@ -130,7 +131,7 @@ describe('export timing', () => {
 
   test('ease in/out keeps the ends and slows the start', () => {
     const doc = sceneDocument('solar');
-    const eased = bakedFrames(withTiming(doc, { mode: 'keyframes', ease: 'in-out' }));
+    const eased = bakedFrames({ ...doc, keyframes: easedEnds(doc.keyframes) });
     const plain = bakedFrames(doc);
     expect(eased.length).toBe(plain.length);
     expect(eased[0]!.eye).toEqual(plain[0]!.eye);
@@ -139,7 +140,7 @@ describe('export timing', () => {
   });
 
   test('constant speed with a sampler that cannot measure speed is refused with a clear message', () => {
-    const doc = withTiming(sceneDocument('solar'), { mode: 'constant-speed', ease: 'none' });
+    const doc = withTiming(sceneDocument('solar'), { mode: 'constant-speed' });
     const samplerOnly: PathSampler = { samplePath: (k, s, t) => core.samplePath(k, s, t) };
     expect(() => exportDocument(doc, samplerOnly, 'csv')).toThrow(/constant-speed.*imageFlowSpeed/);
   });

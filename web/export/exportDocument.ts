@@ -2,13 +2,15 @@
  * One entry point from a camera document to an export file, shared by the editor and the
  * headless CLI: sample the path at every frame, then write the chosen format.
  *
- * Frames: frame i is at `first key time + i / fps`, for i = 0 … floor(duration·fps) (the
- * model's `frameCount`); the last keyframe is exported only when it falls on a frame.
+ * Frames: frame i is at `first key time + i / fps`, for i = 0 … floor(playback duration·fps);
+ * the end is exported only when it falls on a frame. Playback lasts from the first keyframe
+ * time to the last plus every hold (and what a speed limit adds: the warp's end).
  *
- * Timing: frame times are *playback* times. `doc.settings.timing` (constant perceived speed,
- * ease in/out; web/analysis/timing.ts) maps each to the path time that is sampled, and the
- * written time column is the playback time — so every export plays like the editor's preview.
- * Keyframe timing without easing samples the frame times directly (the identity).
+ * Timing: frame times are *playback* times. The document's timing (constant perceived speed,
+ * holds, eases, the speed limit; web/analysis/timing.ts) maps each to the path time that is
+ * sampled, and the written time column is the playback time — so every export plays like the
+ * editor's preview. Keyframe timing without holds or eases samples the frame times directly
+ * (the identity).
  *
  * Bounded work: the frame count is checked against {@link MAX_EXPORT_FRAMES} before
  * anything is allocated (a valid 1e6 s path at 240 fps would otherwise need gigabytes),
@@ -16,6 +18,7 @@
  * samples are checked before writing: no export ever holds a non-finite number.
  */
 import type { CameraDocument, Keyframe, Settings } from '../model/document';
+import { playbackDuration } from '../model/time';
 import { buildTimeWarp, samplePlayback } from '../analysis/timing';
 import type { Core } from '../core/index';
 import { checkFiniteSamples } from '../core/finiteSamples';
@@ -78,63 +81,66 @@ export class ExportLimitError extends RangeError {
   override name = 'ExportLimitError';
 }
 
-/** Frames an export of `doc` at `fps` writes: floor(duration·fps) + 1, 0 with fewer than 2 keyframes. */
-export function exportFrameCount(doc: CameraDocument, fps: number): number {
-  const keys = doc.keyframes;
-  if (keys.length < 2) return 0;
-  // The tolerance keeps a last key that lies on a frame despite rounding (e.g. 0.1·30).
-  return Math.floor((keys[keys.length - 1]!.time - keys[0]!.time) * fps + 1e-9) + 1;
+/** Playback [start, end] of `doc` as the document states it: first keyframe time to the last plus every hold (a speed limit's extension needs the warp). */
+function statedRange(doc: CameraDocument): [number, number] {
+  const first = doc.keyframes[0]?.time ?? 0;
+  return [first, first + playbackDuration(doc)];
 }
 
-/** Why an export of `doc` at `fps` is refused for its size, or null when it fits. */
-export function exportLimitProblem(doc: CameraDocument, fps: number): string | null {
-  const frames = exportFrameCount(doc, fps);
+/**
+ * Frames an export of `doc` at `fps` writes: floor(playback duration·fps) + 1, 0 with fewer
+ * than 2 keyframes. Playback is `range` (the time warp's [start, end]) or the document's
+ * stated range (keyframe times plus holds).
+ */
+export function exportFrameCount(doc: CameraDocument, fps: number, range: readonly [number, number] = statedRange(doc)): number {
+  if (doc.keyframes.length < 2) return 0;
+  // The tolerance keeps a last key that lies on a frame despite rounding (e.g. 0.1·30).
+  return Math.floor((range[1] - range[0]) * fps + 1e-9) + 1;
+}
+
+/** Why an export of `doc` at `fps` is refused for its size, or null when it fits (range as for {@link exportFrameCount}). */
+export function exportLimitProblem(doc: CameraDocument, fps: number, range: readonly [number, number] = statedRange(doc)): string | null {
+  const frames = exportFrameCount(doc, fps, range);
   if (frames <= MAX_EXPORT_FRAMES) return null;
-  const seconds = doc.keyframes[doc.keyframes.length - 1]!.time - doc.keyframes[0]!.time;
+  const seconds = range[1] - range[0];
   const count = (n: number) => n.toLocaleString('en-US');
   return `this path is ${count(frames)} frames long (${count(seconds)} s at ${fps} fps), and an export holds at most ${count(MAX_EXPORT_FRAMES)} frames; lower the frame rate or shorten the path`;
 }
 
-/** Times of every frame, seconds (see module comment). Throws ExportLimitError beyond MAX_EXPORT_FRAMES. */
-export function frameTimes(doc: CameraDocument, fps: number): Float64Array {
-  const problem = exportLimitProblem(doc, fps);
+/** Times of every frame, seconds (see module comment), over `range` as for {@link exportFrameCount}. Throws ExportLimitError beyond MAX_EXPORT_FRAMES. */
+export function frameTimes(doc: CameraDocument, fps: number, range: readonly [number, number] = statedRange(doc)): Float64Array {
+  const problem = exportLimitProblem(doc, fps, range);
   if (problem) throw new ExportLimitError(problem);
-  const keys = doc.keyframes;
-  const count = exportFrameCount(doc, fps);
+  const count = exportFrameCount(doc, fps, range);
   if (count === 0) return new Float64Array(0);
-  const first = keys[0]!.time;
-  const last = keys[keys.length - 1]!.time;
+  const [first, last] = range;
   return Float64Array.from({ length: count }, (_, i) => Math.min(first + i / fps, last));
+}
+
+/** Whether `doc`'s timing needs the path measured (constant speed, a speed limit). */
+function needsMeasuring(doc: CameraDocument): boolean {
+  const { mode, maxSpeed } = doc.settings.timing;
+  return mode === 'constant-speed' || maxSpeed !== undefined;
 }
 
 /** The path at every frame's playback time (layout SAMPLE_STRIDE, time field = playback time); only finite cameras. */
 function sampleFrames(doc: CameraDocument, core: PathSampler, fps: number): Float64Array {
   const settings = { ...doc.settings, fps };
-  const times = frameTimes(doc, fps);
-  const { mode, ease } = settings.timing;
-  if (mode === 'keyframes' && ease === 'none') {
-    const samples = core.samplePath(doc.keyframes, settings, times);
-    checkFiniteSamples(samples, doc.keyframes);
-    return samples;
+  if (needsMeasuring(doc) && !core.path) {
+    throw new RangeError(`${doc.settings.timing.mode === 'constant-speed' ? 'settings.timing.mode "constant-speed"' : 'settings.timing.maxSpeed'} needs the core to measure the path by its imageFlowSpeed (core.path); this sampler has none`);
   }
-  if (!core.path) {
-    if (mode === 'constant-speed') {
-      throw new RangeError('settings.timing.mode "constant-speed" needs the core to measure the path by its imageFlowSpeed (core.path); this sampler has none');
-    }
-    const warp = buildTimeWarp(null, doc.keyframes, settings);
-    const samples = samplePlayback(core, doc.keyframes, settings, warp, times);
-    checkFiniteSamples(samples, doc.keyframes, (u) => warp.pathTime(u));
-    return samples;
-  }
+  // The frame count is checked before the core builds anything (for a speed limit, again on the warp's range).
+  frameTimes(doc, fps);
   // One path in the core for the measurement and every frame.
-  const path = core.path(doc.keyframes, settings);
+  const path = needsMeasuring(doc) ? core.path!(doc.keyframes, settings) : null;
   try {
     const warp = buildTimeWarp(path, doc.keyframes, settings);
-    const samples = samplePlayback(path, doc.keyframes, settings, warp, times);
-    checkFiniteSamples(samples, doc.keyframes, (u) => warp.pathTime(u));
+    const times = frameTimes(doc, fps, [warp.start, warp.end]);
+    const samples = warp.identity ? core.samplePath(doc.keyframes, settings, times) : samplePlayback(path ?? core, doc.keyframes, settings, warp, times);
+    checkFiniteSamples(samples, doc.keyframes, warp.identity ? undefined : (u) => warp.pathTime(u));
     return samples;
   } finally {
-    path.free();
+    path?.free();
   }
 }
 
@@ -229,7 +235,8 @@ export function previewExport(doc: CameraDocument, core: PathSampler, fps: numbe
     checkInput(doc, fps);
     const limit = exportLimitProblem(doc, fps);
     if (limit) return { frames, fps, problem: limit, gltf: none };
-    return { frames, fps, problem: null, gltf: gltfPrecisionWarnings(sampleFrames(doc, core, fps)) };
+    const samples = sampleFrames(doc, core, fps);
+    return { frames: sampleCount(samples), fps, problem: null, gltf: gltfPrecisionWarnings(samples) };
   } catch (error) {
     return { frames, fps, problem: errorMessage(error), gltf: none };
   }

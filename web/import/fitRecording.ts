@@ -1,7 +1,9 @@
 /**
  * A recording with its POIs → the fewest keyframes (core-rs/src/fit.rs, through the facade)
  * → a normal camera document: one keyframe per chosen recorded camera, at its time, with
- * its eye, POI, up and FOV; the recording's fps; the file's aspect when it has one.
+ * its eye, POI, up and FOV; the recording's fps; the file's aspect when it has one. A file
+ * whose own precision is coarser than the tolerance (float32 glTF far from the origin) is
+ * fitted to PRECISION_MARGIN × its noise floor instead, and says so.
  */
 import { packRecorded, type KeyframeFit } from '../core/fit';
 import { createDocument, LIMITS, type CameraDocument, type Keyframe, type SceneRef, type Settings } from '../model/document';
@@ -27,6 +29,35 @@ export interface FitRecordingOptions {
 export interface FittedRecording {
   document: CameraDocument;
   fit: KeyframeFit;
+  /**
+   * Set when the file's own precision is coarser than the tolerance asked for: the
+   * tolerance the fit used instead (metric units) and a sentence saying so ("the file's
+   * float32 positions limit the fit to …"). The fit never chases the file's rounding.
+   */
+  precision: { tolerance: number; floor: number; message: string } | null;
+}
+
+/**
+ * The fit needs this much room above the file's rounding: a keyframe's own recorded camera
+ * is off by up to the rounding, and so is every camera it is compared with.
+ */
+export const PRECISION_MARGIN = 2;
+
+/**
+ * The recording's noise floor, metric units: the largest deviation its number format can
+ * cause by itself — per frame the eye's rounding (`eyePrecision`, scene units) over the view
+ * width at the POI (the metric's unit of pan, s = |eye − POI| / f) — 0 when the file is exact.
+ */
+export function precisionFloor(rec: Recording, poi: PoiChoice, aspect: number): number {
+  let floor = 0;
+  rec.frames.forEach((f, i) => {
+    if (!f.eyePrecision) return;
+    const o = poi.offsets[i]!;
+    const distance = Math.hypot(o[0], o[1], o[2]);
+    const focal = 1 / (2 * aspect * Math.tan(f.vfov / 2));
+    if (distance > 0) floor = Math.max(floor, (f.eyePrecision * focal) / distance);
+  });
+  return floor;
 }
 
 const DEG = 180 / Math.PI;
@@ -48,7 +79,12 @@ export function fitRecording(core: KeyframeFitter, rec: Recording, poi: PoiChoic
   const base = createDocument(options.scene);
   const settings = { ...base.settings, ...recordingSettings(rec, options.aspect) };
   const maxKeys = Math.min(LIMITS.maxKeyframes, Math.max(2, Math.floor(options.maxKeys ?? LIMITS.maxKeyframes)));
-  const fit = core.fitKeyframes(packed, settings, { tolerance: options.tolerance, maxKeys });
+  const floor = precisionFloor(rec, poi, settings.aspect);
+  const tolerance = Math.max(options.tolerance, PRECISION_MARGIN * floor);
+  const precision = tolerance > options.tolerance
+    ? { tolerance, floor, message: `The file's ${rec.format === 'gltf' ? 'float32 ' : ''}positions limit the fit to ${tolerance.toExponential(2)} (their rounding alone moves the view by up to ${floor.toExponential(2)}); it does not chase that noise.` }
+    : null;
+  const fit = core.fitKeyframes(packed, settings, { tolerance, maxKeys });
   const keyframes: Keyframe[] = fit.keys.map((index, k) => {
     const f = rec.frames[index]!;
     const offset = poi.offsets[index]!;
@@ -58,5 +94,5 @@ export function fitRecording(core: KeyframeFitter, rec: Recording, poi: PoiChoic
     const depth = fit.depths[k]!;
     return { id: `k${k + 1}`, time: f.time, poi: add(poi.pois[index]!, scale(offset, 1 - depth)), eyeOffset: scale(offset, depth), up: f.up, fov: f.vfov * DEG, origin: 'user' };
   });
-  return { document: { ...base, settings, keyframes }, fit };
+  return { document: { ...base, settings, keyframes }, fit, precision };
 }

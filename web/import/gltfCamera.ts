@@ -11,7 +11,9 @@
  * the same property, the first animation's channel counts).
  *
  * The recording samples the animation at its own rate: the median spacing of the keys of
- * the channels involved (rounded to a whole fps when within 0.5 %); keys sparser than
+ * the channels involved (rounded to a whole fps when within 0.5 %), on the frame grid k / fps
+ * when the keys lie on it to float32 precision (Blender writes frame f at f / fps as a
+ * float32, a few ulps off); keys sparser than
  * {@link MIN_KEY_RATE} per second (a hand-keyed animation) are sampled at
  * {@link SPARSE_KEY_FPS}. Eye = world translation of the camera node, forward = −Z and up =
  * +Y of its world rotation (scale removed), as three.js and Blender read a glTF camera.
@@ -202,6 +204,39 @@ function recordingRate(samplers: readonly Sampler[], notes: string[]): number {
   return rate;
 }
 
+/** Half a float32 step, relative: the rounding of a float32 value v is at most |v| · 2⁻²⁴. */
+const FLOAT32_HALF_ULP = 2 ** -24;
+
+/**
+ * How far float32 rounding of the animated translations can move the eye at `t`, scene
+ * units: the sum over the chain's animated translation channels of half a float32 step of
+ * their largest component (a static node's rounding is a constant shift of the whole path,
+ * not noise, and is left out; so is the far smaller rounding of rotations).
+ */
+function animatedTranslationRounding(ch: CameraChannels, chain: readonly number[], t: number): number {
+  let sum = 0;
+  for (const node of chain) {
+    const s = ch.trs.get(`${node}/translation`);
+    if (s) sum += FLOAT32_HALF_ULP * Math.max(...sampleAt(s, t).map(Math.abs)) * Math.sqrt(3);
+  }
+  return sum;
+}
+
+/** float32 rounding steps a key time may be off the frame grid and still count as on it. */
+const FLOAT32_GRID_ULPS = 2;
+
+/**
+ * `t` (a float32 key time, seconds) moved onto the frame grid k / fps when it lies within
+ * FLOAT32_GRID_ULPS float32 steps of it (the file meant frame k; float32 cannot hold k / fps
+ * exactly), else `t` unchanged.
+ */
+export function snapToFrameGrid(t: number, fps: number): number {
+  const grid = Math.round(t * fps) / fps;
+  if (grid === 0) return Math.abs(t) < 1e-30 ? 0 : t;
+  const ulp = 2 ** (Math.floor(Math.log2(Math.abs(grid))) - 23);
+  return Math.abs(t - grid) <= FLOAT32_GRID_ULPS * ulp ? grid : t;
+}
+
 /** Samples `choice` into a recording (see the module docs). Throws ImportError. */
 export function recordCamera(asset: GltfAsset, choice: CameraChoice): Recording {
   const nodes = asset.json.nodes ?? [];
@@ -212,9 +247,15 @@ export function recordCamera(asset: GltfAsset, choice: CameraChoice): Recording 
   const ch = channelsFor(asset, choice.animations, chain, cameraIndex);
   const notes: string[] = [];
   const fps = recordingRate(samplersOf(ch), notes);
-  const count = Math.floor((choice.end - choice.start) * fps + 1e-6) + 1;
-  const times = Array.from({ length: count }, (_, i) => choice.start + i / fps);
-  if (choice.end - times[count - 1]! > 1e-6 / fps) times.push(choice.end);
+  // Key times are float32 (glTF accessors): Blender's frame f at f / fps arrives a few ulps off.
+  const start = snapToFrameGrid(choice.start, fps);
+  const end = snapToFrameGrid(choice.end, fps);
+  const count = Math.floor((end - start) * fps + 1e-6) + 1;
+  const first = Math.round(start * fps);
+  const onGrid = start === first / fps;
+  // On the grid every time is exactly frame / fps (what the exporters write back); otherwise steps of 1 / fps from the start.
+  const times = Array.from({ length: count }, (_, i) => (onGrid ? (first + i) / fps : start + i / fps));
+  if (end - times[count - 1]! > 1e-6 / fps) times.push(end);
   const frames: RecordedFrame[] = times.map((time) => {
     const world = chain.reduce<Mat4>((m, node) => multiply(m, localMatrix(asset, node, ch, time)), compose([0, 0, 0], [0, 0, 0, 1], [1, 1, 1]));
     const eye: Vec3 = [world[12]!, world[13]!, world[14]!];
@@ -222,7 +263,7 @@ export function recordCamera(asset: GltfAsset, choice: CameraChoice): Recording 
     if (!view) throw new ImportError(`at ${time.toFixed(3)} s the camera's transform is degenerate (zero scale or a collapsed axis)`);
     const vfov = ch.yfov ? sampleAt(ch.yfov, time)[0]! : perspective.yfov;
     if (!(vfov > 0 && vfov < Math.PI)) throw new ImportError(`at ${time.toFixed(3)} s the camera's yfov is ${vfov} rad, outside (0, π)`);
-    return { time, eye, ...view, vfov };
+    return { time, eye, ...view, vfov, eyePrecision: animatedTranslationRounding(ch, chain, time) };
   });
   if (!ch.yfov) notes.push(`The field of view is constant (yfov ${((perspective.yfov * 180) / Math.PI).toFixed(2)}°).`);
   const recording: Recording = { format: 'gltf', name: nodeName(asset, choice.node), frames, fps, fovFromFile: true, notes };

@@ -28,6 +28,11 @@ export interface RecordedFrame {
   vfov: number;
   /** The file's point of interest (our baked CSV/JSON only). */
   poi?: Vec3;
+  /**
+   * How far the file's number format can have moved this eye, scene units (glTF: float32
+   * rounding of the animated translations); absent when the file is exact enough to ignore.
+   */
+  eyePrecision?: number;
 }
 
 export interface Recording {

@@ -30,8 +30,9 @@ describe('docs/document-format.md', () => {
   it('names the current version in its title and lists exactly the fields a validated keyframe has', () => {
     expect(markdown.split('\n')[0]).toBe(`# Camera document format (version ${DOCUMENT_VERSION})`);
     const complete = parseDocument(JSON.parse(examples[0]!));
-    const keyframe = complete.ok ? complete.document.keyframes[0]! : {};
-    expect(tableFields('`keyframes[i]`')).toEqual(Object.keys(keyframe));
+    // Some fields are optional (hold, eases): every field any keyframe of the example has.
+    const fields = new Set((complete.ok ? complete.document.keyframes : []).flatMap((k) => Object.keys(k)));
+    expect([...tableFields('`keyframes[i]`')].sort()).toEqual([...fields].sort());
     expect(tableFields('Top level')).toEqual(['format', 'version', 'scene', 'settings', 'keyframes']);
   });
   it('states the limits the model enforces', () => {

@@ -109,9 +109,12 @@ describe('parseDocument: never throws and names the path', () => {
     ['aspect as text', withChange((d) => (d.settings.aspect = '16/9')), 'settings.aspect'],
     ['timing as text', withChange((d) => (d.settings.timing = 'constant-speed')), 'settings.timing'],
     ['timing as null', withChange((d) => (d.settings.timing = null)), 'settings.timing'],
-    ['unknown timing mode', withChange((d) => (d.settings.timing = { mode: 'arc-length', ease: 'none' })), 'settings.timing.mode'],
-    ['missing timing ease', withChange((d) => (d.settings.timing = { mode: 'keyframes' })), 'settings.timing.ease'],
-    ['timing ease as a boolean', withChange((d) => (d.settings.timing = { mode: 'keyframes', ease: true })), 'settings.timing.ease'],
+    ['unknown timing mode', withChange((d) => (d.settings.timing = { mode: 'arc-length' })), 'settings.timing.mode'],
+    ['missing timing mode', withChange((d) => (d.settings.timing = { maxSpeed: 1 })), 'settings.timing.mode'],
+    ['timing ease as a boolean (a version-2 field)', withChange((d) => (d.settings.timing = { mode: 'keyframes', ease: true })), 'settings.timing.ease'],
+    ['max speed as text', withChange((d) => (d.settings.timing = { mode: 'keyframes', maxSpeed: 'fast' })), 'settings.timing.maxSpeed'],
+    ['negative hold', withChange((d) => (d.keyframes[1].hold = -0.5)), 'keyframes[1].hold'],
+    ['ease strength above 1', withChange((d) => (d.keyframes[0].easeOut = 2)), 'keyframes[0].easeOut'],
     ['keyframes not a list', withChange((d) => (d.keyframes = {})), 'keyframes'],
     ['a keyframe that is not an object', withChange((d) => (d.keyframes[1] = 7)), 'keyframes[1]'],
     ['NaN time', withChange((d) => (d.keyframes[1].time = NaN)), 'keyframes[1].time'],
@@ -222,37 +225,38 @@ describe('parseDocument: settings.timing', () => {
     const input = withChange((d) => delete d.settings.timing);
     const result = parseDocument(input);
     expect(result).toEqual({ ok: true, document: testDocument() });
-    expect(result.ok && result.document.settings.timing).toEqual({ mode: 'keyframes', ease: 'none' });
+    expect(result.ok && result.document.settings.timing).toEqual({ mode: 'keyframes' });
     expect(result.ok && result.document.version).toBe(DOCUMENT_VERSION);
     expect('migratedFrom' in result).toBe(false);
   });
 
   it('keeps every valid combination and drops unknown timing fields', () => {
     for (const mode of ['keyframes', 'constant-speed'] as const) {
-      for (const ease of ['none', 'in-out'] as const) {
-        const result = parseDocument(withChange((d) => (d.settings.timing = { mode, ease, extra: 1 })));
-        expect(result.ok && result.document.settings.timing).toEqual({ mode, ease });
+      for (const maxSpeed of [undefined, 1e-6, 0.5, 1e6]) {
+        const timing = maxSpeed === undefined ? { mode } : { mode, maxSpeed };
+        const result = parseDocument(withChange((d) => (d.settings.timing = { ...timing, extra: 1 })));
+        expect(result.ok && result.document.settings.timing).toEqual(timing);
       }
     }
   });
 
   it('does not alias the input timing object', () => {
-    const input = withChange((d) => (d.settings.timing = { mode: 'constant-speed', ease: 'in-out' }));
+    const input = withChange((d) => (d.settings.timing = { mode: 'constant-speed', maxSpeed: 2 }));
     const result = parseDocument(input);
     input.settings.timing.mode = 'keyframes';
     expect(result.ok && result.document.settings.timing.mode).toBe('constant-speed');
   });
 
   it('names the allowed values', () => {
-    const issues = issuesOf(parseDocument(withChange((d) => (d.settings.timing = { mode: 'arc', ease: 'cubic' }))));
+    const issues = issuesOf(parseDocument(withChange((d) => (d.settings.timing = { mode: 'arc', maxSpeed: -1 }))));
     expect(issues).toEqual([
       { path: 'settings.timing.mode', message: 'Must be "keyframes" or "constant-speed"; got the text "arc".' },
-      { path: 'settings.timing.ease', message: 'Must be "none" or "in-out"; got the text "cubic".' },
+      { path: 'settings.timing.maxSpeed', message: 'The max perceived speed must be a number from 0.000001 to 1000000 metric units per second; got the number -1.' },
     ]);
   });
 
   it('is in the defaults and in new documents (as a copy)', () => {
-    expect(DEFAULT_SETTINGS.timing).toEqual({ mode: 'keyframes', ease: 'none' });
+    expect(DEFAULT_SETTINGS.timing).toEqual({ mode: 'keyframes' });
     const doc = createDocument();
     expect(doc.settings.timing).not.toBe(DEFAULT_SETTINGS.timing);
     doc.settings.timing.mode = 'constant-speed';

@@ -139,14 +139,18 @@ describe('updateSettings', () => {
   it('merges a partial timing and keeps the other timing field', () => {
     const doc = frozen(testDocument());
     const constant = updateSettings(doc, { timing: { mode: 'constant-speed' } });
-    expect(constant.settings.timing).toEqual({ mode: 'constant-speed', ease: 'none' });
-    expect(updateSettings(constant, { timing: { ease: 'in-out' } }).settings.timing).toEqual({ mode: 'constant-speed', ease: 'in-out' });
+    expect(constant.settings.timing).toEqual({ mode: 'constant-speed' });
+    const limited = updateSettings(constant, { timing: { maxSpeed: 0.5 } });
+    expect(limited.settings.timing).toEqual({ mode: 'constant-speed', maxSpeed: 0.5 });
+    expect(updateSettings(limited, { timing: { mode: 'keyframes' } }).settings.timing).toEqual({ mode: 'keyframes', maxSpeed: 0.5 });
+    expect(updateSettings(limited, { timing: { maxSpeed: null } }).settings.timing).toEqual({ mode: 'constant-speed' });
     expect(updateSettings(constant, { fps: 24 }).settings.timing).toBe(constant.settings.timing);
   });
   it('refuses an unknown timing value', () => {
     const doc = testDocument();
     expect(updateSettings(doc, { timing: { mode: 'fast' as never } })).toBe(doc);
-    expect(updateSettings(doc, { timing: { ease: 'bounce' as never } })).toBe(doc);
+    expect(updateSettings(doc, { timing: { maxSpeed: 0 } })).toBe(doc);
+    expect(updateSettings(doc, { timing: { maxSpeed: Number.NaN } })).toBe(doc);
   });
 });
 

@@ -16,8 +16,10 @@ import {
   LIMITS,
   type CameraDocument,
   type DocumentSettings,
+  KEY_TIMING_FIELDS,
   type Issue,
   type Keyframe,
+  type KeyTiming,
   type Timing,
 } from './schema';
 import { validateCurrentDocument, validateKeyframe } from './validate';
@@ -42,7 +44,7 @@ export function addKeyframe(doc: CameraDocument, k: NewKeyframe): AddResult {
   }
   const taken = k.id === undefined || !ID_PATTERN.test(k.id) || doc.keyframes.some((other) => other.id === k.id);
   const id = taken ? newKeyframeId(doc) : k.id!;
-  const key: Keyframe = { id, time: k.time, poi: k.poi, eyeOffset: k.eyeOffset, up: k.up, fov: k.fov, origin: k.origin };
+  const key: Keyframe = withKeyTiming({ id, time: k.time, poi: k.poi, eyeOffset: k.eyeOffset, up: k.up, fov: k.fov, origin: k.origin }, k);
   const next = withKeyframes(doc, sortedByTime([...doc.keyframes, key]));
   const issues = documentIssues(next);
   return issues.length === 0 ? { document: next, id, issues } : refused(doc, issues);
@@ -53,12 +55,48 @@ export function updateKeyframe(doc: CameraDocument, id: string, patch: Partial<O
   const index = doc.keyframes.findIndex((k) => k.id === id);
   if (index < 0) return doc;
   const old = doc.keyframes[index]!;
-  const changed: Keyframe = { ...old, ...patch, id: old.id };
+  const changed: Keyframe = withKeyTiming({ ...old, ...patch, id: old.id }, { ...old, ...patch });
   // The rest of the (valid) document is untouched: checking the one keyframe in its
   // context is checking the whole, at the cost of one keyframe (a gizmo drag runs this per pointer move).
   if (validateKeyframe(doc, changed).length > 0) return doc;
   const keys = doc.keyframes.map((k, i) => (i === index ? changed : k));
   return withKeyframes(doc, changed.time === old.time ? keys : sortedByTime(keys));
+}
+
+/**
+ * `k` with the hold and eases of `timing`: each positive value set, anything else (0,
+ * undefined) left out, as validation reads them back.
+ */
+function withKeyTiming(k: Keyframe, timing: KeyTiming): Keyframe {
+  const out: Keyframe = { ...k };
+  for (const field of KEY_TIMING_FIELDS) {
+    const value = timing[field];
+    if (typeof value === 'number' && value > 0) out[field] = value;
+    else delete out[field];
+  }
+  return out;
+}
+
+/**
+ * Sets the time from keyframe `id` to the next one to `seconds` (> 0) by moving every
+ * later keyframe by the same amount, so the other segments keep their durations. The
+ * input document when `id` is the last keyframe, unknown, or the times would leave the
+ * allowed range.
+ */
+export function setSegmentDuration(doc: CameraDocument, id: string, seconds: number): CameraDocument {
+  const keys = doc.keyframes;
+  const i = keys.findIndex((k) => k.id === id);
+  if (i < 0 || i >= keys.length - 1 || !(seconds > 0) || !Number.isFinite(seconds)) return doc;
+  const delta = keys[i]!.time + seconds - keys[i + 1]!.time;
+  return setKeyframeTimes(doc, keys.map((k, j) => (j === i + 1 ? keys[i]!.time + seconds : j > i ? k.time + delta : k.time)));
+}
+
+/** Keyframe times `seconds` apart from the first keyframe's (nerfstudio's "seconds per transition"); the input document when they would leave the range. */
+export function spaceEvenly(doc: CameraDocument, seconds: number): CameraDocument {
+  const keys = doc.keyframes;
+  if (keys.length < 2 || !(seconds > 0) || !Number.isFinite(seconds)) return doc;
+  const first = keys[0]!.time;
+  return setKeyframeTimes(doc, keys.map((_, i) => first + i * seconds));
 }
 
 /** Removes one keyframe. */
@@ -103,12 +141,23 @@ export function scaleDuration(doc: CameraDocument, newDuration: number): CameraD
   return setKeyframeTimes(doc, times);
 }
 
-/** A settings change; `timing` may be partial (`{ timing: { mode: 'constant-speed' } }` keeps the ease). */
-export type SettingsPatch = Partial<Omit<DocumentSettings, 'timing'>> & { timing?: Partial<Timing> };
+/**
+ * A settings change; `timing` may be partial (`{ timing: { mode: 'constant-speed' } }` keeps
+ * the speed limit; `{ timing: { maxSpeed: null } }` removes it).
+ */
+export type SettingsPatch = Partial<Omit<DocumentSettings, 'timing'>> & { timing?: TimingPatch };
+export type TimingPatch = Partial<Omit<Timing, 'maxSpeed'>> & { maxSpeed?: number | null };
+
+/** `timing` with `patch` applied (a `maxSpeed` of null removes the limit). */
+export function patchedTiming(timing: Timing, patch: TimingPatch | undefined): Timing {
+  if (patch === undefined) return timing;
+  const { maxSpeed, ...rest } = { ...timing, ...patch };
+  return maxSpeed === null || maxSpeed === undefined ? rest : { ...rest, maxSpeed };
+}
 
 /** Changes settings; out-of-range or unknown values leave the document unchanged. */
 export function updateSettings(doc: CameraDocument, patch: SettingsPatch): CameraDocument {
-  const timing = patch.timing === undefined ? doc.settings.timing : { ...doc.settings.timing, ...patch.timing };
+  const timing = patchedTiming(doc.settings.timing, patch.timing);
   return checked(doc, { ...doc, settings: { ...doc.settings, ...patch, timing } });
 }
 

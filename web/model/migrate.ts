@@ -15,6 +15,11 @@
  * Version 1 stored each keyframe's `eye` as an absolute position; version 2 stores
  * `eyeOffset = eye − poi` instead (full relative precision at any zoom).
  *
+ * Version 2 had one global `settings.timing.ease` ("none" | "in-out"); version 3 eases
+ * per keyframe (`easeIn`, `easeOut`, with `hold`), and "in-out" becomes the first
+ * keyframe's `easeOut: 1` and the last one's `easeIn: 1`: one eased run over the whole
+ * path, the same smootherstep warp, so the document plays exactly as before.
+ *
  * Work is bounded before any step runs: a keyframe list longer than
  * LIMITS.maxKeyframes is refused without being migrated.
  */
@@ -36,6 +41,7 @@ export type Migration = (doc: unknown) => unknown;
 export const migrations: Readonly<Record<number, Migration>> = Object.freeze({
   0: fromVersion0,
   1: fromVersion1,
+  2: fromVersion2,
 });
 
 export type MigrationResult = { ok: true; document: unknown; from: number } | { ok: false; issues: Issue[] };
@@ -151,4 +157,30 @@ function offsetKeyframe(k: unknown): unknown {
 /** Three finite numbers within LIMITS.maxAbsCoordinate: a valid version-1 eye or POI. */
 function isCoordinate(v: unknown): v is [number, number, number] {
   return Array.isArray(v) && v.length === 3 && v.every((c) => typeof c === 'number' && Number.isFinite(c) && Math.abs(c) <= LIMITS.maxAbsCoordinate);
+}
+
+/**
+ * Version 2 → 3: the global ease moves onto the keyframes. `settings.timing.ease`
+ * "in-out" becomes `easeOut: 1` on the first keyframe (by time) and `easeIn: 1` on the
+ * last; "none" (or no timing) adds nothing. The `ease` field is dropped either way.
+ * Anything that is not a version-2 shape (no timing object, keyframes without valid
+ * times) is left as it is for validation to report; an unknown `ease` value is kept so
+ * that validation names it.
+ */
+function fromVersion2(input: unknown): unknown {
+  if (!isPlainObject(input)) return input;
+  const settings = input.settings;
+  if (!isPlainObject(settings) || !isPlainObject(settings.timing) || !('ease' in settings.timing)) return { ...input, version: 3 };
+  const { ease, ...timing } = settings.timing;
+  if (ease !== 'none' && ease !== 'in-out') return { ...input, version: 3 };
+  const migrated = { ...input, version: 3, settings: { ...settings, timing } };
+  if (ease === 'none' || !Array.isArray(input.keyframes)) return migrated;
+  const keys: unknown[] = input.keyframes;
+  const timed = keys.flatMap((k, i) => (isPlainObject(k) && typeof k.time === 'number' && Number.isFinite(k.time) ? [{ i, time: k.time }] : []));
+  if (timed.length < 2) return migrated;
+  // First and last by time; the first index among equal times (validation reports those).
+  const first = timed.reduce((a, b) => (b.time < a.time ? b : a)).i;
+  const last = timed.reduce((a, b) => (b.time > a.time ? b : a)).i;
+  const keyframes = keys.map((k, i) => (i === first ? { ...(k as object), easeOut: 1 } : i === last ? { ...(k as object), easeIn: 1 } : k));
+  return { ...migrated, keyframes };
 }

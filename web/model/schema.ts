@@ -1,5 +1,5 @@
 /**
- * The camera document's types, defaults and limits (version 2).
+ * The camera document's types, defaults and limits (version 3).
  *
  * Conventions (stated once for the whole model):
  * - Time in **seconds**. Keyframe times strictly increase once sorted.
@@ -15,7 +15,7 @@
  */
 
 export const DOCUMENT_FORMAT = 'optflowcam-document';
-export const DOCUMENT_VERSION = 2;
+export const DOCUMENT_VERSION = 3;
 
 export type Vec3 = [number, number, number];
 export type Method = 'optflowcam' | 'linear' | 'transformation' | 'euclidean-catmull-rom';
@@ -23,14 +23,11 @@ export type Parametrization = 'uniform' | 'centripetal' | 'chordal';
 export type KeyframeOrigin = 'user' | 'inserted';
 /** How playback time maps to the path's keyframe time, see {@link Timing}. */
 export type TimingMode = 'keyframes' | 'constant-speed';
-/** Easing of playback time at the start and end, see {@link Timing}. */
-export type Ease = 'none' | 'in-out';
 
 export const METHODS: readonly Method[] = ['optflowcam', 'linear', 'transformation', 'euclidean-catmull-rom'];
 export const PARAMETRIZATIONS: readonly Parametrization[] = ['uniform', 'centripetal', 'chordal'];
 export const KEYFRAME_ORIGINS: readonly KeyframeOrigin[] = ['user', 'inserted'];
 export const TIMING_MODES: readonly TimingMode[] = ['keyframes', 'constant-speed'];
-export const EASES: readonly Ease[] = ['none', 'in-out'];
 
 /**
  * A look-at camera with an absolute eye: where it is, what it looks at, its roll and its
@@ -66,11 +63,25 @@ export interface KeyframeCamera {
 export interface Keyframe extends KeyframeCamera {
   /** Stable identifier, see {@link ID_PATTERN}. Never shown to the user; labels are derived. */
   id: string;
-  /** Seconds. */
+  /**
+   * Path time, seconds: the spline's knot. Without holds, eases and re-timing it is also
+   * when the camera arrives here; holds and eases only move *playback* time
+   * (web/analysis/timing.ts), never this.
+   */
   time: number;
   /** `'inserted'` = added by "Fix gaps", otherwise `'user'`. */
   origin: KeyframeOrigin;
+  /** Seconds the camera rests at this keyframe after arriving (playback time; later keyframes play later by it). Absent = 0. */
+  hold?: number;
+  /** Ease in: the camera arrives here at rest; the strength (0–1] is the share of the approach spent slowing down. Absent = 0 (no ease). */
+  easeIn?: number;
+  /** Ease out: the camera leaves here from rest; the strength (0–1] is the share of the departure spent speeding up. Absent = 0. */
+  easeOut?: number;
 }
+
+/** The playback-timing fields of a keyframe (each absent = 0). */
+export type KeyTiming = Pick<Keyframe, 'hold' | 'easeIn' | 'easeOut'>;
+export const KEY_TIMING_FIELDS = ['hold', 'easeIn', 'easeOut'] as const;
 
 /** Interpolation and output settings: what the core needs to build a path (see also {@link DocumentSettings}). */
 export interface Settings {
@@ -86,17 +97,22 @@ export interface Settings {
 }
 
 /**
- * Playback timing. It changes *when* the camera is where, never the path's shape;
- * playback starts and ends at the first and last keyframe times either way.
- * - `mode: 'keyframes'`: the camera is at each keyframe at that keyframe's time.
- * - `mode: 'constant-speed'`: playback is re-timed so the image-flow speed
+ * Playback timing. It changes *when* the camera is where, never the path's shape.
+ * Playback starts at the first keyframe time; it ends at the last keyframe time plus
+ * every keyframe's hold (and what the speed limit adds).
+ * - `mode: 'keyframes'`: the camera moves from keyframe to keyframe in the time
+ *   between their `time`s.
+ * - `mode: 'constant-speed'`: the moving time is re-timed so the image-flow speed
  *   (the paper's metric) is constant; keyframes land at other times.
- * - `ease: 'in-out'`: playback starts and ends gently (time warp only).
- * The warp itself is web/analysis/timing.ts.
+ * - `maxSpeed` (optional): the image-flow speed never exceeds it (metric units per
+ *   second); where it would, playback slows down and the shot gets longer.
+ * Per-keyframe holds and eases ({@link Keyframe}) shape it further. The warp itself is
+ * web/analysis/timing.ts.
  */
 export interface Timing {
   mode: TimingMode;
-  ease: Ease;
+  /** Max perceived speed, metric units per second (LIMITS.maxSpeedMin–maxSpeedMax); absent = no limit. */
+  maxSpeed?: number;
 }
 
 /**
@@ -122,8 +138,8 @@ export interface CameraDocument {
   keyframes: Keyframe[];
 }
 
-/** Keyframe timing without easing: the camera is at each keyframe at its time. Documents without `timing` get this. */
-export const DEFAULT_TIMING: Readonly<Timing> = Object.freeze({ mode: 'keyframes', ease: 'none' });
+/** Keyframe timing without a speed limit. Documents without `timing` get this. */
+export const DEFAULT_TIMING: Readonly<Timing> = Object.freeze({ mode: 'keyframes' });
 
 export const DEFAULT_SETTINGS: Readonly<DocumentSettings> = Object.freeze({
   method: 'optflowcam',
@@ -153,8 +169,11 @@ export const LIMITS = Object.freeze({
    * version-1 keyframe (eye and poi each within maxAbsCoordinate) has a valid offset.
    */
   maxAbsOffset: 2e30,
-  /** Keyframe times lie in [0, maxTime] seconds (about 11.6 days). */
+  /** Keyframe times lie in [0, maxTime] seconds (about 11.6 days); so does each keyframe's hold. */
   maxTime: 1e6,
+  /** `settings.timing.maxSpeed`, metric units per second (one metric unit: a shift by one view width). */
+  maxSpeedMin: 1e-6,
+  maxSpeedMax: 1e6,
   /** Longest keyframe id / sample-scene id, characters. */
   maxIdLength: 64,
   /** Longest scene file name, characters. */

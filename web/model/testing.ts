@@ -37,6 +37,11 @@ export function versionOneDocument(keys: readonly VersionOneKey[]): Record<strin
   };
 }
 
+/** `keys` with the version-2 global "Ease in/out" as version 3 stores it: the first eases out, the last eases in, both at full strength. */
+export function easedEnds(keys: readonly Keyframe[]): Keyframe[] {
+  return keys.map((k, i) => (i === 0 ? { ...k, easeOut: 1 } : i === keys.length - 1 ? { ...k, easeIn: 1 } : k));
+}
+
 /** A JSON round trip: what a saved file would give back, as untrusted input. */
 export function asJson(value: unknown): Record<string, any> {
   return JSON.parse(JSON.stringify(value));

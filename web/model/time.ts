@@ -15,6 +15,21 @@ export function duration(doc: CameraDocument): number {
   return keys.length < 2 ? 0 : keys[keys.length - 1]!.time - keys[0]!.time;
 }
 
+/** Sum of every keyframe's hold, seconds (playback time the camera rests). */
+export function totalHold(doc: CameraDocument): number {
+  let sum = 0;
+  for (const k of doc.keyframes) sum += k.hold ?? 0;
+  return sum;
+}
+
+/**
+ * Playback duration as the document states it: last − first keyframe time plus every hold
+ * (a speed limit can add more; the time warp, web/analysis/timing.ts, knows how much).
+ */
+export function playbackDuration(doc: CameraDocument): number {
+  return doc.keyframes.length === 0 ? 0 : duration(doc) + totalHold(doc);
+}
+
 /** [first, last] keyframe time, seconds; [0, 0] for an empty document. */
 export function timeRange(doc: CameraDocument): [number, number] {
   const keys = doc.keyframes;
@@ -22,12 +37,14 @@ export function timeRange(doc: CameraDocument): [number, number] {
 }
 
 /**
- * Frames at `settings.fps` from the first keyframe time, every 1/fps, up to and
- * including the last keyframe time: floor(duration · fps) + 1. 0 for an empty document.
+ * Frames at `settings.fps` from the start of playback, every 1/fps, up to and including
+ * its end: floor(playback duration · fps) + 1, the playback duration being `seconds`
+ * (e.g. the time warp's, with a speed limit) or the document's (keyframe times plus
+ * holds). 0 for an empty document.
  */
-export function frameCount(doc: CameraDocument): number {
+export function frameCount(doc: CameraDocument, seconds: number = playbackDuration(doc)): number {
   if (doc.keyframes.length === 0) return 0;
-  return Math.floor(duration(doc) * doc.settings.fps + ON_FRAME_TOLERANCE) + 1;
+  return Math.floor(seconds * doc.settings.fps + ON_FRAME_TOLERANCE) + 1;
 }
 
 /** The frame a time belongs to: round(t · fps). */

@@ -13,7 +13,6 @@ import {
   DEFAULT_TIMING,
   DOCUMENT_FORMAT,
   DOCUMENT_VERSION,
-  EASES,
   ID_PATTERN,
   KEYFRAME_ORIGINS,
   LIMITS,
@@ -26,8 +25,10 @@ import {
   TIMING_MODES,
   UP_PARALLEL_SINE_TOLERANCE,
   type CameraDocument,
+  KEY_TIMING_FIELDS,
   type Issue,
   type Keyframe,
+  type KeyTiming,
   type DocumentSettings,
   type SceneRef,
   type Timing,
@@ -144,16 +145,26 @@ function readSettings(raw: unknown, path: string, issues: Issue[]): DocumentSett
   return { method: method!, parametrization: parametrization!, rho: rho!, fps: fps!, aspect: aspect!, timing: timing! };
 }
 
-/** `timing` is optional (added within version 1): absent → {@link DEFAULT_TIMING}; a present `timing` needs both fields. */
+/**
+ * `timing` is optional (added within version 1): absent → {@link DEFAULT_TIMING}; a present
+ * `timing` needs `mode`; `maxSpeed` is optional. A version-2 `ease` left here means the
+ * migration could not read it (an unknown value): it is named.
+ */
 function readTiming(raw: unknown, path: string, issues: Issue[]): Timing | undefined {
   if (raw === undefined) return { ...DEFAULT_TIMING };
   if (!isPlainObject(raw)) {
-    issues.push({ path, message: `Must be an object { "mode", "ease" } (or left out for keyframe timing); got ${describeValue(raw)}.` });
+    issues.push({ path, message: `Must be an object { "mode", "maxSpeed"? } (or left out for keyframe timing); got ${describeValue(raw)}.` });
     return undefined;
   }
+  const before = issues.length;
   const mode = readChoice(raw.mode, `${path}.mode`, TIMING_MODES, issues);
-  const ease = readChoice(raw.ease, `${path}.ease`, EASES, issues);
-  return mode === undefined || ease === undefined ? undefined : { mode, ease };
+  if (raw.ease !== undefined) {
+    issues.push({ path: `${path}.ease`, message: `Version ${DOCUMENT_VERSION} eases per keyframe ("easeIn", "easeOut"); a version-2 "ease" must be "none" or "in-out"; got ${describeValue(raw.ease)}.` });
+  }
+  const maxSpeed = raw.maxSpeed === undefined ? undefined
+    : readNumber(raw.maxSpeed, `${path}.maxSpeed`, LIMITS.maxSpeedMin, LIMITS.maxSpeedMax, 'The max perceived speed', ' metric units per second', issues);
+  if (issues.length > before) return undefined;
+  return maxSpeed === undefined ? { mode: mode! } : { mode: mode!, maxSpeed };
 }
 
 function readKeyframes(raw: unknown, path: string, issues: Issue[]): Keyframe[] | undefined {
@@ -213,6 +224,7 @@ function readKeyframe(raw: unknown, path: string, issues: Issue[]): Keyframe | u
   const up = readVec3(raw.up, `${path}.up`, LIMITS.maxAbsCoordinate, issues);
   const fov = readNumber(raw.fov, `${path}.fov`, LIMITS.fovMin, LIMITS.fovMax, 'The vertical field of view', ' degrees', issues);
   const origin = readChoice(raw.origin, `${path}.origin`, KEYFRAME_ORIGINS, issues);
+  const timing = readKeyTiming(raw, path, issues);
   if (eyeOffset && poi) {
     const eye: Vec3 = [poi[0] + eyeOffset[0], poi[1] + eyeOffset[1], poi[2] + eyeOffset[2]];
     if (eye.some((c) => Math.abs(c) > LIMITS.maxAbsCoordinate * (1 + EYE_ROUNDING_SLACK))) {
@@ -230,7 +242,25 @@ function readKeyframe(raw: unknown, path: string, issues: Issue[]): Keyframe | u
     }
   }
   if (issues.length > before) return undefined;
-  return { id: id!, time: time!, poi: poi!, eyeOffset: eyeOffset!, up: up!, fov: fov!, origin: origin! };
+  return { id: id!, time: time!, poi: poi!, eyeOffset: eyeOffset!, up: up!, fov: fov!, origin: origin!, ...timing };
+}
+
+/**
+ * A keyframe's optional `hold` (0 – LIMITS.maxTime seconds), `easeIn` and `easeOut`
+ * (strengths 0 – 1). Each is absent = 0; a 0 is dropped, so a keyframe without holds
+ * or eases reads back the same whether the file wrote zeros or nothing.
+ */
+function readKeyTiming(raw: Record<string, unknown>, path: string, issues: Issue[]): KeyTiming {
+  const out: KeyTiming = {};
+  const read = (field: (typeof KEY_TIMING_FIELDS)[number], max: number, what: string, unit: string) => {
+    if (raw[field] === undefined) return;
+    const value = readNumber(raw[field], `${path}.${field}`, 0, max, what, unit, issues);
+    if (value !== undefined && value > 0) out[field] = value;
+  };
+  read('hold', LIMITS.maxTime, 'The hold', ' seconds');
+  read('easeIn', 1, 'The ease-in strength', '');
+  read('easeOut', 1, 'The ease-out strength', '');
+  return out;
 }
 
 /**

@@ -66,10 +66,11 @@ export function openImportDialog(host: HTMLElement, session: ImportSession): voi
       summary.textContent = `Cannot import: ${view.problem}`;
       summary.dataset.tone = 'error';
     } else if (view.fit) {
-      const within = view.fit.worst <= s.tolerance;
+      const tolerance = view.precision?.tolerance ?? s.tolerance;
+      const within = view.fit.worst <= tolerance;
       const gaps = view.fit.gaps > 0 ? ` ${view.fit.gaps} gap(s) remain.` : '';
       summary.textContent = `${view.fit.keys.length} keyframes · worst deviation ${view.fit.worst.toExponential(2)} (≈ ${pixels(view.fit.worst)})` +
-        (within ? '' : ` — above the tolerance: the keyframe limit stopped the fit.`) + gaps;
+        (within ? '' : ` — above the tolerance: the keyframe limit stopped the fit.`) + gaps + (view.precision ? ` ${view.precision.message}` : '');
       summary.dataset.tone = within && view.fit.gaps === 0 ? 'ok' : 'warning';
     } else {
       summary.textContent = '';

@@ -9,7 +9,7 @@ import { DEFAULT_FIT_TOLERANCE, type KeyframeFit } from '../../core/fit';
 import { DEFAULT_FOV, LIMITS } from '../../model/document';
 import { errorMessage } from '../../model/errors';
 import { METRES_TO_GAIA_IU } from '../../export/gsc';
-import { fitRecording, packRecording } from '../../import/fitRecording';
+import { fitRecording, packRecording, type FittedRecording } from '../../import/fitRecording';
 import type { RecordingSource } from '../../import/openRecording';
 import { choosePoi, type PoiChoice } from '../../import/poi';
 import type { Recording } from '../../import/recording';
@@ -22,6 +22,8 @@ export interface SessionView {
   recording: Recording | null;
   poi: PoiChoice | null;
   fit: KeyframeFit | null;
+  /** The file's precision limit, when it is coarser than the tolerance (fitRecording). */
+  precision: FittedRecording['precision'];
   /** Why there is nothing to import (an unreadable recording, cameras the core rejects). */
   problem: string | null;
 }
@@ -49,6 +51,7 @@ export class ImportSession {
   private poi: PoiChoice | null = null;
   private packed: Float64Array | null = null;
   private fit: KeyframeFit | null = null;
+  private precision: FittedRecording['precision'] = null;
   private problem: string | null = null;
   private readonly scene;
   private readonly aspect: number;
@@ -69,7 +72,7 @@ export class ImportSession {
   }
 
   get view(): SessionView {
-    return { recording: this.recording, poi: this.poi, fit: this.fit, problem: this.problem };
+    return { recording: this.recording, poi: this.poi, fit: this.fit, precision: this.precision, problem: this.problem };
   }
 
   /** Reads the chosen recording and its POIs (after a change of camera or .gsc assumptions), then fits. */
@@ -81,7 +84,7 @@ export class ImportSession {
       this.packed = packRecording(this.recording, this.poi);
       this.problem = null;
     } catch (error) {
-      this.recording = this.poi = this.packed = this.fit = null;
+      this.recording = this.poi = this.packed = this.fit = this.precision = null;
       this.problem = errorMessage(error);
     }
     this.ghost.show(this.recording);
@@ -97,6 +100,7 @@ export class ImportSession {
         tolerance: this.settings.tolerance, maxKeys: this.settings.maxKeys, scene: this.scene, aspect: this.aspect,
       }, this.packed);
       this.fit = fitted.fit;
+      this.precision = fitted.precision;
       this.problem = null;
       editor.history.update(() => fitted.document);
       editor.setState({ playhead: fitted.document.keyframes[0]!.time });

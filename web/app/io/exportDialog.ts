@@ -9,7 +9,6 @@
  */
 
 import type { ExportFormat } from '../../export/exportDocument';
-import { duration } from '../../model/time';
 import type { Editor } from '../editor';
 import { el } from '../dom';
 import { asSentence, errorMessage } from '../../model/errors';
@@ -83,7 +82,7 @@ export function openExportDialog(host: HTMLElement, editor: Editor, initial: Exp
   );
   const fileName = el('span', { className: 'export-file-name' });
   const frames = preview.frames.toLocaleString('en-US');
-  const summary = el('p', { className: 'export-summary' }, `${frames} frames at ${doc.settings.fps} fps (${duration(doc).toFixed(2)} s), sampled as the camera view shows them.`);
+  const summary = el('p', { className: 'export-summary' }, `${frames} frames at ${doc.settings.fps} fps (${((preview.frames - 1) / doc.settings.fps).toFixed(2)} s), sampled as the camera view shows them.`);
   const refusal = preview.problem ? el('p', { className: 'export-warning', role: 'alert', 'data-tone': 'warning', text: `This path cannot be exported: ${asSentence(preview.problem)}` }) : null;
 
   const modal = openModal(host, 'Export camera path', 'export-dialog', (close) => [

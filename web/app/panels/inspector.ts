@@ -1,5 +1,6 @@
 /**
- * The inspector: numeric editing of the selected keyframe's time, POI, eye
+ * The inspector: numeric editing of the selected keyframe's time, its timing
+ * (hold, eases, segment duration: keyTimingFields.ts), POI, eye
  * (as its offset from the POI, the way the document stores it: full precision
  * at any zoom, with the absolute eye shown below), up and FOV. Editing the POI
  * keeps the eye where it is, as dragging it does. Each commit is validated
@@ -12,6 +13,8 @@ import type { Keyframe, Vec3 } from '../../model/document';
 import { eyeOf, keyframeLabels, withPoi } from '../../model/document';
 import { el, formatNumber } from '../dom';
 import { numberField, type NumberField } from './numberField';
+import { createKeyTimingFields } from './keyTimingFields';
+import type { TimingCommands } from '../timingCommands';
 
 type Group = 'time' | 'poi' | 'eyeOffset' | 'up' | 'fov';
 type VectorGroup = 'poi' | 'eyeOffset' | 'up';
@@ -26,8 +29,9 @@ export function groupOfIssuePath(path: string): Group | null {
   return match ? (match[1] as Group) : null;
 }
 
-export function createInspector(commands: Commands): HTMLElement {
+export function createInspector(commands: Commands, timing: TimingCommands): HTMLElement {
   const { editor } = commands;
+  const keyTiming = createKeyTimingFields(editor, timing);
   const fields = new Map<string, NumberField>();
   const errors = new Map<Group, HTMLElement>();
   const title = el('h2', { text: 'Keyframe' });
@@ -80,13 +84,14 @@ export function createInspector(commands: Commands): HTMLElement {
     'div',
     { className: 'inspector-fields' },
     groupRow('time', ['time'], [GROUP_NAMES.time]),
+    keyTiming.element,
     vectorRow('poi'),
     vectorRow('eyeOffset'),
     absoluteEye,
     vectorRow('up'),
     groupRow('fov', ['fov'], [GROUP_NAMES.fov]),
   );
-  const empty = el('p', { className: 'panel-empty', text: 'Select a keyframe to edit its time, POI, eye offset, up and FOV.' });
+  const empty = el('p', { className: 'panel-empty', text: 'Select a keyframe to edit its time, hold, eases, POI, eye offset, up and FOV.' });
   const root = el('section', { className: 'panel inspector', 'aria-label': 'Inspector' }, el('header', { className: 'panel-header' }, title, handle), form, empty);
 
   let lastSelected: string | null = null;
@@ -100,6 +105,7 @@ export function createInspector(commands: Commands): HTMLElement {
       lastSelected = k?.id ?? null;
       for (const f of fields.values()) f.input.setAttribute('aria-invalid', 'false');
       for (const e of errors.values()) e.hidden = true;
+      keyTiming.reset();
     }
     if (!k) {
       title.textContent = 'Keyframe';
@@ -108,6 +114,7 @@ export function createInspector(commands: Commands): HTMLElement {
     title.textContent = `Keyframe ${keyframeLabels(editor.doc.keyframes).get(k.id) ?? ''}`;
     fields.get('time')!.show(k.time);
     fields.get('fov')!.show(k.fov);
+    keyTiming.show(k);
     for (const g of VECTOR_GROUPS) AXES.forEach((a, i) => fields.get(`${g}-${a}`)!.show(k[g][i]!));
     absoluteEye.textContent = `Eye at ${eyeOf(k).map((c) => formatNumber(c, 5)).join(', ')} (editing the POI keeps the eye in place).`;
   });

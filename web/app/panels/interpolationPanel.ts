@@ -1,9 +1,10 @@
 /**
  * Interpolation settings: method ("Interpolation"), knot spacing (the
  * parametrization used by "Redistribute times"), playback timing ("Constant
- * speed", "Ease in/out": toggles from the action registry), ρ (zoom-out amount),
- * frames per second, duration and output aspect. Every change is validated and
- * is one undo entry.
+ * speed", "Ease in/out": toggles from the action registry; "Max perceived speed",
+ * the speed limit), "Seconds per transition" (every segment equally long), ρ
+ * (zoom-out amount), frames per second, duration and output aspect. Every change
+ * is validated and is one undo entry.
  */
 
 import type { Method, Parametrization, Issue } from '../../model/document';
@@ -12,7 +13,8 @@ import type { Action, ActionId } from '../actions';
 import { actionButton } from './actionButton';
 import type { Editor } from '../editor';
 import { duration } from '../../model/time';
-import { el } from '../dom';
+import { el, formatNumber, formatSeconds } from '../dom';
+import type { TimingCommands } from '../timingCommands';
 import { numberField } from './numberField';
 
 const METHOD_LABELS: Record<Method, string> = {
@@ -36,7 +38,7 @@ function select<T extends string>(id: string, label: string, options: Record<T, 
 
 const PLAYBACK_TOGGLES: ActionId[] = ['constant-speed', 'ease-in-out'];
 
-export function createInterpolationPanel(editor: Editor, paths: PathCommands, actions: readonly Action[]): HTMLElement {
+export function createInterpolationPanel(editor: Editor, paths: PathCommands, timing: TimingCommands, actions: readonly Action[]): HTMLElement {
   const error = el('p', { className: 'field-error', role: 'alert', hidden: true });
   const report = (issues: Issue[]) => {
     error.textContent = issues.map((i) => i.message).join(' ');
@@ -51,6 +53,28 @@ export function createInterpolationPanel(editor: Editor, paths: PathCommands, ac
     title: 'Set keyframe times from the camera-space distances with the chosen knot spacing (first and last kept)',
     onclick: () => paths.redistributeTimes(editor.doc.settings.parametrization),
   });
+  // Seconds per transition: applied by Enter or its button, never by leaving the field (it moves every keyframe).
+  const perTransition = el('input', { type: 'text', inputmode: 'decimal', id: 'setting-seconds-per-transition', 'aria-label': 'Seconds per transition', spellcheck: 'false', autocomplete: 'off', className: 'num', title: 'Every segment takes this many seconds (first keyframe kept); Enter applies' });
+  const applyPerTransition = () => {
+    const text = perTransition.value.trim();
+    const issues = timing.spaceEvenly(text === '' ? Number.NaN : Number(text));
+    perTransition.setAttribute('aria-invalid', String(issues.length > 0));
+    report(issues);
+  };
+  perTransition.addEventListener('keydown', (event) => {
+    if (event.key !== 'Enter') return;
+    event.preventDefault();
+    applyPerTransition();
+  });
+  const perTransitionButton = el('button', { type: 'button', className: 'btn btn-text btn-small', text: 'Space evenly', title: 'Set every segment to the seconds per transition', onclick: applyPerTransition });
+  const maxSpeed = numberField('Max perceived speed', (v, input) => {
+    const issues = timing.setMaxSpeed(Number.isNaN(v) ? null : v);
+    input.setAttribute('aria-invalid', String(issues.length > 0));
+    report(issues);
+  }, { id: 'setting-max-speed' });
+  maxSpeed.field.input.title = 'Largest image-flow speed, metric units per second (one unit: the view moves by its own width); empty = no limit. Where the path would be faster, playback slows down and the shot gets longer.';
+  maxSpeed.field.input.placeholder = 'no limit';
+  const maxSpeedNote = el('p', { className: 'setting-note', id: 'setting-max-speed-note', 'aria-live': 'polite' });
   const rho = numberField('ρ (zoom-out amount)', (v) => report(paths.changeSettings({ rho: v })), { id: 'setting-rho' });
   rho.field.input.title = 'Zoom-out amount ρ, 0.1–10 (√2 ≈ 1.414 is the paper)';
   const fps = numberField('Frames per second', (v) => report(paths.changeSettings({ fps: v })), { id: 'setting-fps' });
@@ -67,6 +91,7 @@ export function createInterpolationPanel(editor: Editor, paths: PathCommands, ac
     row('Method', 'setting-method', method),
     row('Knot spacing', 'setting-parametrization', parametrization),
     el('div', { className: 'setting-row' }, el('span'), el('div', { className: 'setting-control' }, redistribute)),
+    row('Seconds per transition', 'setting-seconds-per-transition', perTransition, perTransitionButton),
     el(
       'div',
       { className: 'setting-row' },
@@ -77,6 +102,8 @@ export function createInterpolationPanel(editor: Editor, paths: PathCommands, ac
         ...PLAYBACK_TOGGLES.map((id) => actionButton(actions.find((a) => a.id === id)!, { text: true, className: 'btn-small' })),
       ),
     ),
+    row('Max perceived speed', 'setting-max-speed', maxSpeed.element),
+    maxSpeedNote,
     row('ρ zoom-out', 'setting-rho', rho.element),
     el('div', { className: 'setting-pair' }, row('FPS', 'setting-fps', fps.element), row('Duration s', 'setting-duration', dur.element)),
     row('Aspect', 'setting-aspect', aspect.element),
@@ -93,6 +120,27 @@ export function createInterpolationPanel(editor: Editor, paths: PathCommands, ac
     dur.field.show(duration(editor.doc));
     dur.field.input.disabled = editor.doc.keyframes.length < 2;
     redistribute.disabled = editor.doc.keyframes.length < 3 || !editor.core;
+    const keys = editor.doc.keyframes;
+    perTransitionButton.disabled = keys.length < 2;
+    perTransition.disabled = keys.length < 2;
+    if (document.activeElement !== perTransition && keys.length >= 2 && perTransition.getAttribute('aria-invalid') !== 'true') {
+      perTransition.value = formatNumber((keys[keys.length - 1]!.time - keys[0]!.time) / (keys.length - 1), 4);
+    }
+    const limit = settings.timing.maxSpeed;
+    if (limit === undefined) {
+      if (document.activeElement !== maxSpeed.field.input && maxSpeed.field.input.getAttribute('aria-invalid') !== 'true') maxSpeed.field.input.value = '';
+    } else maxSpeed.field.show(limit);
+    maxSpeedNote.textContent = limitNote(editor);
+    maxSpeedNote.hidden = maxSpeedNote.textContent === '';
   });
   return root;
+}
+
+/** "The limit slows 3.2 s of the shot; it is 1.40 s longer." or "" without a limit. */
+function limitNote(editor: Editor): string {
+  const limit = editor.warp?.limit;
+  if (!limit) return editor.doc.settings.timing.maxSpeed === undefined ? '' : 'The limit applies once the path can be measured.';
+  if (limit.extension <= 0) return 'The path never reaches the limit.';
+  const slowed = limit.bound.reduce((sum, [a, b]) => sum + (b - a), 0);
+  return `The limit slows ${formatSeconds(slowed)} of the shot; it is ${formatSeconds(limit.extension)} longer.`;
 }

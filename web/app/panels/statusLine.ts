@@ -5,7 +5,7 @@
 
 import type { Editor, StatusMessage } from '../editor';
 import { el, replaceChildren } from '../dom';
-import { duration, frameCount } from '../../model/time';
+import { frameCount } from '../../model/time';
 
 export function createStatusLine(editor: Editor): HTMLElement {
   const message = el('span', { className: 'status-message', role: 'status', 'aria-live': 'polite' });
@@ -28,7 +28,8 @@ export function createStatusLine(editor: Editor): HTMLElement {
     const doc = editor.doc;
     const keys = doc.keyframes.length;
     const parts = [`${keys} keyframe${keys === 1 ? '' : 's'}`];
-    if (keys >= 2) parts.push(`${duration(doc).toFixed(2)} s`, `${frameCount(doc)} frames @ ${doc.settings.fps} fps`);
+    const [start, end] = editor.playbackRange;
+    if (keys >= 2) parts.push(`${(end - start).toFixed(2)} s`, `${frameCount(doc, end - start)} frames @ ${doc.settings.fps} fps`);
     if (editor.gaps.length > 0) parts.push(`${editor.gaps.length} gap${editor.gaps.length === 1 ? '' : 's'}`);
     summary.textContent = parts.join(' · ');
   });

@@ -4,8 +4,12 @@
  * element with role slider named "Time" (arrow keys step one frame).
  *
  * The ruler and playhead are playback time. Markers and gap ticks sit where the
- * camera reaches them in playback (the editor's time warp); with Constant speed
- * or Ease in/out on, markers do not drag (their place follows from the path).
+ * camera reaches them in playback (the editor's time warp); a keyframe's hold is
+ * a bar after its marker, whose end drags to change it (one undo entry, Escape
+ * cancels; the selected keyframe shows a handle even without a hold). Markers
+ * drag where a keyframe's place moves one-for-one with its time (keyframe timing
+ * without a speed limit, and not inside an eased run); elsewhere their place
+ * follows from the path and the inspector sets the time.
  */
 
 import type { Action, ActionId } from '../actions';
@@ -65,7 +69,7 @@ export function createTimeline(commands: Commands, playback: Playback, actions: 
 
   // Scrubbing: press on the track (outside markers) and drag.
   track.addEventListener('pointerdown', (event) => {
-    if (event.button !== 0 || (event.target as HTMLElement).closest('.marker')) return;
+    if (event.button !== 0 || (event.target as HTMLElement).closest('.marker, .hold-end')) return;
     playback.pause();
     track.setPointerCapture(event.pointerId);
     const move = (e: PointerEvent) => editor.setState({ playhead: timeAt(e.clientX) });
@@ -83,7 +87,7 @@ export function createTimeline(commands: Commands, playback: Playback, actions: 
 
   playhead.addEventListener('keydown', (event) => {
     const fps = editor.doc.settings.fps;
-    const max = Math.max(editor.pathRange[1], 0);
+    const max = Math.max(editor.playbackRange[1], 0);
     let t: number | null = null;
     if (event.key === 'ArrowLeft' || event.key === 'ArrowDown') t = stepFrame(editor.state.playhead, fps, -1, [0, max]);
     else if (event.key === 'ArrowRight' || event.key === 'ArrowUp') t = stepFrame(editor.state.playhead, fps, 1, [0, max]);
@@ -104,7 +108,10 @@ export function createTimeline(commands: Commands, playback: Playback, actions: 
     marker.setPointerCapture(event.pointerId);
     const startX = event.clientX;
     let dragging = false;
-    const retimable = plainTiming();
+    const retimable = isRetimable(id);
+    // The marker sits at the key's time plus the holds before it; that offset stays during the drag.
+    const key = editor.doc.keyframes.find((k) => k.id === id);
+    const offset = key ? (editor.playbackTimeOfKey(id) ?? key.time) - key.time : 0;
     const move = (e: PointerEvent) => {
       if (!retimable) return;
       if (!dragging) {
@@ -112,7 +119,7 @@ export function createTimeline(commands: Commands, playback: Playback, actions: 
         dragging = true;
         commands.retimeBegin(id);
       }
-      const t = Math.max(0, timeAt(e.clientX));
+      const t = Math.max(0, timeAt(e.clientX) - offset);
       const fps = editor.doc.settings.fps;
       // Snap to frames unless Alt is held, so retimed keys land on exported frames.
       commands.retimeMove(id, e.altKey ? t : timeToFrame(t, fps) / fps);
@@ -134,20 +141,68 @@ export function createTimeline(commands: Commands, playback: Playback, actions: 
     marker.addEventListener('pointercancel', onCancel);
   };
 
-  const timingName = () => {
-    const { mode, ease } = editor.doc.settings.timing;
-    return [mode === 'constant-speed' ? 'Constant speed' : '', ease === 'in-out' ? 'Ease in/out' : ''].filter(Boolean).join(' and ');
+  /** Drags the end of keyframe `id`'s hold bar: the hold is the pointer's time minus the arrival, snapped to frames unless Alt is held. */
+  const startHoldDrag = (id: string, event: PointerEvent, handle: HTMLElement) => {
+    if (event.button !== 0) return;
+    event.preventDefault();
+    event.stopPropagation();
+    handle.setPointerCapture(event.pointerId);
+    const arrival = editor.playbackTimeOfKey(id) ?? 0;
+    commands.holdBegin(id);
+    const move = (e: PointerEvent) => {
+      const fps = editor.doc.settings.fps;
+      const seconds = Math.max(0, timeAt(e.clientX) - arrival);
+      commands.holdMove(id, e.altKey ? seconds : timeToFrame(seconds, fps) / fps);
+    };
+    const end = (commit: boolean) => {
+      handle.removeEventListener('pointermove', move);
+      handle.removeEventListener('pointerup', onUp);
+      handle.removeEventListener('pointercancel', onCancel);
+      if (!editor.history.inTransaction) return;
+      if (commit) commands.holdCommit();
+      else commands.holdCancel();
+    };
+    const onUp = () => end(true);
+    const onCancel = () => end(false);
+    handle.addEventListener('pointermove', move);
+    handle.addEventListener('pointerup', onUp);
+    handle.addEventListener('pointercancel', onCancel);
   };
-  const plainTiming = () => {
-    const { mode, ease } = editor.doc.settings.timing;
-    return mode === 'keyframes' && ease === 'none';
+
+  /** Keyboard on a hold handle: arrows change the hold by a frame, Page keys by a second. */
+  const holdKey = (id: string, event: KeyboardEvent) => {
+    const k = editor.doc.keyframes.find((x) => x.id === id);
+    if (!k) return;
+    const fps = editor.doc.settings.fps;
+    const steps: Record<string, number> = { ArrowLeft: -1 / fps, ArrowDown: -1 / fps, ArrowRight: 1 / fps, ArrowUp: 1 / fps, PageDown: -1, PageUp: 1 };
+    const step = steps[event.key];
+    if (step === undefined && event.key !== 'Home') return;
+    event.preventDefault();
+    event.stopPropagation();
+    const next = event.key === 'Home' ? 0 : Math.max(0, timeToFrame((k.hold ?? 0) + step!, fps) / fps);
+    commands.holdBegin(id);
+    commands.holdMove(id, next);
+    commands.holdCommit();
+  };
+
+  const timingName = () => {
+    const { mode, maxSpeed } = editor.doc.settings.timing;
+    return [mode === 'constant-speed' ? 'Constant speed' : '', maxSpeed !== undefined ? 'the speed limit' : ''].filter(Boolean).join(' and ') || 'an ease around it';
+  };
+  const isRetimable = (id: string) => {
+    const i = editor.doc.keyframes.findIndex((k) => k.id === id);
+    const warp = editor.warp;
+    if (i < 0) return false;
+    if (!warp) return editor.doc.settings.timing.mode === 'keyframes' && editor.doc.settings.timing.maxSpeed === undefined;
+    return warp.retimable(i);
   };
 
   let renderedKeys: unknown[] = [];
   const markerById = new Map<string, HTMLElement>();
+  const holdById = new Map<string, { bar: HTMLElement; end: HTMLElement }>();
   editor.onRefresh(() => {
     const keys = editor.doc.keyframes;
-    const [t0, t1] = editor.pathRange;
+    const [t0, t1] = editor.playbackRange;
     // Keep the visible range steady during a retime drag so the marker tracks the pointer.
     if (!editor.history.inTransaction) range = visibleRange(t0, t1, keys.length);
     const { playhead: t, playing } = editor.state;
@@ -180,6 +235,8 @@ export function createTimeline(commands: Commands, playback: Playback, actions: 
       if (!live.has(id)) {
         marker.remove();
         markerById.delete(id);
+        holdById.get(id)?.bar.remove();
+        holdById.delete(id);
       }
     }
     for (const k of keys) {
@@ -193,9 +250,11 @@ export function createTimeline(commands: Commands, playback: Playback, actions: 
       }
       const label = labels.get(k.id) ?? '?';
       const plays = editor.playbackTimeOfKey(k.id) ?? k.time;
-      marker.className = `marker${k.id === editor.state.selectedId ? ' selected' : ''}${k.origin === 'inserted' ? ' inserted' : ''}${plainTiming() ? '' : ' fixed'}`;
+      const retimable = isRetimable(k.id);
+      marker.className = `marker${k.id === editor.state.selectedId ? ' selected' : ''}${k.origin === 'inserted' ? ' inserted' : ''}${retimable ? '' : ' fixed'}`;
       marker.style.left = percent(plays);
-      marker.title = plainTiming()
+      showHold(k.id, label, plays, k.hold ?? 0, k.id === editor.state.selectedId);
+      marker.title = retimable
         ? `Keyframe ${label} at ${formatSeconds(k.time)} — drag to retime (Alt: no frame snap)`
         : `Keyframe ${label}: keyframe time ${formatSeconds(k.time)}, reached at ${formatSeconds(plays)} in playback. Dragging is off while ${timingName()} is on (the place follows from the path); set the time in the inspector, or turn it off to drag.`;
       marker.setAttribute('aria-label', `Keyframe ${label} marker`);
@@ -203,5 +262,30 @@ export function createTimeline(commands: Commands, playback: Playback, actions: 
       marker.textContent = label;
     }
   });
+
+  /** The hold bar of keyframe `id` (from its arrival `plays`, `hold` seconds long); a bare handle for the selected keyframe without a hold. */
+  function showHold(id: string, label: string, plays: number, hold: number, selected: boolean): void {
+    let entry = holdById.get(id);
+    if (!entry) {
+      const end = el('div', { className: 'hold-end', role: 'slider', tabindex: 0, 'aria-valuemin': '0' });
+      const bar = el('div', { className: 'hold-bar' }, end);
+      end.addEventListener('pointerdown', (e) => startHoldDrag(id, e, end));
+      end.addEventListener('keydown', (e) => holdKey(id, e));
+      markers.prepend(bar);
+      entry = { bar, end };
+      holdById.set(id, entry);
+    }
+    const { bar, end } = entry;
+    bar.hidden = hold <= 0 && !selected;
+    bar.className = `hold-bar${hold > 0 ? '' : ' empty'}${selected ? ' selected' : ''}`;
+    bar.style.left = percent(plays);
+    bar.style.width = `${(hold / (range[1] - range[0])) * 100}%`;
+    bar.dataset.testid = `timeline-hold-${label}`;
+    bar.title = hold > 0 ? `Keyframe ${label} holds for ${formatSeconds(hold)}` : '';
+    end.setAttribute('aria-label', `Hold of keyframe ${label}`);
+    end.setAttribute('aria-valuenow', String(hold));
+    end.setAttribute('aria-valuetext', formatSeconds(hold));
+    end.title = `Hold of keyframe ${label}: ${formatSeconds(hold)} — drag to change (Alt: no frame snap)`;
+  }
   return root;
 }

@@ -41,6 +41,8 @@ export interface PlotState {
   keyTimes: number[];
   /** Visible time range, seconds. */
   range: [number, number];
+  /** The speed limit drawn (null: none): its value, where it binds, and the seconds it adds. */
+  limit: { maxSpeed: number; bound: [number, number][]; extension: number } | null;
 }
 
 export interface SummaryRow {
@@ -59,11 +61,13 @@ export interface AnalysisPanel {
 export function createAnalysisPanel(editor: Editor, analysis: SpeedAnalysis, actions: readonly Action[], track: HTMLElement): AnalysisPanel {
   const byId = (id: ActionId) => actions.find((a) => a.id === id)!;
   const summaryList = el('ul', { className: 'speed-summary', 'aria-label': 'Speed summary' });
+  const limitNote = el('p', { className: 'speed-limit-note', 'data-testid': 'speed-limit-note', hidden: true });
   const side = el(
     'div',
     { className: 'analysis-side' },
     el('div', { className: 'analysis-toggles' }, ...TOGGLES.map((id) => actionButton(byId(id), { text: true, className: 'btn-small' }))),
     summaryList,
+    limitNote,
   );
   const plotHost = el('div', { className: 'analysis-plot' });
   const empty = el('p', { className: 'analysis-empty', hidden: true });
@@ -72,7 +76,7 @@ export function createAnalysisPanel(editor: Editor, analysis: SpeedAnalysis, act
   const plot = new SpeedPlot(plotHost);
   plot.element.title = 'Perceived (image-flow) speed against playback time; hover for values';
 
-  let state: PlotState = { seriesCount: 0, methods: [], playhead: null, keyTimes: [], range: [0, 10] };
+  let state: PlotState = { seriesCount: 0, methods: [], playhead: null, keyTimes: [], range: [0, 10], limit: null };
   let rows: SummaryRow[] = [];
 
   /** Lines the plot's axis area up with the timeline track (both ends). */
@@ -91,10 +95,11 @@ export function createAnalysisPanel(editor: Editor, analysis: SpeedAnalysis, act
     const current = analysis.currentCurve();
     const method = editor.doc.settings.method;
     const keys = editor.doc.keyframes;
-    const [t0, t1] = editor.pathRange;
+    const [t0, t1] = editor.playbackRange;
     const range = visibleRange(t0, t1, keys.length);
     const keyTimes = keys.map((k) => editor.playbackTimeOfKey(k.id) ?? k.time);
-    const key = [current, analysis.version, method, range[0], range[1], keyTimes.join()];
+    const limit = current ? editor.warp?.limit ?? null : null;
+    const key = [current, analysis.version, method, range[0], range[1], keyTimes.join(), limit];
     if (key.some((v, i) => v !== seriesKey[i])) {
       seriesKey = key;
       const series: SpeedSeries[] = [];
@@ -106,11 +111,15 @@ export function createAnalysisPanel(editor: Editor, analysis: SpeedAnalysis, act
       plot.setSeries(series);
       plot.setRange(range[0], range[1]);
       plot.setKeyTimes(keyTimes);
+      plot.setLimit(limit);
+      limitNote.hidden = !limit;
+      limitNote.textContent = limit ? describeLimit(limit.maxSpeed, limit.bound, limit.extension) : '';
       rows = current ? [{ method, current: true, summary: current.summary }] : [];
       if (current) for (const c of analysis.curves) if (c.method !== method) rows.push({ method: c.method, current: false, summary: c.summary });
       rows.sort((a, b) => methodOrder(a.method) - methodOrder(b.method));
       renderSummary(summaryList, rows, method, analysis.compareError);
-      state = { ...state, seriesCount: series.length, methods: series.map((s) => s.method as Method), keyTimes, range };
+      const limitState = limit ? { maxSpeed: limit.maxSpeed, bound: limit.bound.map(([a, b]) => [a, b] as [number, number]), extension: limit.extension } : null;
+      state = { ...state, seriesCount: series.length, methods: series.map((s) => s.method as Method), keyTimes, range, limit: limitState };
       empty.hidden = current !== null;
       empty.textContent = editor.sampleError ? 'The path cannot be computed, so there is no speed to plot.' : 'Add two keyframes to see how fast the path looks.';
     }
@@ -119,6 +128,13 @@ export function createAnalysisPanel(editor: Editor, analysis: SpeedAnalysis, act
     state = { ...state, playhead };
   });
   return { element: root, plotState: () => ({ ...state, keyTimes: [...state.keyTimes] }), summaries: () => rows.map((r) => ({ ...r })) };
+}
+
+/** "Max perceived speed 0.5 /s: binds for 3.20 s (shaded); the shot is 1.40 s longer." */
+function describeLimit(maxSpeed: number, bound: readonly (readonly [number, number])[], extension: number): string {
+  if (bound.length === 0) return `Max perceived speed ${formatTick(maxSpeed)} /s: the path never reaches it.`;
+  const binds = bound.reduce((sum, [a, b]) => sum + (b - a), 0);
+  return `Max perceived speed ${formatTick(maxSpeed)} /s: binds for ${binds.toFixed(2)} s (shaded); the shot is ${extension.toFixed(2)} s longer.`;
 }
 
 const ORDER: Method[] = ['optflowcam', 'linear', 'transformation', 'euclidean-catmull-rom'];

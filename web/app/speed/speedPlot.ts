@@ -1,7 +1,8 @@
 /**
  * A self-contained canvas plot of image-flow speed against time (the paper's
  * Fig. 10b), for under the timeline. Several series (one per method), keyframe
- * markers, a playhead, hover readout, log or linear y, legend; dark theme.
+ * markers, a playhead, hover readout, log or linear y, legend, and the speed
+ * limit (a dashed line, shaded where it binds); dark theme.
  *
  * Usage: `const plot = new SpeedPlot(container)`, then `setSeries`, `setKeyTimes`,
  * `setRange` when the path changes and `setPlayhead` every frame. It redraws at
@@ -26,6 +27,12 @@ export interface SpeedSeries {
 
 export type YScaleMode = 'auto' | 'log' | 'linear';
 
+/** The speed limit to show: a dashed line at `maxSpeed`, shaded bands where it binds (playback seconds). */
+export interface PlotLimit {
+  maxSpeed: number;
+  bound: readonly (readonly [number, number])[];
+}
+
 const THEME = Object.freeze({
   background: '#1b1d21',
   grid: '#2a2d33',
@@ -34,6 +41,8 @@ const THEME = Object.freeze({
   dim: '#9198a3',
   key: '#6b717b',
   playhead: '#ffd60a',
+  limit: '#ff8a5c',
+  limitBand: 'rgba(255, 138, 92, 0.16)',
   font: '11px system-ui, -apple-system, "Segoe UI", Roboto, sans-serif',
 });
 /** Plot margins, CSS pixels (exported so a host can line the time axis up with a timeline). */
@@ -52,6 +61,7 @@ export class SpeedPlot {
   private keyTimes: number[] = [];
   private playhead: number | undefined;
   private range: [number, number] | undefined;
+  private limit: PlotLimit | null = null;
   private yMode: YScaleMode = 'auto';
   private hoverX: number | undefined;
   private frame = 0;
@@ -102,6 +112,12 @@ export class SpeedPlot {
   /** The visible time range, seconds; by default the series' extent. */
   setRange(t0: number, t1: number): void {
     this.range = t1 > t0 ? [t0, t1] : undefined;
+    this.requestDraw();
+  }
+
+  /** The speed limit (null: none). */
+  setLimit(limit: PlotLimit | null): void {
+    this.limit = limit;
     this.requestDraw();
   }
 
@@ -157,7 +173,10 @@ export class SpeedPlot {
     const { width, height } = this.size;
     const [t0, t1] = this.timeRange();
     const x = linearScale(t0, t1, MARGIN.left, width - MARGIN.right);
-    const { min, max } = positiveExtent(this.series.map((s) => s.speeds));
+    const extent = positiveExtent(this.series.map((s) => s.speeds));
+    // The limit line stays in view.
+    const min = extent.min;
+    const max = this.limit ? Math.max(extent.max, this.limit.maxSpeed) : extent.max;
     const bottom = height - MARGIN.bottom;
     if (max === 0) return { x, y: linearScale(0, 1, bottom, MARGIN.top) };
     const y = this.useLog() ? logScale(min * LOG_FLOOR_FRACTION, max * 1.25, bottom, MARGIN.top) : linearScale(0, max * 1.1, bottom, MARGIN.top);
@@ -192,6 +211,7 @@ export class SpeedPlot {
     ctx.font = THEME.font;
     const { x, y } = this.scales();
     this.drawGrid(ctx, x, y);
+    this.drawLimit(ctx, x, y);
     this.drawKeys(ctx, x);
     for (const s of this.series) this.drawSeries(ctx, s, x, y);
     this.drawPlayhead(ctx, x);
@@ -220,6 +240,27 @@ export class SpeedPlot {
       ctx.fillText(`${formatTick(t)} s`, px, bottom + 4);
     }
     line(ctx, MARGIN.left, crisp(bottom), width - MARGIN.right, crisp(bottom), THEME.axis);
+  }
+
+  private drawLimit(ctx: CanvasRenderingContext2D, x: Scale, y: Scale): void {
+    const limit = this.limit;
+    if (!limit) return;
+    const bottom = this.size.height - MARGIN.bottom;
+    const right = this.size.width - MARGIN.right;
+    ctx.fillStyle = THEME.limitBand;
+    for (const [a, b] of limit.bound) {
+      const x0 = Math.max(MARGIN.left, x.toPixel(a));
+      const x1 = Math.min(right, x.toPixel(b));
+      if (x1 > x0) ctx.fillRect(x0, MARGIN.top, Math.max(1, x1 - x0), bottom - MARGIN.top);
+    }
+    const py = crisp(y.toPixel(limit.maxSpeed));
+    ctx.setLineDash([5, 4]);
+    line(ctx, MARGIN.left, py, right, py, THEME.limit);
+    ctx.setLineDash([]);
+    ctx.fillStyle = THEME.limit;
+    ctx.textAlign = 'left';
+    ctx.textBaseline = 'bottom';
+    ctx.fillText(`limit ${formatTick(limit.maxSpeed)}`, MARGIN.left + 4, py - 2);
   }
 
   private drawKeys(ctx: CanvasRenderingContext2D, x: Scale): void {

@@ -7,7 +7,7 @@
  * and mutations of such documents that break one field.
  */
 import fc from 'fast-check';
-import { DOCUMENT_FORMAT, DOCUMENT_VERSION, EASES, LIMITS, METHODS, PARAMETRIZATIONS, TIMING_MODES, type Vec3 } from '../../model/document';
+import { DOCUMENT_FORMAT, DOCUMENT_VERSION, LIMITS, METHODS, PARAMETRIZATIONS, TIMING_MODES, type Vec3 } from '../../model/document';
 
 /** ±m·10^e with m in [1, 10) and e in [lo, hi]. */
 export function magnitude(lo: number, hi: number): fc.Arbitrary<number> {
@@ -41,9 +41,15 @@ const fov = fc.oneof(fc.double({ min: LIMITS.fovMin, max: LIMITS.fovMax, noNaN: 
 /** Gaps between keyframe times: mostly ordinary, sometimes tiny next to large (knot ratios up to 1e7). */
 const gap = fc.oneof({ weight: 5, arbitrary: fc.double({ min: 0.05, max: 3, noNaN: true }) }, { weight: 1, arbitrary: fc.constantFrom(1e-3, 1e-5, 1e-7) });
 
+/** A keyframe's playback timing: mostly none, sometimes a hold and eases (strengths from 0 to 1). */
+const keyTiming = fc.oneof(
+  { weight: 4, arbitrary: fc.constant({}) },
+  { weight: 1, arbitrary: fc.record({ hold: fc.double({ min: 0, max: 2, noNaN: true }), easeIn: fc.double({ min: 0, max: 1, noNaN: true }), easeOut: fc.double({ min: 0, max: 1, noNaN: true }) }, { requiredKeys: [] }) },
+);
+
 const keyframe = (id: string, time: number, origin: 'user' | 'inserted') =>
   poi.chain((p) => fc.tuple(fc.constant(p), eyeOffset(p))).chain(([p, offset]) =>
-    fc.record({ up: up(offset), fov }).map(({ up: u, fov: f }) => ({ id, time, poi: p, eyeOffset: offset, up: u, fov: f, origin })),
+    fc.record({ up: up(offset), fov, timing: keyTiming }).map(({ up: u, fov: f, timing }) => ({ id, time, poi: p, eyeOffset: offset, up: u, fov: f, origin, ...timing })),
   );
 
 const keyframes = fc
@@ -60,10 +66,10 @@ const settings = fc.record({
   fps: fc.oneof({ weight: 4, arbitrary: fc.integer({ min: LIMITS.fpsMin, max: 30 }) }, { weight: 1, arbitrary: fc.constant(LIMITS.fpsMax) }),
   aspect: fc.double({ min: LIMITS.aspectMin, max: LIMITS.aspectMax, noNaN: true }),
   // Constant speed measures the path for every export (several core calls): rarer, to keep the test short.
-  timing: fc.record({ mode: fc.oneof({ weight: 3, arbitrary: fc.constant(TIMING_MODES[0]!) }, { weight: 1, arbitrary: fc.constantFrom(...TIMING_MODES) }), ease: fc.constantFrom(...EASES) }),
+  timing: fc.record({ mode: fc.oneof({ weight: 3, arbitrary: fc.constant(TIMING_MODES[0]!) }, { weight: 1, arbitrary: fc.constantFrom(...TIMING_MODES) }) }),
 });
 
-/** A version-2 document as plain JSON-able data (it may still be invalid, e.g. up parallel to the view). */
+/** A current-version document as plain JSON-able data (it may still be invalid, e.g. up parallel to the view). */
 export const documentData = fc.record({
   format: fc.constant(DOCUMENT_FORMAT),
   version: fc.constant(DOCUMENT_VERSION),

@@ -1,0 +1,190 @@
+/**
+ * The speed limit ("Max perceived speed"): one run of playback (timing.ts) slowed down
+ * where its image-flow speed would exceed the limit, by a piecewise-linear clock.
+ *
+ * A run maps its share of time x ∈ [0, 1] to path time through its ease and the base
+ * timing (keyframe times or constant speed). Its playback speed (metric units per
+ * playback second, the paper's Eq. 22 metric) at x is
+ *   keyframes:      v(t(x)) · e′(x)        (v the path's own image-flow speed),
+ *   constant speed: (ΔS / P) · e′(x)       (ΔS the run's metric length, P its duration).
+ * Nodes: every node of the core's arc-length table inside the run (refined where v
+ * changes by more than 2 %) and, for an eased run, EASE_NODES steps of x. On each
+ * interval between nodes the peak speed is taken as the largest of the speeds at its
+ * ends (one-sided at keyframes) and its chord speed; where that exceeds the limit
+ * (times HEADROOM), the interval's playback time is stretched by peak / (limit ·
+ * HEADROOM), and x runs linearly through it. So the speed there is at most the limit,
+ * nothing changes where it does not bind, x stays monotone, and the path time always
+ * comes from the same x → t map: the limit changes *when*, never *where*.
+ */
+import type { ArcLengthTable } from './arcLength';
+import { arcLengthAt } from './arcLength';
+import type { RunEase } from './ease';
+
+/** Steps of x added as nodes in an eased run, so the ease's speed profile is resolved (its e′ changes by < 3 % of its peak per step). */
+const EASE_NODES = 64;
+/**
+ * Target share of the limit where it binds: the peak estimate per interval (ends and
+ * chord) can miss a bump inside it by about the table's 2 % refinement squared; aiming at
+ * 0.5 % below keeps the sampled speed under the limit without a visible slowdown.
+ */
+export const SPEED_LIMIT_HEADROOM = 0.995;
+
+/** One run as the limit sees it. */
+export interface LimitRun {
+  mode: 'keyframes' | 'constant-speed';
+  /** Path times of the run's ends, seconds. */
+  t0: number;
+  t1: number;
+  /** Arc length at the ends, metric units. */
+  s0: number;
+  s1: number;
+  /** Playback duration without the limit, seconds (> 0). */
+  base: number;
+  ease: RunEase;
+}
+
+/** Where a run's playback is slowed: x as a piecewise-linear function of the run's local playback time w. */
+export interface LimitedClock {
+  /** Playback duration of the run with the limit, seconds (> base). */
+  readonly duration: number;
+  /** Share x ∈ [0, 1] of the run at local playback time w ∈ [0, duration]. */
+  xAt(w: number): number;
+  /** Local playback time at share x. */
+  wAt(x: number): number;
+  /** Local playback intervals [w0, w1] where the limit binds (merged, in order). */
+  readonly bound: readonly (readonly [number, number])[];
+}
+
+/** The run's clock under `maxSpeed` (metric units per second), or null where the limit never binds. */
+export function limitRun(run: LimitRun, table: ArcLengthTable, maxSpeed: number): LimitedClock | null {
+  const xs = runNodes(run, table);
+  const n = xs.length;
+  const target = maxSpeed * SPEED_LIMIT_HEADROOM;
+  const { ease, base } = run;
+  const spanT = run.t1 - run.t0;
+  const spanS = run.s1 - run.s0;
+  const constant = run.mode === 'constant-speed';
+  // Per node: arc length and path time; per interval: the stretch factor.
+  const s = new Float64Array(n);
+  const t = new Float64Array(n);
+  for (let k = 0; k < n; k++) {
+    const y = ease.at(xs[k]!);
+    if (constant) s[k] = run.s0 + y * spanS;
+    else {
+      t[k] = k === 0 ? run.t0 : k === n - 1 ? run.t1 : run.t0 + spanT * y;
+      s[k] = arcLengthAt(table, t[k]!);
+    }
+  }
+  const speedAt = (k: number, side: Side): number => (constant ? (spanS / base) * ease.slope(xs[k]!) : pathSpeed(table, t[k]!, side) * (spanT / base) * ease.slope(xs[k]!));
+  const stretch = new Float64Array(n - 1);
+  let binds = false;
+  for (let k = 0; k < n - 1; k++) {
+    const dx = xs[k + 1]! - xs[k]!;
+    if (!(dx > 0)) {
+      stretch[k] = 1;
+      continue;
+    }
+    const chord = (s[k + 1]! - s[k]!) / (base * dx);
+    const peak = Math.max(chord, speedAt(k, 'after'), speedAt(k + 1, 'before'));
+    stretch[k] = peak > target ? peak / target : 1;
+    if (stretch[k]! > 1) binds = true;
+  }
+  if (!binds) return null;
+  const ws = new Float64Array(n);
+  for (let k = 0; k < n - 1; k++) ws[k + 1] = ws[k]! + base * (xs[k + 1]! - xs[k]!) * stretch[k]!;
+  const bound: [number, number][] = [];
+  for (let k = 0; k < n - 1; k++) {
+    if (!(stretch[k]! > 1)) continue;
+    const last = bound[bound.length - 1];
+    if (last && last[1] === ws[k]) last[1] = ws[k + 1]!;
+    else bound.push([ws[k]!, ws[k + 1]!]);
+  }
+  const duration = ws[n - 1]!;
+  return {
+    duration,
+    bound,
+    xAt(w) {
+      if (!(w > 0)) return 0;
+      if (w >= duration) return 1;
+      const k = lastAtOrBelow(ws, w);
+      const dw = ws[k + 1]! - ws[k]!;
+      return dw > 0 ? Math.min(xs[k + 1]!, xs[k]! + ((w - ws[k]!) / dw) * (xs[k + 1]! - xs[k]!)) : xs[k]!;
+    },
+    wAt(x) {
+      if (!(x > 0)) return 0;
+      if (x >= 1) return duration;
+      const k = lastAtOrBelow(xs, x);
+      const dx = xs[k + 1]! - xs[k]!;
+      return dx > 0 ? ws[k]! + ((x - xs[k]!) / dx) * (ws[k + 1]! - ws[k]!) : ws[k]!;
+    },
+  };
+}
+
+/** Sorted x nodes of the run, 0 and 1 included: the table's nodes inside it and, if eased, EASE_NODES steps. */
+function runNodes(run: LimitRun, table: ArcLengthTable): Float64Array {
+  const { times, lengths } = table;
+  const inner: number[] = [];
+  const spanT = run.t1 - run.t0;
+  const spanS = run.s1 - run.s0;
+  let j = firstAbove(times, run.t0);
+  for (; j < times.length && times[j]! < run.t1; j++) {
+    const y = run.mode === 'constant-speed' ? (spanS > 0 ? (lengths[j]! - run.s0) / spanS : 0) : (times[j]! - run.t0) / spanT;
+    inner.push(run.ease.identity ? y : run.ease.inverse(y));
+  }
+  const steps = run.ease.identity ? [] : Array.from({ length: EASE_NODES - 1 }, (_, k) => (k + 1) / EASE_NODES);
+  const merged = new Float64Array(inner.length + steps.length + 2);
+  let a = 0;
+  let b = 0;
+  let m = 1;
+  while (a < inner.length || b < steps.length) {
+    const next = b >= steps.length || (a < inner.length && inner[a]! <= steps[b]!) ? inner[a++]! : steps[b++]!;
+    // Clamped to stay nondecreasing in [0, 1] whatever the inverse's last ulp.
+    merged[m] = Math.min(1, Math.max(merged[m - 1]!, next));
+    m++;
+  }
+  merged[m] = 1;
+  return merged;
+}
+
+type Side = 'before' | 'after';
+
+/** The path's image-flow speed at path time t from the table: linear between an interval's end speeds; at a node, the interval on `side`. */
+function pathSpeed(table: ArcLengthTable, t: number, side: Side): number {
+  const { times, startSpeeds, endSpeeds } = table;
+  const last = times.length - 1;
+  let j = lastAtOrBelow(times, Math.min(Math.max(t, times[0]!), times[last]!));
+  if (j >= last) j = last - 1;
+  if (times[j] === t) {
+    if (side === 'after') return startSpeeds[j]!;
+    if (j > 0) return endSpeeds[j - 1]!;
+    return startSpeeds[0]!;
+  }
+  if (times[j + 1] === t) return side === 'before' ? endSpeeds[j]! : j + 1 < last ? startSpeeds[j + 1]! : endSpeeds[j]!;
+  const f = (t - times[j]!) / (times[j + 1]! - times[j]!);
+  return startSpeeds[j]! + f * (endSpeeds[j]! - startSpeeds[j]!);
+}
+
+/** Largest j with a[j] ≤ x (0 when x < a[0]); a nondecreasing. */
+function lastAtOrBelow(a: Float64Array, x: number): number {
+  let lo = 0;
+  let hi = a.length - 1;
+  if (x >= a[hi]!) return hi;
+  while (hi - lo > 1) {
+    const mid = (lo + hi) >>> 1;
+    if (a[mid]! <= x) lo = mid;
+    else hi = mid;
+  }
+  return lo;
+}
+
+/** Smallest j with a[j] > x (a.length when none); a nondecreasing. */
+function firstAbove(a: Float64Array, x: number): number {
+  let lo = 0;
+  let hi = a.length;
+  while (lo < hi) {
+    const mid = (lo + hi) >>> 1;
+    if (a[mid]! <= x) lo = mid + 1;
+    else hi = mid;
+  }
+  return lo;
+}
