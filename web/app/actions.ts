@@ -131,8 +131,9 @@ export function installShortcuts(actions: readonly Action[], target: Window = wi
     if (isTextInput(event.target) && event.key !== 'Escape') return;
     const focused = event.target instanceof HTMLElement ? event.target : null;
     if (focused?.closest('[role="dialog"]') && event.key !== 'Escape') return;
-    // A focused button already handles Space/Enter itself (the Time slider does not: Space plays there too).
-    if (focused?.tagName === 'BUTTON' && (event.key === ' ' || event.key === 'Enter')) return;
+    // A focused button or checkbox already handles Space/Enter itself (the Time slider does not: Space plays there too).
+    const toggles = focused?.tagName === 'BUTTON' || (focused instanceof HTMLInputElement && (focused.type === 'checkbox' || focused.type === 'radio'));
+    if (toggles && (event.key === ' ' || event.key === 'Enter')) return;
     const action = actionForKey(actions, event);
     if (!action) return;
     event.preventDefault();

@@ -15,6 +15,8 @@ import { fileURLToPath } from 'node:url';
 import { describe, expect, test } from 'vitest';
 import { loadCoreSync, DEFAULT_FIT_TOLERANCE } from '../core/index';
 import { parseDocument } from '../model/document';
+import { exportDocument, exportText } from '../export/exportDocument';
+import { parseBakedCsv } from '../export/baked';
 import { fitRecording } from './fitRecording';
 import { openRecording } from './openRecording';
 import { choosePoi } from './poi';
@@ -90,6 +92,30 @@ describe.runIf(python || inCi)('a camera animated in Blender', () => {
       expect(parseDocument(document).ok).toBe(true);
       expect(fit.worst).toBeLessThanOrEqual(DEFAULT_FIT_TOLERANCE);
       console.log(`Blender shot: ${fit.keys.length} keyframes, worst deviation ${fit.worst.toExponential(2)}`);
+    } finally {
+      rmSync(dir, { recursive: true, force: true });
+    }
+  }, TIMEOUT_MS);
+
+  test('a five-key flight with roll (frames 1–121): every frame on the grid, imported, fitted and exported again in full', () => {
+    const dir = mkdtempSync(join(tmpdir(), 'optflowcam-bpy-'));
+    try {
+      const glb = join(dir, 'flight.glb');
+      const run = spawnSync(python!, [SCRIPT, '--', glb, join(dir, 'expected.json'), 'five'], { encoding: 'utf8', timeout: TIMEOUT_MS });
+      const line = run.stdout.split('\n').find((l) => l.startsWith('BLENDER_EXPORT_RESULT '));
+      expect(line, `${run.stdout.slice(-2000)}\n${run.stderr.slice(-2000)}`).toBeDefined();
+      expect(JSON.parse(line!.slice('BLENDER_EXPORT_RESULT '.length)).ok, line).toBe(true);
+      const rec = openRecording('flight.glb', new Uint8Array(readFileSync(glb))).record(0);
+      expect(rec.frames).toHaveLength(121);
+      rec.frames.forEach((f, i) => expect(f.time, `frame ${i + 1}`).toBe((i + 1) / 30));
+      const poi = choosePoi(rec);
+      const { document, fit } = fitRecording(core(), rec, poi, { tolerance: DEFAULT_FIT_TOLERANCE, scene: { kind: 'none' }, aspect: 16 / 9 });
+      expect(parseDocument(document).ok).toBe(true);
+      expect(fit.worst).toBeLessThanOrEqual(DEFAULT_FIT_TOLERANCE);
+      const csv = parseBakedCsv(exportText(exportDocument(document, core(), 'csv')));
+      if (!csv.ok) throw new Error(csv.message);
+      expect(csv.frames, 'the re-export keeps the last frame').toHaveLength(121);
+      console.log(`Blender five-key flight: ${fit.keys.length} keyframes (${(fit.keys.length / 5).toFixed(1)} per original key), worst deviation ${fit.worst.toExponential(2)}`);
     } finally {
       rmSync(dir, { recursive: true, force: true });
     }
