@@ -8,8 +8,8 @@
  */
 import { test, expect, type EditorPage } from './fixtures';
 import { download } from './io';
-import { parseBakedCsv, type BakedFrame } from '../web/export/baked';
-import type { CameraDocument } from '../web/model/document';
+import { parseBakedCsv, type BakedFrame } from '../web/headless/export/baked';
+import type { CameraDocument } from '../web/headless/model/document';
 
 const STRIDE = 13;
 
