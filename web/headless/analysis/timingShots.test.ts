@@ -92,7 +92,7 @@ describe('holds and eases', () => {
     expect(k.map((_, i) => warp.playbackTimeOfKey(i))).toEqual([0, 2, 6.5, 9.75]);
     expect(warp.end).toBe(9.75);
     expect(warp.pathTime(3)).toBe(2);
-    expect(warp.pathTime(4.5)).toBeCloseTo(4, 12);
+    expect(warp.pathTime(4.5)).toBeCloseTo(3, 12); // b leaves at 3.5 s, then 1 s into the run from b (2 s) to c (5 s)
     expect(k.map((_, i) => warp.retimable(i))).toEqual([true, true, true, true]);
   });
 
@@ -105,7 +105,7 @@ describe('holds and eases', () => {
     const cruise = Math.max(...speeds);
     expect(near(arrive - 0.02) / cruise).toBeLessThan(0.01);
     expect(near(arrive + 0.02) / cruise).toBeLessThan(0.01);
-    expect(near(arrive - 0.5) / cruise).toBeGreaterThan(0.05);
+    expect(near(arrive - 2.5) / cruise).toBeGreaterThan(0.05); // mid-run: the full-strength ease in slows the whole approach
     // The eased key's neighbours are rest points of their runs, so they still arrive on time.
     expect(warp.playbackTimeOfKey(2)).toBe(5);
     expect(warp.retimable(1)).toBe(false);

@@ -2,6 +2,7 @@ import { describe, it, expect } from 'vitest';
 import { AUTOSAVE_BACKUP_PREFIX, AUTOSAVE_KEY, Autosave, backupKeys, loadAutosave, MAX_AUTOSAVE_BACKUPS, saveAutosave } from './autosave';
 import { FakeStorage } from './storage.testing';
 import { testDocument } from './testing';
+import { DOCUMENT_VERSION } from './schema';
 
 const NOW = new Date('2025-03-04T05:06:07.089Z');
 const BACKUP = 'optflowcam.autosave.backup.2025-03-04T05:06:07.089Z';
@@ -55,7 +56,7 @@ describe('loadAutosave', () => {
     ['corrupt JSON', '{"savedAt": "2025", "document": {"format": "optfl', /not valid JSON/],
     ['no document', '{"savedAt": "2025"}', /does not contain a document/],
     ['an invalid document', JSON.stringify({ savedAt: 'x', document: { ...testDocument(), settings: { ...testDocument().settings, fps: 0 } } }), /settings\.fps/],
-    ['a future version', JSON.stringify({ savedAt: 'x', document: { ...testDocument(), version: 3 } }), /newer version 3/],
+    ['a future version', JSON.stringify({ savedAt: 'x', document: { ...testDocument(), version: 4 } }), /newer version 4/],
   ];
   it.each(badData)('sets aside %s, keeping the exact text in a backup', (_name, raw, reason) => {
     const storage = new FakeStorage();
@@ -174,14 +175,14 @@ describe('backups are pruned', () => {
 });
 
 describe('autosaves of older versions', () => {
-  it('restores a version-1 autosave migrated to eye offsets, and the next save writes version 2', () => {
+  it('restores a version-1 autosave migrated to eye offsets, and the next save writes the current version', () => {
     const storage = new FakeStorage();
     const v1 = { ...testDocument(), version: 1, keyframes: testDocument().keyframes.map(({ eyeOffset, ...k }) => ({ ...k, eye: eyeOffset.map((c, i) => c + k.poi[i]!) })) };
     storage.items.set(AUTOSAVE_KEY, JSON.stringify({ savedAt: 'x', document: v1 }));
     const autosave = new Autosave(storage, () => NOW);
     expect(autosave.load()).toEqual({ kind: 'restored', document: testDocument() });
     expect(autosave.save(testDocument())).toEqual({ ok: true });
-    expect(JSON.parse(storage.items.get(AUTOSAVE_KEY)!).document.version).toBe(2);
+    expect(JSON.parse(storage.items.get(AUTOSAVE_KEY)!).document.version).toBe(DOCUMENT_VERSION);
     expect(backupKeys(storage)).toEqual([]);
   });
 });

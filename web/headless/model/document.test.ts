@@ -251,7 +251,7 @@ describe('parseDocument: settings.timing', () => {
     const issues = issuesOf(parseDocument(withChange((d) => (d.settings.timing = { mode: 'arc', maxSpeed: -1 }))));
     expect(issues).toEqual([
       { path: 'settings.timing.mode', message: 'Must be "keyframes" or "constant-speed"; got the text "arc".' },
-      { path: 'settings.timing.maxSpeed', message: 'The max perceived speed must be a number from 0.000001 to 1000000 metric units per second; got the number -1.' },
+      { path: 'settings.timing.maxSpeed', message: 'The max perceived speed must be a number from 0.000001 to 1000000 metric units per second; got -1.' },
     ]);
   });
 
