@@ -41,7 +41,7 @@ export interface FittedRecording {
  * The fit needs this much room above the file's rounding: a keyframe's own recorded camera
  * is off by up to the rounding, and so is every camera it is compared with.
  */
-export const PRECISION_MARGIN = 2;
+export const PRECISION_MARGIN = 3;
 
 /**
  * The recording's noise floor, metric units: the largest deviation its number format can

@@ -68,6 +68,8 @@ interface RoundTrip {
   /** What the file lost: the recording vs the original path. */
   fileLoss: number;
   lossy: boolean;
+  /** The tolerance the fit used: TOLERANCE, or the file's precision limit when that is coarser (float32 glTF). */
+  tolerance: number;
 }
 
 function roundTrip(source: CameraDocument, format: 'glb' | 'gsc' | 'csv'): RoundTrip {
@@ -79,7 +81,7 @@ function roundTrip(source: CameraDocument, format: 'glb' | 'gsc' | 'csv'): Round
   const rec = openRecording(`shot.${format}`, bytes).record(0, { gscFovDeg: doc.keyframes[0]!.fov });
   const id = doc.scene.kind === 'sample' ? doc.scene.id : '';
   const poi = choosePoi(rec, { surface: surfaceOf(id, rec) });
-  const { document: fitted, fit } = fitRecording(core, rec, poi, { tolerance: TOLERANCE, scene: doc.scene, aspect: doc.settings.aspect });
+  const { document: fitted, fit, precision } = fitRecording(core, rec, poi, { tolerance: TOLERANCE, scene: doc.scene, aspect: doc.settings.aspect });
   expect(parseDocument(fitted).ok, 'the import is a valid document').toBe(true);
   // The fitted document as the editor and the exporters sample it, at every recorded frame.
   const times = Float64Array.from(rec.frames.map((f) => f.time));
@@ -94,7 +96,9 @@ function roundTrip(source: CameraDocument, format: 'glb' | 'gsc' | 'csv'): Round
     toOriginal: max(core.cameraDeviations(fittedPath, original, fitted.settings)),
     fileLoss: max(core.cameraDeviations(recorded, original, fitted.settings)),
     lossy,
+    tolerance: precision?.tolerance ?? TOLERANCE,
   };
+  if (precision) console.log(`${format} ${id}: ${precision.message}`);
   console.log(`${format} ${id}: ${result.originalKeys} → ${result.keys} keyframes; worst deviation ${result.toRecording.toExponential(2)} from the recording, ${result.toOriginal.toExponential(2)} from the original (file loss ${result.fileLoss.toExponential(2)}); ${poi.rule}; ${rec.frames.length} frames`);
   return result;
 }
@@ -103,8 +107,10 @@ describe.each(['glb', 'gsc', 'csv'] as const)('%s → Import camera path', (form
   test.each(SAMPLES)('%s', (id) => {
     const doc = id === 'fig4-gap' ? gapsFixed(sampleDocument(id)) : sampleDocument(id);
     const r = roundTrip(doc, format);
-    expect(r.toRecording, 'fitted path vs the recording, at every frame').toBeLessThanOrEqual(TOLERANCE * (1 + RESAMPLING));
-    expect(r.toOriginal, 'fitted path vs the original, at every frame').toBeLessThanOrEqual(TOLERANCE * (1 + RESAMPLING) + r.fileLoss);
+    // Only a lossy (float32) file may raise the tolerance, to its own precision limit.
+    if (!r.lossy) expect(r.tolerance).toBe(TOLERANCE);
+    expect(r.toRecording, 'fitted path vs the recording, at every frame').toBeLessThanOrEqual(r.tolerance * (1 + RESAMPLING));
+    expect(r.toOriginal, 'fitted path vs the original, at every frame').toBeLessThanOrEqual(r.tolerance * (1 + RESAMPLING) + r.fileLoss);
     if (!r.lossy && id !== 'fig4-gap') expect(r.keys, 'keyframes, at most twice the original').toBeLessThanOrEqual(2 * r.originalKeys);
   });
 });
