@@ -20,6 +20,7 @@
  * the keyframe times, holds and eases only, so they are kept whenever those are.
  */
 import type { CameraDocument, Keyframe } from '../../headless/model/document';
+import type { HistoryReason } from '../../headless/model/history';
 import type { Core, CorePath, Gap, PathChange } from '../../headless/core/index';
 import { sampleTime, SAMPLE_STRIDE } from '../../headless/core/layout';
 import { buildTimeWarp, evenTimes, samplePlayback, type TimeWarp } from '../../headless/analysis/timing';
@@ -42,8 +43,6 @@ interface BuiltWarp {
   /** Path time of each display sample (not kept for the identity, whose times are the core's uniform grid). */
   pathTimes: Float64Array | null;
 }
-
-type Reason = 'apply' | 'update' | 'commit' | 'cancel' | 'undo' | 'redo' | 'replace';
 
 export class DisplayPath {
   /** Display samples (SAMPLE_STRIDE each) at equal playback steps, time field = playback time; null without a path. */
@@ -72,7 +71,7 @@ export class DisplayPath {
    * Brings path, warp, samples and gaps to `doc` (`count` display samples).
    * Throws the core's CoreError (the path is then dropped).
    */
-  update(doc: CameraDocument, reason: Reason, count: number): void {
+  update(doc: CameraDocument, reason: HistoryReason, count: number): void {
     this.version++;
     if (doc.keyframes.length < 2) return this.clear();
     try {
@@ -144,7 +143,7 @@ export class DisplayPath {
    * a new one. A constant-speed warp is kept during a drag (marked stale), for its
    * cancel (the path is back to what it was measured on), and while nothing moved.
    */
-  private warpFor(doc: CameraDocument, reason: Reason, count: number, change: PathChange | null | undefined): BuiltWarp {
+  private warpFor(doc: CameraDocument, reason: HistoryReason, count: number, change: PathChange | null | undefined): BuiltWarp {
     const built = this.built;
     const signature = timingSignature(doc);
     if (built && built.count === count && sameNumbers(built.signature, signature)) {

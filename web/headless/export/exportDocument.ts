@@ -26,10 +26,12 @@ import { errorMessage } from '../model/errors';
 import { bakedCsvParts, bakedJsonParts } from './baked';
 import { gltfPrecisionWarnings, writeEmbeddedGltf, writeGlb } from './gltf';
 import { gscParts, type GscOptions } from './gsc';
+import { nerfstudioParts } from './nerfstudio';
 import { sampleCount } from './pose';
+import { eyeOf } from '../model/keyframeCamera';
 
-export type ExportFormat = 'glb' | 'gltf' | 'csv' | 'json' | 'gsc';
-export const EXPORT_FORMATS: readonly ExportFormat[] = ['glb', 'gltf', 'csv', 'json', 'gsc'];
+export type ExportFormat = 'glb' | 'gltf' | 'csv' | 'json' | 'gsc' | 'nerfstudio';
+export const EXPORT_FORMATS: readonly ExportFormat[] = ['glb', 'gltf', 'csv', 'json', 'gsc', 'nerfstudio'];
 
 /**
  * What exporting needs from the core facade (web/headless/core `Core`): `samplePath`, and
@@ -50,6 +52,8 @@ export interface ExportOptions {
   scene?: Uint8Array;
   /** .gsc only: scene units → Gaia Sky internal units, origin, epoch. */
   gsc?: Omit<GscOptions, 'fps'>;
+  /** nerfstudio camera_path.json only: `render_height` in pixels (default 1080; the width follows the aspect). */
+  renderHeight?: number;
 }
 
 export interface ExportResult {
@@ -67,7 +71,7 @@ export interface ExportResult {
 }
 
 const MIME: Record<ExportFormat, string> = {
-  glb: 'model/gltf-binary', gltf: 'model/gltf+json', csv: 'text/csv', json: 'application/json', gsc: 'text/plain',
+  glb: 'model/gltf-binary', gltf: 'model/gltf+json', csv: 'text/csv', json: 'application/json', gsc: 'text/plain', nerfstudio: 'application/json',
 };
 
 /**
@@ -123,8 +127,14 @@ function needsMeasuring(doc: CameraDocument): boolean {
   return mode === 'constant-speed' || maxSpeed !== undefined;
 }
 
+/** Sampled frames, and when (playback time, seconds) the camera is at each keyframe. */
+interface SampledFrames {
+  samples: Float64Array;
+  keyTimes: number[];
+}
+
 /** The path at every frame's playback time (layout SAMPLE_STRIDE, time field = playback time); only finite cameras. */
-function sampleFrames(doc: CameraDocument, core: PathSampler, fps: number): Float64Array {
+function sampleFrames(doc: CameraDocument, core: PathSampler, fps: number): SampledFrames {
   const settings = { ...doc.settings, fps };
   if (needsMeasuring(doc) && !core.path) {
     throw new RangeError(`${doc.settings.timing.mode === 'constant-speed' ? 'settings.timing.mode "constant-speed"' : 'settings.timing.maxSpeed'} needs the core to measure the path by its imageFlowSpeed (core.path); this sampler has none`);
@@ -138,7 +148,7 @@ function sampleFrames(doc: CameraDocument, core: PathSampler, fps: number): Floa
     const times = frameTimes(doc, fps, [warp.start, warp.end]);
     const samples = warp.identity ? core.samplePath(doc.keyframes, settings, times) : samplePlayback(path ?? core, doc.keyframes, settings, warp, times);
     checkFiniteSamples(samples, doc.keyframes, warp.identity ? undefined : (u) => warp.pathTime(u));
-    return samples;
+    return { samples, keyTimes: doc.keyframes.map((_, i) => warp.playbackTimeOfKey(i)) };
   } finally {
     path?.free();
   }
@@ -152,7 +162,7 @@ function sampleFrames(doc: CameraDocument, core: PathSampler, fps: number): Floa
  */
 export function sampleExportFrames(doc: CameraDocument, core: PathSampler, fps = doc.settings.fps): Float64Array {
   checkInput(doc, fps);
-  return sampleFrames(doc, core, fps);
+  return sampleFrames(doc, core, fps).samples;
 }
 
 function checkInput(doc: CameraDocument, fps: number): void {
@@ -167,7 +177,8 @@ function checkInput(doc: CameraDocument, fps: number): void {
  */
 export function exportDocument(doc: CameraDocument, core: PathSampler, format: ExportFormat, options: ExportOptions = {}): ExportResult {
   const fps = options.fps ?? doc.settings.fps;
-  const samples = sampleExportFrames(doc, core, fps);
+  checkInput(doc, fps);
+  const { samples, keyTimes } = sampleFrames(doc, core, fps);
   const frames = sampleCount(samples);
   const base = { mimeType: MIME[format], extension: format, frames, fps };
   const gltfOptions = { aspect: doc.settings.aspect, originShift: options.originShift ?? false, ...(options.scene ? { scene: options.scene } : {}) };
@@ -190,7 +201,20 @@ export function exportDocument(doc: CameraDocument, core: PathSampler, format: E
       gscParts(samples, gsc).next();
       return { ...base, parts: () => gscParts(samples, gsc), warnings: [] };
     }
+    case 'nerfstudio': {
+      // Our keyframes in nerfstudio's `keyframes`, at the playback times the video shows them.
+      const keys = doc.keyframes.map((k, i) => ({ time: keyTimes[i]!, eye: eyeOf(k), forward: cameraForwardOf(k.eyeOffset), up: k.up, fovDeg: k.fov }));
+      const ns = { fps, aspect: doc.settings.aspect, renderHeight: options.renderHeight, keys };
+      nerfstudioParts(samples, ns).next(); // options are checked now
+      return { ...base, parts: () => nerfstudioParts(samples, ns), warnings: [] };
+    }
   }
+}
+
+/** The unit view direction of a keyframe: from the eye to the POI, −offset / |offset|. */
+function cameraForwardOf(offset: readonly [number, number, number]): [number, number, number] {
+  const n = Math.hypot(offset[0], offset[1], offset[2]);
+  return [-offset[0] / n, -offset[1] / n, -offset[2] / n];
 }
 
 /** The text of a text export (small paths and tests; a long export should be written part by part). */
@@ -235,7 +259,7 @@ export function previewExport(doc: CameraDocument, core: PathSampler, fps: numbe
     checkInput(doc, fps);
     const limit = exportLimitProblem(doc, fps);
     if (limit) return { frames, fps, problem: limit, gltf: none };
-    const samples = sampleFrames(doc, core, fps);
+    const { samples } = sampleFrames(doc, core, fps);
     return { frames: sampleCount(samples), fps, problem: null, gltf: gltfPrecisionWarnings(samples) };
   } catch (error) {
     return { frames, fps, problem: errorMessage(error), gltf: none };

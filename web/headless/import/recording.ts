@@ -14,7 +14,7 @@ export class ImportError extends Error {
   override name = 'ImportError';
 }
 
-export type RecordingFormat = 'gltf' | 'gsc' | 'csv' | 'json';
+export type RecordingFormat = 'gltf' | 'gsc' | 'csv' | 'json' | 'colmap' | 'transforms' | 'nerfstudio';
 
 export interface RecordedFrame {
   /** Seconds. */
@@ -33,6 +33,8 @@ export interface RecordedFrame {
    * rounding of the animated translations); absent when the file is exact enough to ignore.
    */
   eyePrecision?: number;
+  /** The image this camera took (captures), for messages. */
+  image?: string;
 }
 
 export interface Recording {
