@@ -4,6 +4,8 @@
 //   wasm through the TypeScript facade in Node, and three.js CatmullRomCurve3 (scripts/bench/facade.ts);
 //   the editor's re-sampling per pointer move in headless Chromium (scripts/bench/editor.mjs);
 //   the video renderer in headless Chromium (scripts/bench/render.mjs): frames per second, MB;
+//   a 10 M-point cloud's viewport frame and POI pick in headless Chromium (scripts/bench/points.mjs);
+//   Gaussian splats: a 1M-splat .spz load, a 200k-splat render (scripts/bench/splats.mjs);
 //   a publish + open round trip of a 5 MB scene through the share server (scripts/bench/publish.ts),
 //   the same on PostgreSQL + an S3 store and the publish throughput of two servers (scripts/bench/publishShared.ts).
 // The last line printed is one JSON object: milliseconds, except keys ending in _fps / _mb, ratios
@@ -64,11 +66,17 @@ Object.assign(results, await runBundled('facade'));
 console.error('bench: keyframe fitting (Import camera path) through the facade…');
 Object.assign(results, await runBundled('fit'));
 
+console.error('bench: shot generators (New shot… → Orbit, Spiral) through the facade…');
+Object.assign(results, await runBundled('shots'));
+
 if (existsSync(join(root, 'scripts', 'bench', 'editor.mjs'))) {
   console.error('bench: editor drag update in headless Chromium…');
   const editorOut = run('node', ['scripts/bench/editor.mjs']);
   Object.assign(results, JSON.parse(editorOut.trim().split('\n').pop()));
 }
+
+console.error('bench: point clouds (10 M points) in headless Chromium…');
+Object.assign(results, JSON.parse(run('node', ['scripts/bench/points.mjs']).trim().split('\n').pop()));
 
 console.error('bench: publish + open of a 5 MB scene through the share server…');
 Object.assign(results, await runBundled('publish'));
@@ -77,6 +85,11 @@ Object.assign(results, await runBundled('publishShared'));
 console.error('bench: video renderer in headless Chromium (a few minutes)…');
 Object.assign(results, JSON.parse(run('node', ['scripts/bench/render.mjs']).trim().split('\n').pop()));
 results.ratio_render_vs_render_only_720p = results.render_720p_fps / results.render_only_720p_fps;
+results.ratio_render_ssaa2_vs_720p = results.render_720p_ssaa2_fps / results.render_720p_fps;
+results.ratio_render_blur16_vs_720p = results.render_720p_blur16_fps / results.render_720p_fps;
+console.error('bench: Gaussian splats in headless Chromium (1M-splat load, 200k-splat render)…');
+Object.assign(results, JSON.parse(run('node', ['scripts/bench/splats.mjs']).trim().split('\n').pop()));
+results.ratio_splat_render_vs_render_only_720p = results.splat_render_720p_fps / results.splat_render_only_720p_fps;
 
 const ratio = results.wasm_spline_6key_200 / results.threejs_catmullrom_eye_poi_6key_200;
 results.ratio_wasm_vs_threejs_6key_200 = ratio;

@@ -9,7 +9,10 @@
 
 import { JsonScanner, type JsonPath } from './jsonScan';
 
-export type SceneFormat = 'glb' | 'gltf';
+import { checkSplatScene, type SplatSceneFormat } from './splatCheck';
+
+/** glTF (this file) or a splat/point-cloud format (splatCheck.ts). */
+export type SceneFormat = 'glb' | 'gltf' | SplatSceneFormat;
 
 /** `not-gltf`: some other kind of file; `invalid`: glTF, but broken or not self-contained. */
 export type SceneCheck = { ok: true; format: SceneFormat } | { ok: false; reason: 'not-gltf' | 'invalid'; message: string };
@@ -40,7 +43,10 @@ export async function checkScene(read: ReadAt, size: number): Promise<SceneCheck
     inspector.push(bytes);
     offset += bytes.length;
   }
-  return inspector.finish(size);
+  const verdict = inspector.finish(size);
+  if (verdict.ok || verdict.reason !== 'not-gltf') return verdict;
+  // Not glTF: a Gaussian-splat or point-cloud file? (splatCheck.ts reads only its start and end.)
+  return (await checkSplatScene(read, size)) ?? verdict;
 }
 
 /**
@@ -196,6 +202,6 @@ export class SceneInspector {
 }
 
 function notGltf(): SceneCheck {
-  return fail('The scene is neither a GLB (binary glTF) nor a glTF JSON file; only glTF 2.0 scenes can be published.', 'not-gltf');
+  return fail('The scene is neither a GLB (binary glTF) nor a glTF JSON file, nor a splat or point-cloud file (.ply, .spz, .splat, .ksplat, .sog, .pcd); only those can be published.', 'not-gltf');
 }
 

@@ -2,7 +2,7 @@
  * The rooms of the house and who may import whom (ARCHITECTURE.md, "Layers"), as a rule on
  * path prefixes:
  *
- * - `web/headless/` imports only `web/headless/` (and fflate): no DOM, canvas, WebGL, three.js
+ * - `web/headless/` imports only `web/headless/` (and fflate; fzstd for the splat checks): no DOM, canvas, WebGL, three.js
  *   or Node API — the editor, the player, the render page, the CLI and the server reuse it.
  *   (tsconfig.headless.json separately type-checks it without the DOM library, and every
  *   module is loaded in Node below.)
@@ -25,7 +25,7 @@ const ROOT = resolve(dirname(fileURLToPath(import.meta.url)), '..');
 
 const NODE = (spec: string) => spec.startsWith('node:');
 const THREE = (spec: string) => spec === 'three' || spec.startsWith('three/examples/jsm/');
-const BROWSER_PACKAGES = (spec: string) => THREE(spec) || spec === 'fflate' || spec === 'mediabunny';
+const BROWSER_PACKAGES = (spec: string) => THREE(spec) || spec === 'fflate' || spec === 'mediabunny' || spec === '@sparkjsdev/spark';
 
 interface Room {
   /** Path prefix of the room's files, from the repository root. */
@@ -43,8 +43,8 @@ const SHARED = ['web/browser/render/', 'web/browser/share/', 'web/browser/ui/'];
 
 /** The rooms, most specific prefix first. */
 const ROOMS: readonly Room[] = [
-  // fflate (zip, deflate) only for the exporters' files and share links.
-  { prefix: HEADLESS, imports: [], packages: (spec, rel) => spec === 'fflate' && rel.startsWith('web/headless/export/') },
+  // fflate for the exporters' files and share links; fflate and fzstd (SPZ v4's Zstandard streams) for the splat file checks.
+  { prefix: HEADLESS, imports: [], packages: (spec, rel) => (spec === 'fflate' && rel.startsWith('web/headless/export/')) || ((spec === 'fflate' || spec === 'fzstd') && rel.startsWith('web/headless/splat/')) },
   { prefix: 'web/browser/ui/', imports: [HEADLESS], packages: BROWSER_PACKAGES },
   { prefix: 'web/browser/render/', imports: [HEADLESS, 'web/browser/ui/'], packages: BROWSER_PACKAGES },
   { prefix: 'web/browser/share/', imports: [HEADLESS, 'web/browser/render/', 'web/browser/ui/'], packages: BROWSER_PACKAGES },

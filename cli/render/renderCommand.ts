@@ -15,6 +15,7 @@ import { sampleCount } from '../../web/headless/core/layout';
 import { formatSize } from '../../web/headless/renderOptions/renderOptions';
 import { describeProgress, formatDuration, type RenderProgress } from '../../web/headless/renderOptions/progressMeter';
 import type { PageRenderInput } from '../../web/headless/renderOptions/renderPageApi';
+import { describeLook } from '../../web/headless/renderOptions/renderLook';
 import { parseRenderArgs, RENDER_USAGE, RenderUsageError, resolveRender } from './renderArgs';
 
 export const EXIT_OK = 0;
@@ -100,16 +101,16 @@ export async function runRender(argv: readonly string[], io: RenderIo): Promise<
     io.err(`error: cannot write ${resolved.out}: ${errorMessage(e)}`);
     return EXIT_FAILURE;
   }
-  const { format, size, range, out } = resolved;
+  const { format, size, range, out, look } = resolved;
   const frames = range.last - range.first + 1;
-  const what = `${format.label} ${formatSize(size)}, frames ${range.first}–${range.last} of 0–${frameCount - 1}`;
+  const what = [`${format.label} ${formatSize(size)}`, ...describeLook(look), `frames ${range.first}–${range.last} of 0–${frameCount - 1}`].join(', ');
   io.progress(`rendering ${out}: ${what}…`, null);
   const started = Date.now();
   let bytes: number;
   try {
     bytes = await io.render(
       {
-        documentText: text, format: format.id, size, quality: args.quality, range, showPaths: args.showPaths,
+        documentText: text, format: format.id, size, quality: args.quality, range, showPaths: args.showPaths, look,
         fileName: out.split(/[\\/]/).pop()!, scenePath: args.scene ?? null, out,
       },
       (p) => io.progress(`rendering ${out}: ${describeProgress(p)}`, p.done / p.total),

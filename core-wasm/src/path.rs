@@ -16,9 +16,9 @@
 //! (wasm-bindgen's FinalizationRegistry frees a forgotten one). A failed edit
 //! leaves the handle as it was.
 
-use crate::{check_times, err, path_from, push_gap, redistributed, repair_output, uniform_times, Failure};
+use crate::{check_times, err, path_closed_from, push_gap, redistributed, repair_output, uniform_times, Failure};
 use optflowcam_core::input::{parse_key_at, MAX_KEYS, MAX_SAMPLES};
-use optflowcam_core::{measure_arc_length, speed_of_samples, CameraPath, Change, GapCache, Method, UserError, SAMPLE_STRIDE};
+use optflowcam_core::{measure_arc_length, speed_of_samples, CameraPath, Change, GapCache, UserError, SAMPLE_STRIDE};
 use wasm_bindgen::prelude::*;
 
 /// A camera path held by the core for queries and in-place edits.
@@ -31,14 +31,18 @@ pub struct PathHandle {
 
 #[wasm_bindgen]
 impl PathHandle {
-    /// Validates `keys` (`optflowcam_core::input` layout) and settings and builds the path.
+    /// Validates `keys` (`optflowcam_core::input` layout) and settings and builds the
+    /// path; `closing` > 0 closes it, joining the last keyframe back to the
+    /// first over that many seconds (`CameraPath::closed`), 0 leaves it open.
+    /// A closed path's samples, arc length, gaps, repair and redistribution
+    /// cover the closing segment (to the loop end, last time + `closing`).
     ///
     /// # Errors
-    /// Bad keyframes or settings: the keyframe and the problem.
+    /// As `sample_path`: the keyframe and the problem; a negative or non-finite `closing`.
     #[wasm_bindgen(constructor)]
-    pub fn new(keys: &[f64], method: u32, rho: f64, aspect: f64) -> Result<PathHandle, Failure> {
-        let (user, path) = path_from(keys, method, rho, aspect)?;
-        let gaps = (path.settings().0 == Method::OptFlowCam).then(|| GapCache::new(user.len() - 1));
+    pub fn new(keys: &[f64], method: u32, rho: f64, aspect: f64, closing: f64) -> Result<PathHandle, Failure> {
+        let (_, path) = path_closed_from(keys, method, rho, aspect, closing)?;
+        let gaps = path.spline().map(|spline| GapCache::new(spline.segment_count()));
         Ok(Self { path, gaps })
     }
 

@@ -132,9 +132,9 @@ function retimeCost(): { ms: number; extension: number; bound: number } {
   let peak = 0;
   for (let j = 0; j < table.startSpeeds.length; j++) peak = Math.max(peak, table.startSpeeds[j]!, table.endSpeeds[j]!);
   const timing: Timing = { mode: 'keyframes', maxSpeed: 0.5 * peak };
-  let warp = timeWarpFromTable(keys, timing, table);
+  let warp = timeWarpFromTable(keys, { timing }, table);
   const ms = medianMs(() => {
-    warp = timeWarpFromTable(keys, timing, table);
+    warp = timeWarpFromTable(keys, { timing }, table);
     warp.pathTimes(evenTimes(warp.start, warp.end, SAMPLES_PER_KEY * keys.length));
   }, { reps: 21 });
   return { ms, extension: warp.limit!.extension, bound: warp.limit!.bound.length };

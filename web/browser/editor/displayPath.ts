@@ -24,6 +24,7 @@ import type { HistoryReason } from '../../headless/model/history';
 import type { Core, CorePath, Gap, PathChange } from '../../headless/core/index';
 import { sampleTime, SAMPLE_STRIDE } from '../../headless/core/layout';
 import { buildTimeWarp, evenTimes, samplePlayback, type TimeWarp } from '../../headless/analysis/timing';
+import { pathEnd } from '../../headless/model/time';
 
 /** Display samples `first..last` (inclusive) were rewritten in place; null: the array is new. */
 export interface SamplesChange {
@@ -200,13 +201,14 @@ export class DisplayPath {
 /** Whether the path settings (what a CorePath is built for) are the same. */
 function sameSettings(a: CameraDocument, b: CameraDocument): boolean {
   const [x, y] = [a.settings, b.settings];
-  return x.method === y.method && x.rho === y.rho && x.aspect === y.aspect;
+  return x.method === y.method && x.rho === y.rho && x.aspect === y.aspect && x.loop?.closing === y.loop?.closing;
 }
 
-/** Everything but the path's shape that a warp depends on: timing mode, speed limit, and per keyframe its time, hold and eases. */
+/** Everything but the path's shape that a warp depends on: timing mode, speed limit, the path's end, and per keyframe its time, hold and eases. */
 function timingSignature(doc: CameraDocument): number[] {
   const { mode, maxSpeed } = doc.settings.timing;
-  const out = [mode === 'constant-speed' ? 1 : 0, maxSpeed ?? -1];
+  // The path's end too: a loop's end moves with its closing segment.
+  const out = [mode === 'constant-speed' ? 1 : 0, maxSpeed ?? -1, pathEnd(doc.keyframes, doc.settings)];
   for (const k of doc.keyframes) out.push(k.time, k.hold ?? 0, k.easeIn ?? 0, k.easeOut ?? 0);
   return out;
 }

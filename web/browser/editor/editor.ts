@@ -21,7 +21,7 @@
 
 import { keyframeLabels, sortedByTime, type CameraDocument, type Keyframe } from '../../headless/model/document';
 import { History, type HistoryReason } from '../../headless/model/history';
-import { playbackDuration } from '../../headless/model/time';
+import { loopClosing, playbackDuration } from '../../headless/model/time';
 import type { Preferences } from '../../headless/model/preferences';
 import { CoreError, type Core, type CorePath, type Gap } from '../../headless/core/index';
 import { checkFiniteSamples } from '../../headless/core/finiteSamples';
@@ -159,9 +159,10 @@ export class Editor {
   }
 
   /**
-   * [start, end] of playback: the time warp's (the first keyframe time to the last plus
-   * every hold and what the speed limit adds); without a path, the keyframe times plus
-   * holds; [0, 0] without keyframes.
+   * [start, end] of playback: the time warp's (the first keyframe time to the path's end —
+   * the last keyframe time or a loop's end — plus every hold and what the speed limit
+   * adds); without a path, the keyframe times (and a loop's closing) plus holds; [0, 0]
+   * without keyframes.
    */
   get playbackRange(): [number, number] {
     const keys = this.doc.keyframes;
@@ -303,7 +304,8 @@ export class Editor {
     let lo = warp.start;
     let hi = warp.end;
     if (t <= warp.pathStart) return lo;
-    if (t >= warp.pathEnd) return warp.playbackTimeOfKey(this.doc.keyframes.length - 1);
+    // The path's end: the last keyframe's arrival (before its hold), or a loop's end, where playback ends.
+    if (t >= warp.pathEnd) return loopClosing(this.doc.keyframes, this.doc.settings) === null ? warp.playbackTimeOfKey(this.doc.keyframes.length - 1) : warp.end;
     for (let i = 0; i < 60 && hi - lo > 1e-12 * (warp.end - warp.start); i++) {
       const mid = 0.5 * (lo + hi);
       if (warp.pathTime(mid) < t) lo = mid;

@@ -7,6 +7,8 @@
  * to load leaves a working editor with a clear banner and no paths.
  */
 
+import { createNewShotMenu } from './newShot/newShotMenu';
+import './newShot/newShot.css';
 import type * as THREE from 'three';
 import { createDocument, type CameraDocument } from '../../headless/model/document';
 import { Autosave } from '../../headless/model/autosave';
@@ -22,6 +24,7 @@ import { Playback } from './playback';
 import { createActions, installShortcuts, type ActionId } from './actions';
 import { Viewport } from './viewport/viewport';
 import { SceneController } from './sceneController';
+import { createPointSizeControl } from './panels/pointSizeControl';
 import { loadSceneIndex, loadSceneManifest, type SceneListing, type SceneManifest } from '../render/sceneLoading/sceneCatalog';
 import { UserFacingError } from '../ui/errorCard';
 import { asSentence, errorMessage } from '../../headless/model/errors';
@@ -123,12 +126,14 @@ async function build(host: HTMLElement): Promise<TestTargets> {
   editor.state.playhead = initial.document.keyframes[0]?.time ?? 0;
 
   // Layout shell.
-  const left = el('aside', { className: 'side side-left' });
+  // Landmarks: one banner (the toolbar inside it, a header may not be a toolbar itself), the
+  // viewport as main, two side panels told apart by name, the timeline and speed regions below.
+  const left = el('aside', { className: 'side side-left', 'aria-label': 'Keyframes' });
   const center = el('main', { className: 'center', 'aria-label': 'Viewport' });
-  const right = el('aside', { className: 'side side-right' });
-  const toolbar = el('header', { className: 'toolbar', role: 'toolbar', 'aria-label': 'Editor toolbar' });
+  const right = el('aside', { className: 'side side-right', 'aria-label': 'Keyframe and path settings' });
+  const toolbar = el('div', { className: 'toolbar', role: 'toolbar', 'aria-label': 'Editor toolbar' });
   const bottom = el('div', { className: 'bottom' });
-  const app = el('div', { className: 'app' }, toolbar, left, center, right, bottom);
+  const app = el('div', { className: 'app' }, el('header', { className: 'toolbar-banner' }, toolbar), left, center, right, bottom);
   host.textContent = '';
   host.appendChild(app);
 
@@ -153,19 +158,22 @@ async function build(host: HTMLElement): Promise<TestTargets> {
   scenes.openCameraPathFiles = (files) => void importPath.importFiles(files);
   const shots = new EditorShots(editor, viewport);
   const actions = createActions({ commands, paths, timing, playback, openScene: () => scenes.chooseFile(), io, importPath, openRenderDialog: () => openRenderDialog(app, editor, shots) });
+  const pointSize = createPointSizeControl(commands, viewport);
   const button = (id: ActionId, text = false, className?: string) => actionButton(actions.find((a) => a.id === id)!, { text, className });
 
   toolbar.append(
-    el('div', { className: 'brand' }, el('span', { className: 'brand-mark', 'aria-hidden': 'true' }), el('span', { text: 'OptFlowCam' })),
+    el('div', { className: 'brand' }, el('span', { className: 'brand-mark', 'aria-hidden': 'true' }), el('h1', { className: 'brand-name', text: 'OptFlowCam' })),
     el('label', { className: 'toolbar-field', for: 'scene-select' }, el('span', { className: 'toolbar-field-name', text: 'Scene' }), scenes.select),
     button('open-scene', true),
     scenes.fileInput,
+    pointSize.element,
     el('span', { className: 'toolbar-sep', 'aria-hidden': 'true' }),
     button('undo'),
     button('redo'),
     el('span', { className: 'toolbar-sep', 'aria-hidden': 'true' }),
     button('add-keyframe', true, 'btn-primary'),
     button('fix-gaps', true, 'btn-warning'),
+    createNewShotMenu(editor, viewport, app, center),
     el('span', { className: 'toolbar-spacer' }),
     button('import-json'),
     button('import-camera-path'),
@@ -183,7 +191,7 @@ async function build(host: HTMLElement): Promise<TestTargets> {
     button('help'),
   );
   left.append(createKeyframePanel(commands, actions));
-  right.append(createInspector(commands, timing), createInterpolationPanel(editor, paths, timing, actions), createPathPanel(editor, paths));
+  right.append(createInspector(commands, timing), createInterpolationPanel(editor, paths, timing, actions), createPathPanel(editor, paths, app));
   const timeline = createTimeline(commands, playback, actions);
   const analysis = installAnalysis(editor, viewport, actions, timeline.querySelector<HTMLElement>('[data-testid="timeline-track"]')!);
   bottom.append(timeline, analysis.panel.element, createStatusLine(editor));
@@ -226,6 +234,7 @@ async function build(host: HTMLElement): Promise<TestTargets> {
   });
   editor.onRefresh(() => {
     refreshActionButtons();
+    pointSize.refresh();
     pickHint.hidden = !editor.state.pickingPoi;
     center.classList.toggle('picking', editor.state.pickingPoi);
   });

@@ -2,11 +2,12 @@
  * Commands on playback timing — *when* the camera is where, never the path's shape: a
  * keyframe's hold, its ease in / ease out, the time to the next keyframe, "Seconds per
  * transition", the global "Ease in/out" (the first keyframe's ease out and the last
- * one's ease in) and the speed limit ("Max perceived speed"). Each is validated and is
+ * one's ease in; a loop's arrival at its end is the first keyframe's ease in) and the speed limit ("Max perceived speed"). Each is validated and is
  * one undo entry; a refused value returns its issues and changes nothing.
  */
 import { keyframeLabels, LIMITS, type Issue, type Keyframe } from '../../headless/model/document';
 import { setSegmentDuration, spaceEvenly, updateKeyframe, updateSettings } from '../../headless/model/edit';
+import { loopClosing } from '../../headless/model/time';
 import { formatSeconds } from '../ui/dom';
 import type { Editor } from './editor';
 
@@ -61,14 +62,17 @@ export class TimingCommands {
     const doc = editor.doc;
     const i = doc.keyframes.findIndex((k) => k.id === id);
     if (i < 0) return [];
-    if (i === doc.keyframes.length - 1) return [{ path: 'segment', message: 'The last keyframe has no next keyframe.' }];
+    const closing = i === doc.keyframes.length - 1;
+    if (closing && loopClosing(doc.keyframes, doc.settings) === null) return [{ path: 'segment', message: 'The last keyframe has no next keyframe.' }];
     if (!Number.isFinite(seconds) || seconds <= 0) return [{ path: 'segment', message: 'The time to the next keyframe must be a positive number of seconds.' }];
+    if (closing && doc.settings.loop?.closing === seconds) return [];
     const next = setSegmentDuration(doc, id, seconds);
     if (next === doc) return [{ path: 'segment', message: `With ${formatSeconds(seconds)} to the next keyframe the later keyframes would leave the allowed times (0 to ${LIMITS.maxTime} s).` }];
     const labels = keyframeLabels(doc.keyframes);
-    const to = labels.get(doc.keyframes[i + 1]!.id);
+    // A loop's last keyframe: its segment is the closing one, back to the first keyframe.
+    const to = labels.get(doc.keyframes[closing ? 0 : i + 1]!.id);
     editor.history.apply(`Segment ${labels.get(id)}–${to} duration`, () => next);
-    editor.setStatus(`${labels.get(id)} to ${to} now takes ${formatSeconds(seconds)}; later keyframes moved with it. Undo reverts it.`, 'success');
+    editor.setStatus(`${labels.get(id)} to ${to} now takes ${formatSeconds(seconds)}; ${closing ? 'the loop ends there' : 'later keyframes moved with it'}. Undo reverts it.`, 'success');
     return [];
   }
 
@@ -85,22 +89,32 @@ export class TimingCommands {
     return [];
   }
 
-  /** Whether the first keyframe eases out and the last one eases in (the global "Ease in/out"). */
-  get endsEased(): boolean {
+  /**
+   * The keyframe whose ease-in is the arrival at the end of playback: the last one, or for a
+   * loop the first (the loop ends at keyframe 0 again, analysis/timing.ts).
+   */
+  private arrivalKey(): Keyframe {
     const keys = this.editor.doc.keyframes;
-    return keys.length >= 2 && (keys[0]!.easeOut ?? 0) > 0 && (keys[keys.length - 1]!.easeIn ?? 0) > 0;
+    return loopClosing(keys, this.editor.doc.settings) === null ? keys[keys.length - 1]! : keys[0]!;
   }
 
-  /** "Ease in/out": eases the first keyframe out and the last one in (full strength), or removes both. */
+  /** Whether the first keyframe eases out and the end is reached eased in (the global "Ease in/out"). */
+  get endsEased(): boolean {
+    const keys = this.editor.doc.keyframes;
+    return keys.length >= 2 && (keys[0]!.easeOut ?? 0) > 0 && (this.arrivalKey().easeIn ?? 0) > 0;
+  }
+
+  /** "Ease in/out": eases the first keyframe out and the arrival at the end in (full strength), or removes both. */
   toggleEndEases(): void {
     const { editor } = this;
     const keys = editor.doc.keyframes;
     if (keys.length < 2) return editor.setStatus('Ease in/out needs at least two keyframes.', 'warning');
     const on = !this.endsEased;
-    const [first, last] = [keys[0]!, keys[keys.length - 1]!];
+    const [first, last] = [keys[0]!, this.arrivalKey()];
     const strength = on ? 1 : 0;
+    const into = last === first ? `the loop's end (${this.label(first.id)} again)` : this.label(last.id);
     editor.history.apply(on ? 'Ease in/out' : 'No ease in/out', (d) => updateKeyframe(updateKeyframe(d, first.id, { easeOut: strength }), last.id, { easeIn: strength }));
-    editor.setStatus(on ? `Playback eases out of ${this.label(first.id)} and into ${this.label(last.id)}. Undo reverts it.` : 'Playback no longer eases at the start and end. Undo reverts it.', 'success');
+    editor.setStatus(on ? `Playback eases out of ${this.label(first.id)} and into ${into}. Undo reverts it.` : 'Playback no longer eases at the start and end. Undo reverts it.', 'success');
   }
 
   /** Sets the max perceived speed (metric units per second), or removes the limit (null). */

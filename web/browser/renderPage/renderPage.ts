@@ -15,10 +15,10 @@ import { sampleExportFrames } from '../../headless/export/exportDocument';
 import { sampleCount } from '../../headless/core/layout';
 import { FrameRenderer } from '../render/frameRenderer';
 import { SHOT_BACKGROUND } from '../render/renderer';
-import { buildSampleScene } from '../render/scenes/index';
+import { loadSampleScene } from '../render/sceneLoading/sampleScene';
+import { openSceneFiles } from '../render/sceneLoading/openScene';
 import type { SceneContent } from '../render/scenes/sceneContent';
 import { buildEmptyStage } from '../render/sceneLoading/emptyStage';
-import { openGltfFiles } from '../render/sceneLoading/gltfScene';
 import { downloadBlob } from '../ui/download';
 import type { FrameSink } from '../render/shot/frameSink';
 import { MakingOfOverlay } from '../render/shot/makingOfOverlay';
@@ -27,6 +27,10 @@ import { createSink } from '../render/shot/createSink';
 import { renderFormat } from '../../headless/renderOptions/renderOptions';
 import type { PageRenderInput, PageRenderResult, RenderPageApi } from '../../headless/renderOptions/renderPageApi';
 import { renderShot } from '../render/shot/renderShot';
+import { frameLook } from '../render/shot/createSink';
+import { DEFAULT_LOOK } from '../../headless/renderOptions/renderLook';
+import { shotSamples, type ShotSamples } from '../../headless/renderOptions/shotSamples';
+import { samplePlaybackTimes } from '../../headless/export/exportDocument';
 
 declare global {
   interface Window {
@@ -54,10 +58,10 @@ async function sceneFor(doc: CameraDocument, override: PageRenderInput['scene'],
         return { path, file: new File([await response.arrayBuffer()], path.split('/').pop()!) };
       }),
     );
-    return (await openGltfFiles(files, renderer.webgl)).content;
+    return (await openSceneFiles(files, renderer.webgl)).content;
   }
   const scene = doc.scene;
-  if (scene.kind === 'sample') return buildSampleScene(scene.id);
+  if (scene.kind === 'sample') return loadSampleScene(scene.id, renderer.webgl);
   if (scene.kind === 'file') throw new Error(`the document was made for the scene file "${scene.name}"; pass it with --scene`);
   return buildEmptyStage();
 }
@@ -76,15 +80,21 @@ async function render(input: PageRenderInput, core: Awaited<ReturnType<typeof lo
     const scene = new THREE.Scene();
     scene.background = new THREE.Color(SHOT_BACKGROUND);
     scene.add(content.root);
-    renderer.setSize(input.size.width, input.size.height);
-    const request = { format: renderFormat(input.format), size: input.size, quality: input.quality, range: input.range, showPaths: input.showPaths };
+    const look = input.look ?? DEFAULT_LOOK;
+    const times = input.times;
+    const range = times ? { first: 0, last: times.length - 1 } : input.range;
+    const request = { format: renderFormat(input.format), size: input.size, quality: input.quality, range, showPaths: input.showPaths, look };
+    renderer.setSize(input.size.width, input.size.height, frameLook(request, doc.settings.aspect));
+    const shot: ShotSamples = times
+      ? { samples: samplePlaybackTimes(doc, core, Float64Array.from(times)), indices: (frame) => [frame] }
+      : shotSamples(doc, core, frames, range, look);
     const mode = input.mode ?? 'download';
     const sink = mode === 'render-only' ? new DiscardSink() : await createSink(request, doc.settings.fps);
     const started = performance.now();
-    const file = await renderShot({ renderer, stage: { scene, clip: content, overlay }, frames, range: input.range, sink, onProgress: (p) => window.__optflowcamRenderProgress?.(p) });
+    const file = await renderShot({ renderer, stage: { scene, clip: content, overlay, settle: content.settle?.bind(content) }, shot, range, sink, onProgress: (p) => window.__optflowcamRenderProgress?.(p) });
     const seconds = (performance.now() - started) / 1000;
     if (mode === 'download') downloadBlob(input.fileName, file);
-    return { frames: input.range.last - input.range.first + 1, bytes: file.size, seconds };
+    return { frames: range.last - range.first + 1, bytes: file.size, seconds };
   } finally {
     overlay?.dispose();
     content?.dispose();

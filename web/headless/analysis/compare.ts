@@ -69,7 +69,7 @@ export function compareMethods(
  * Keyframe timing without holds, eases or limit is exactly {@link compareMethods} (playback time = path time).
  */
 export function compareWithTiming(core: Core, keys: readonly Keyframe[], settings: DocumentSettings, count = DEFAULT_COMPARE_SAMPLES): MethodCurve[] {
-  if (isIdentityTiming(keys, settings.timing)) return compareMethods(core, keys, settings, count);
+  if (isIdentityTiming(keys, settings)) return compareMethods(core, keys, settings, count);
   return METHODS.map((method) => {
     const methodSettings = { ...settings, method };
     const warp = buildTimeWarp(core, keys, methodSettings);

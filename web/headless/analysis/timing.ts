@@ -4,7 +4,14 @@
  * The path (where the camera can be) is the interpolation's, its knots the keyframes'
  * `time`s; timing only decides *when* it is where, so no warp changes the path's shape.
  *
- * Playback is a sequence of **runs** and **holds**. A keyframe is a rest point when it is
+ * The timing points are the keyframes, and for a loop (settings.loop, model/time.ts
+ * `pathEnd`) one more: the **closing point** at the loop end, which is keyframe 0 again.
+ * The camera arrives there with keyframe 0's `easeIn`; keyframe 0 at the start keeps its
+ * `easeOut` and its `hold` (held at the start of playback), so on repeat the camera
+ * arrives, holds and leaves again. An open path ignores the first key's ease-in and the
+ * last key's ease-out (nothing arrives at the one, nothing leaves the other).
+ *
+ * Playback is a sequence of **runs** and **holds**. A point is a rest point when it is
  * the first or the last, or has a hold, an ease in or an ease out; a run is the motion
  * between two consecutive rest points, a hold the keyframe's `hold` seconds after the
  * camera arrives at it (the camera stands exactly at that keyframe). In a run from path
@@ -12,18 +19,20 @@
  * its ease (ease.ts `runEase`: the start key's ease-out and the end key's ease-in):
  * - `keyframes`: t = t0 + (t1 − t0) · e(x), P = t1 − t0;
  * - `constant-speed`: t = S⁻¹(S(t0) + e(x) · (S(t1) − S(t0))), S the metric arc length
- *   (arcLength.ts), P = D · ΔS / L with D = last − first key time and L the path's metric
- *   length — the image-flow speed is L / D everywhere outside eases;
+ *   (arcLength.ts), P = D · ΔS / L with D = path end − first key time and L the path's
+ *   metric length — the image-flow speed is L / D everywhere outside eases;
  * - with `maxSpeed`, x runs through a piecewise-linear clock that slows the run where
  *   its speed would exceed the limit (speedLimit.ts): P grows by what the limit needs.
- * Playback starts at the first key time and ends at the last key time plus every hold
- * (plus the limit's extension). Keyframe timing without holds, eases and limit is the
- * exact identity: pathTime(u) === u. A version-2 "Ease in/out" is one run with both
- * strengths 1: the same smootherstep, bit for bit (migrate.ts).
+ * Playback starts at the first key time and ends at the path's end (the last key time, or
+ * the loop end) plus every hold (plus the limit's extension). Keyframe timing without
+ * holds, eases and limit is the exact identity: pathTime(u) === u. A version-2 "Ease
+ * in/out" is one run with both strengths 1 (a loop: key 0's ease-out and ease-in): the same
+ * smootherstep over [first key, path end], bit for bit (migrate.ts).
  */
 import type { Core, CorePath } from '../core/index';
 import { sampleOffset } from '../core/layout';
 import type { DocumentSettings, Keyframe, Timing } from '../model/document';
+import { loopClosing } from '../model/time';
 import { arcLengthAt, measureArcLength, timeAtArcLength, type ArcLengthTable, type PathMeasurer } from './arcLength';
 import { runEase, type RunEase } from './ease';
 import { limitRun, type LimitedClock } from './speedLimit';
@@ -47,9 +56,9 @@ export interface TimeWarp {
   readonly measured: boolean;
   /** Playback start, seconds: the first keyframe time. */
   readonly start: number;
-  /** Playback end, seconds: the last keyframe time plus every hold and the limit's extension. */
+  /** Playback end, seconds: the path's end plus every hold and the limit's extension. */
   readonly end: number;
-  /** First and last keyframe time (the path's own time range), seconds. */
+  /** First keyframe time and the path's end (the last keyframe time, or a loop's end): the path's own time range, seconds. */
   readonly pathStart: number;
   readonly pathEnd: number;
   /** Metric length of the path (metric units); 0 when not measured or fewer than 2 keys. */
@@ -87,28 +96,59 @@ export function buildTimeWarp(core: PathMeasurer | CorePath | null, keys: readon
   if (needsTable && !core) {
     throw new RangeError(`${timing.mode === 'constant-speed' ? 'constant-speed timing' : 'a speed limit'} needs the core to measure the path`);
   }
-  return timeWarpFromTable(keys, timing, needsTable && core ? measureArcLength(core, keys, settings) : null);
+  return timeWarpFromTable(keys, settings, needsTable && core ? measureArcLength(core, keys, settings) : null);
 }
 
+/** The settings a warp depends on besides the keyframes: the timing, and the loop's closing segment. */
+export type WarpSettings = Pick<DocumentSettings, 'timing' | 'loop'>;
+
 /** {@link buildTimeWarp} with the arc length already measured (`table` may be null when neither constant speed nor a limit needs it). */
-export function timeWarpFromTable(keys: readonly Keyframe[], timing: Timing, table: ArcLengthTable | null): TimeWarp {
-  const start = keys[0]?.time ?? 0;
-  const last = keys[keys.length - 1]?.time ?? start;
+export function timeWarpFromTable(keys: readonly Keyframe[], settings: WarpSettings, table: ArcLengthTable | null): TimeWarp {
+  const timing = settings.timing;
+  const points = timingPoints(keys, settings);
+  const start = points[0]?.time ?? 0;
+  const end = points[points.length - 1]?.time ?? start;
   const measured = table !== null && table.total > 0 && keys.length >= 2;
   const mode = timing.mode === 'constant-speed' && measured ? 'constant-speed' : 'keyframes';
   const limit = measured && timing.maxSpeed !== undefined ? timing.maxSpeed : undefined;
-  if (mode === 'keyframes' && limit === undefined && !hasHoldsOrEases(keys)) return identityWarp(keys, start, last);
-  return runWarp(keys, { mode, ...(limit === undefined ? {} : { maxSpeed: limit }) }, measured ? table : null);
+  if (mode === 'keyframes' && limit === undefined && !points.some(restsOrEases)) return identityWarp(keys, start, end);
+  return runWarp(keys, points, { mode, ...(limit === undefined ? {} : { maxSpeed: limit }) }, measured ? table : null);
 }
 
-/** Whether any keyframe holds or eases. */
-export function hasHoldsOrEases(keys: readonly Keyframe[]): boolean {
-  return keys.some((k) => !!k.hold || !!k.easeIn || !!k.easeOut);
+/** Whether any keyframe holds or eases where it counts (an open path's first ease-in and last ease-out do not). */
+export function hasHoldsOrEases(keys: readonly Keyframe[], settings: Pick<DocumentSettings, 'loop'>): boolean {
+  return timingPoints(keys, settings).some(restsOrEases);
 }
 
-/** Whether `timing` with `keys` is the identity warp (keyframe timing, no limit, no holds or eases): playback time is path time. */
-export function isIdentityTiming(keys: readonly Keyframe[], timing: Timing): boolean {
-  return timing.mode === 'keyframes' && timing.maxSpeed === undefined && !hasHoldsOrEases(keys);
+/** Whether `settings.timing` with `keys` is the identity warp (keyframe timing, no limit, no holds or eases): playback time is path time. */
+export function isIdentityTiming(keys: readonly Keyframe[], settings: WarpSettings): boolean {
+  return settings.timing.mode === 'keyframes' && settings.timing.maxSpeed === undefined && !hasHoldsOrEases(keys, settings);
+}
+
+/** A timing point: a keyframe, or a loop's closing point (module docs), with the holds and eases that count. */
+interface TimingPoint {
+  readonly time: number;
+  readonly hold: number;
+  readonly easeIn: number;
+  readonly easeOut: number;
+}
+
+/** The keyframes as timing points, plus a loop's closing point (keyframe 0 again at the loop end, with its ease-in). */
+function timingPoints(keys: readonly Keyframe[], settings: Pick<DocumentSettings, 'loop'>): TimingPoint[] {
+  const n = keys.length;
+  const closing = loopClosing(keys, settings);
+  const points: TimingPoint[] = keys.map((k, i) => ({
+    time: k.time,
+    hold: k.hold ?? 0,
+    easeIn: i === 0 ? 0 : (k.easeIn ?? 0),
+    easeOut: i === n - 1 && closing === null ? 0 : (k.easeOut ?? 0),
+  }));
+  if (closing !== null) points.push({ time: keys[n - 1]!.time + closing, hold: 0, easeIn: keys[0]!.easeIn ?? 0, easeOut: 0 });
+  return points;
+}
+
+function restsOrEases(p: TimingPoint): boolean {
+  return p.hold > 0 || p.easeIn > 0 || p.easeOut > 0;
 }
 
 /** `count` playback times from `start` to `end`, equally spaced, both ends exact (count ≥ 2; 1 gives start). */
@@ -132,6 +172,7 @@ export function samplePlayback(core: Pick<Core, 'samplePath'> | CorePath, keys: 
   return samples;
 }
 
+/** Keyframe timing without holds, eases or limit over [start, end] (end: the path's end). */
 function identityWarp(keys: readonly Keyframe[], start: number, end: number): TimeWarp {
   const keyTime = (i: number) => keys[checkedIndex(keys, i)]!.time;
   return {
@@ -152,8 +193,9 @@ function identityWarp(keys: readonly Keyframe[], start: number, end: number): Ti
   };
 }
 
-/** One run of motion between two rest keyframes (module docs). */
+/** One run of motion between two rest points (module docs). */
 interface Run {
+  /** Its first and last timing point. */
   first: number;
   last: number;
   t0: number;
@@ -169,46 +211,45 @@ interface Run {
   clock: LimitedClock | null;
 }
 
-function isRest(keys: readonly Keyframe[], i: number): boolean {
-  const k = keys[i]!;
-  return i === 0 || i === keys.length - 1 || !!k.hold || !!k.easeIn || !!k.easeOut;
+function isRest(points: readonly TimingPoint[], i: number): boolean {
+  return i === 0 || i === points.length - 1 || restsOrEases(points[i]!);
 }
 
-function runWarp(keys: readonly Keyframe[], timing: Timing, table: ArcLengthTable | null): TimeWarp {
-  const n = keys.length;
-  const start = keys[0]?.time ?? 0;
-  const pathEnd = keys[n - 1]?.time ?? start;
+function runWarp(keys: readonly Keyframe[], points: readonly TimingPoint[], timing: Timing, table: ArcLengthTable | null): TimeWarp {
+  const m = points.length;
+  const start = points[0]?.time ?? 0;
+  const pathEnd = points[m - 1]?.time ?? start;
   const span = pathEnd - start;
   const constant = timing.mode === 'constant-speed' && table !== null;
   const total = table?.total ?? 0;
   const runs: Run[] = [];
-  const runOfKey = new Int32Array(n);
-  const hold = (i: number) => keys[i]!.hold ?? 0;
+  const runOfPoint = new Int32Array(m);
+  const hold = (i: number) => points[i]!.hold;
   // Playback time offset of everything after a hold or a slowed run.
   let shift = hold(0);
   let extension = 0;
   let first = 0;
-  for (let i = 1; i < n; i++) {
-    if (!isRest(keys, i)) continue;
-    const t0 = keys[first]!.time;
-    const t1 = keys[i]!.time;
+  for (let i = 1; i < m; i++) {
+    if (!isRest(points, i)) continue;
+    const t0 = points[first]!.time;
+    const t1 = points[i]!.time;
     // Arc length at the run's ends (exactly 0 and L at the path's ends).
     const s0 = table ? arcLengthAt(table, t0) : 0;
     const s1 = table ? arcLengthAt(table, t1) : 0;
     const offset = constant ? span * (s0 / total) : t0 - start;
     const base = constant ? span * ((s1 - s0) / total) : t1 - t0;
-    const ease = runEase(keys[first]!.easeOut ?? 0, keys[i]!.easeIn ?? 0);
+    const ease = runEase(points[first]!.easeOut, points[i]!.easeIn);
     const clock = table && timing.maxSpeed !== undefined && base > 0
       ? limitRun({ mode: constant ? 'constant-speed' : 'keyframes', t0, t1, s0, s1, base, ease }, table, timing.maxSpeed)
       : null;
     const duration = clock ? clock.duration : base;
     runs.push({ first, last: i, t0, t1, s0, s1, u0: start + offset + shift, base, duration, ease, clock });
-    for (let k = first; k < i; k++) runOfKey[k] = runs.length - 1;
+    for (let k = first; k < i; k++) runOfPoint[k] = runs.length - 1;
     shift += hold(i) + (duration - base);
     extension += duration - base;
     first = i;
   }
-  runOfKey[n - 1] = runs.length - 1;
+  runOfPoint[m - 1] = runs.length - 1;
   const end = pathEnd + shift;
   const runEnd = (r: Run) => r.u0 + r.duration;
 
@@ -221,7 +262,7 @@ function runWarp(keys: readonly Keyframe[], timing: Timing, table: ArcLengthTabl
   };
   const pathTime = (u: number): number => {
     if (runs.length === 0 || !(u > runs[0]!.u0)) return start;
-    // The last run starting at or before u; past its end the camera holds at its last key.
+    // The last run starting at or before u; past its end the camera holds at its last point.
     let lo = 0;
     let hi = runs.length - 1;
     while (lo < hi) {
@@ -232,14 +273,15 @@ function runWarp(keys: readonly Keyframe[], timing: Timing, table: ArcLengthTabl
     const r = runs[lo]!;
     return u >= runEnd(r) ? r.t1 : pathTimeInRun(r, u);
   };
+  /** Playback time at which the camera arrives at timing point `i`. */
   const arrival = (i: number): number => {
-    checkedIndex(keys, i);
-    if (n < 2 || i === 0) return start;
-    const r = runs[runOfKey[i]!]!;
+    if (m < 2 || i === 0) return start;
+    const r = runs[runOfPoint[i]!]!;
     if (i === r.first) return r.u0 - hold(i);
-    if (i === n - 1) return runEnd(r);
-    // A key inside a run: the x at which the run reaches it.
-    const y = constant ? (r.s1 > r.s0 ? (arcLengthAt(table, keys[i]!.time) - r.s0) / (r.s1 - r.s0) : 0) : (keys[i]!.time - r.t0) / (r.t1 - r.t0);
+    if (i === m - 1) return runEnd(r);
+    // A point inside a run: the x at which the run reaches it.
+    const t = points[i]!.time;
+    const y = constant ? (r.s1 > r.s0 ? (arcLengthAt(table, t) - r.s0) / (r.s1 - r.s0) : 0) : (t - r.t0) / (r.t1 - r.t0);
     const x = r.ease.inverse(y);
     return r.u0 + (r.clock ? r.clock.wAt(x) : x * r.base);
   };
@@ -256,9 +298,9 @@ function runWarp(keys: readonly Keyframe[], timing: Timing, table: ArcLengthTabl
     limit: timing.maxSpeed === undefined ? null : { maxSpeed: timing.maxSpeed, extension, bound },
     pathTime,
     pathTimes: (us) => us.map(pathTime),
-    playbackTimeOfKey: arrival,
-    leaveTimeOfKey: (i) => arrival(i) + hold(i),
-    retimable: (i) => !constant && timing.maxSpeed === undefined && (isRest(keys, checkedIndex(keys, i)) || runs[runOfKey[i]!]!.ease.identity),
+    playbackTimeOfKey: (i) => arrival(checkedIndex(keys, i)),
+    leaveTimeOfKey: (i) => arrival(checkedIndex(keys, i)) + hold(i),
+    retimable: (i) => !constant && timing.maxSpeed === undefined && (isRest(points, checkedIndex(keys, i)) || runs[runOfPoint[i]!]!.ease.identity),
   };
 }
 

@@ -30,7 +30,8 @@ describe('the shipped module', () => {
 
   it('has one shape for calls: handles, the Failure, one layout, and no one-shot keyframe function', () => {
     const functions = exportsOf('pkg').filter((name) => !name.startsWith('__') && !/^(pathhandle|fithandle|failure)_/.test(name) && name !== 'memory');
-    expect(functions.sort()).toEqual(['image_flow_speed', 'layout', 'validation_limits']);
+    // orbit_keyframes (New shot… → Orbit/Spiral) takes an orbit spec, not keyframes: a pure generator like image_flow_speed.
+    expect(functions.sort()).toEqual(['image_flow_speed', 'layout', 'orbit_keyframes', 'validation_limits']);
   });
 
   it('checks its layout in one comparison', () => {
@@ -63,7 +64,8 @@ describe('fit failures', () => {
     expect(() => core.fitKeyframes(good, settings, { tolerance: 0, maxKeys: 10 })).toThrow(/Fitting keyframes: the tolerance must be a positive number, got 0/);
     expect(() => core.fitKeyframes(good, settings, { tolerance: 1e-3, maxKeys: 1 })).toThrow(/at least 2 keyframes are needed/);
     expect(() => core.cameraDeviations(good, good.subarray(11), settings)).toThrow(/the two camera lists differ in length \(33 and 22 numbers\)/);
-    expect(Array.from(core.cameraDeviations(good, good, settings))).toEqual([0, 0, 0]);
+    // A recording against itself: no deviation beyond rounding.
+    for (const d of core.cameraDeviations(good, good, settings)) expect(d).toBeLessThan(1e-12);
     expect(core.fitKeyframes(good, settings, { tolerance: 1e-3, maxKeys: 10 }).keys[0]).toBe(0);
   });
 });

@@ -16,12 +16,14 @@ import { errorMessage } from '../model/errors';
 import { call, CoreError } from './coreError';
 import { GAP_STRIDE, KEY_STRIDE, MSR_STRIDE, SAMPLE_STRIDE } from './layout';
 import { cameraDeviations, FIT_HEADER, fitKeyframes, RECORDED_STRIDE, type FitOptions, type KeyframeFit } from './fit';
-import { CorePath } from './path';
+import { closingOf, CorePath } from './path';
+import { orbitKeyframes, type OrbitKeyframes, type OrbitSpec } from './orbit';
 import { ALPHA, METHOD_CODE, packKeys, unpackFix, unpackGaps, type Gap, type GapFix } from './records';
 
 export { GAP_STRIDE, KEY, KEY_STRIDE, MSR_STRIDE, SAMPLE, SAMPLE_STRIDE } from './layout';
 export { CoreError } from './coreError';
 export { CorePath, type ArcLengthTable, type PathChange } from './path';
+export { ORBIT_TOLERANCE, type OrbitKeyframes, type OrbitSpec } from './orbit';
 export { packKey, packKeys, type Gap, type GapFix, type GapLevel, type InsertedKey } from './records';
 export { DEFAULT_FIT_TOLERANCE, packRecorded, RECORDED, RECORDED_STRIDE, type FitOptions, type KeyframeFit, type RecordedCameraView } from './fit';
 
@@ -61,7 +63,10 @@ export interface Core {
   fitKeyframes(recorded: Float64Array, settings: Pick<Settings, 'rho' | 'aspect'>, options: FitOptions): KeyframeFit;
   /** Deviation (metric units, as the fit measures it) of each camera of `a` from the same camera of `b`. */
   cameraDeviations(a: Float64Array, b: Float64Array, settings: Pick<Settings, 'rho' | 'aspect'>): Float64Array;
+  /** Orbit or spiral keyframes, the fewest within the tolerance of the ideal curve (web/headless/core/orbit.ts). */
+  orbitKeyframes(spec: OrbitSpec): OrbitKeyframes;
 }
+
 
 /** The strides the facade reads, in the order of the core's `layout()`: the one layout check. */
 export const LAYOUT = Object.freeze([KEY_STRIDE, SAMPLE_STRIDE, GAP_STRIDE, MSR_STRIDE, RECORDED_STRIDE, FIT_HEADER]);
@@ -72,9 +77,9 @@ export function layoutMismatch(layout: readonly number[]): string | null {
 }
 
 /** Runs `query` on a path handle of `keys` built for it alone, then frees it: build → query → free. */
-function once<T>(what: string, keys: readonly Keyframe[], method: number, s: Pick<Settings, 'rho' | 'aspect'>, query: (handle: wasm.PathHandle) => T): T {
+function once<T>(what: string, keys: readonly Keyframe[], method: number, s: Pick<Settings, 'rho' | 'aspect' | 'loop'>, query: (handle: wasm.PathHandle) => T): T {
   return call(what, () => {
-    const handle = new wasm.PathHandle(packKeys(keys), method, s.rho, s.aspect);
+    const handle = new wasm.PathHandle(packKeys(keys), method, s.rho, s.aspect, closingOf(keys, s));
     try {
       return query(handle);
     } finally {
@@ -99,6 +104,7 @@ function makeCore(): Core {
     redistributeTimes: (keys, s, p) => once('Redistributing times', keys, spline, s, (h) => Array.from(h.redistribute_times(ALPHA[p]))),
     findGaps: (keys, s) => once('Finding gaps', keys, spline, s, (h) => unpackGaps(h.gaps())),
     fixGaps: (keys, s) => once('Fixing gaps', keys, spline, s, (h) => unpackFix(h.fix_gaps())),
+    orbitKeyframes: (spec) => call('Making the orbit', () => orbitKeyframes(spec)),
     imageFlowSpeed: (samples) => call('Measuring speed', () => wasm.image_flow_speed(samples)),
     fitKeyframes: (recorded, s, options) => call('Fitting keyframes', () => fitKeyframes(recorded, s, options)),
     cameraDeviations: (a, b, s) => call('Comparing cameras', () => cameraDeviations(a, b, s)),

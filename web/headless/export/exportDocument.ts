@@ -4,7 +4,9 @@
  *
  * Frames: frame i is at `first key time + i / fps`, for i = 0 … floor(playback duration·fps);
  * the end is exported only when it falls on a frame. Playback lasts from the first keyframe
- * time to the last plus every hold (and what a speed limit adds: the warp's end).
+ * time to the path's end plus every hold (and what a speed limit adds: the warp's end); the
+ * path's end is the last keyframe time, or a loop's end, which is never exported (it is the
+ * first frame again: a loop's frames stop one step before it, model/time.ts `framesAt`).
  *
  * Timing: frame times are *playback* times. The document's timing (constant perceived speed,
  * holds, eases, the speed limit; web/headless/analysis/timing.ts) maps each to the path time that is
@@ -18,11 +20,11 @@
  * samples are checked before writing: no export ever holds a non-finite number.
  */
 import type { CameraDocument, Keyframe, Settings } from '../model/document';
-import { playbackDuration } from '../model/time';
 import { buildTimeWarp, samplePlayback } from '../analysis/timing';
 import type { Core } from '../core/index';
 import { checkFiniteSamples } from '../core/finiteSamples';
 import { errorMessage } from '../model/errors';
+import { framesAt, playbackDuration } from '../model/time';
 import { bakedCsvParts, bakedJsonParts } from './baked';
 import { gltfPrecisionWarnings, writeEmbeddedGltf, writeGlb } from './gltf';
 import { gscParts, type GscOptions } from './gsc';
@@ -85,21 +87,20 @@ export class ExportLimitError extends RangeError {
   override name = 'ExportLimitError';
 }
 
-/** Playback [start, end] of `doc` as the document states it: first keyframe time to the last plus every hold (a speed limit's extension needs the warp). */
+/** Playback [start, end] of `doc` as the document states it: first keyframe time to the path's end (a loop's end) plus every hold (a speed limit's extension needs the warp). */
 function statedRange(doc: CameraDocument): [number, number] {
   const first = doc.keyframes[0]?.time ?? 0;
   return [first, first + playbackDuration(doc)];
 }
 
 /**
- * Frames an export of `doc` at `fps` writes: floor(playback duration·fps) + 1, 0 with fewer
- * than 2 keyframes. Playback is `range` (the time warp's [start, end]) or the document's
- * stated range (keyframe times plus holds).
+ * Frames an export of `doc` at `fps` writes: floor(playback duration·fps) + 1 (a loop:
+ * ceil(playback duration·fps), its end being its first frame again), 0 with fewer than 2
+ * keyframes (model/time.ts `framesAt`). Playback is `range` (the time warp's [start, end])
+ * or the document's stated range (keyframe times, a loop's closing and every hold).
  */
 export function exportFrameCount(doc: CameraDocument, fps: number, range: readonly [number, number] = statedRange(doc)): number {
-  if (doc.keyframes.length < 2) return 0;
-  // The tolerance keeps a last key that lies on a frame despite rounding (e.g. 0.1·30).
-  return Math.floor((range[1] - range[0]) * fps + 1e-9) + 1;
+  return doc.keyframes.length < 2 ? 0 : framesAt(doc, fps, range[1] - range[0]);
 }
 
 /** Why an export of `doc` at `fps` is refused for its size, or null when it fits (range as for {@link exportFrameCount}). */
@@ -135,17 +136,32 @@ interface SampledFrames {
 
 /** The path at every frame's playback time (layout SAMPLE_STRIDE, time field = playback time); only finite cameras. */
 function sampleFrames(doc: CameraDocument, core: PathSampler, fps: number): SampledFrames {
+  return sampleTimes(doc, core, fps, null);
+}
+
+/**
+ * The camera at any playback `times` (seconds, within playback: the first keyframe time to
+ * the warp's end), with the document's timing as for its frames: the motion-blur sub-frames
+ * of the video renderer. Throws as {@link sampleExportFrames}.
+ */
+export function samplePlaybackTimes(doc: CameraDocument, core: PathSampler, times: Float64Array): Float64Array {
+  checkInput(doc, doc.settings.fps);
+  return sampleTimes(doc, core, doc.settings.fps, times).samples;
+}
+
+/** The path at playback `given` times, or at every frame's (null: {@link frameTimes} over the warp's range). */
+function sampleTimes(doc: CameraDocument, core: PathSampler, fps: number, given: Float64Array | null): SampledFrames {
   const settings = { ...doc.settings, fps };
   if (needsMeasuring(doc) && !core.path) {
     throw new RangeError(`${doc.settings.timing.mode === 'constant-speed' ? 'settings.timing.mode "constant-speed"' : 'settings.timing.maxSpeed'} needs the core to measure the path by its imageFlowSpeed (core.path); this sampler has none`);
   }
   // The frame count is checked before the core builds anything (for a speed limit, again on the warp's range).
-  frameTimes(doc, fps);
+  if (!given) frameTimes(doc, fps);
   // One path in the core for the measurement and every frame.
   const path = needsMeasuring(doc) ? core.path!(doc.keyframes, settings) : null;
   try {
     const warp = buildTimeWarp(path, doc.keyframes, settings);
-    const times = frameTimes(doc, fps, [warp.start, warp.end]);
+    const times = given ?? frameTimes(doc, fps, [warp.start, warp.end]);
     const samples = warp.identity ? core.samplePath(doc.keyframes, settings, times) : samplePlayback(path ?? core, doc.keyframes, settings, warp, times);
     checkFiniteSamples(samples, doc.keyframes, warp.identity ? undefined : (u) => warp.pathTime(u));
     return { samples, keyTimes: doc.keyframes.map((_, i) => warp.playbackTimeOfKey(i)) };

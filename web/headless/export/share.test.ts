@@ -1,6 +1,6 @@
 import { describe, expect, test } from 'vitest';
 import { deflateSync } from 'fflate';
-import { parseDocument } from '../model/document';
+import { DOCUMENT_VERSION, parseDocument } from '../model/document';
 import { bytesToBase64Url } from './base64';
 import {
   decodeShareFragment, encodeShareFragment, encodeShareLink, isShareFragment, MAX_FRAGMENT_CHARS, MAX_INFLATED_BYTES,
@@ -117,7 +117,7 @@ describe('links from the version-1 editor', () => {
     ]);
     const r = decodeShareFragment(fragmentOf(deflateText(JSON.stringify(v1))));
     if (!r.ok) throw new Error(r.message);
-    expect(r.document.version).toBe(2);
+    expect(r.document.version).toBe(DOCUMENT_VERSION);
     expect(r.document.keyframes.map((k) => [k.id, k.poi, k.eyeOffset])).toEqual([['k1', [0, 0, 0], [0, 2, 8]], ['k2', [5, 0, 0], [1, 1, 2]]]);
   });
 });

@@ -79,24 +79,41 @@ function withKeyTiming(k: Keyframe, timing: KeyTiming): Keyframe {
 
 /**
  * Sets the time from keyframe `id` to the next one to `seconds` (> 0) by moving every
- * later keyframe by the same amount, so the other segments keep their durations. The
- * input document when `id` is the last keyframe, unknown, or the times would leave the
- * allowed range.
+ * later keyframe by the same amount, so the other segments keep their durations (a loop's
+ * closing segment too: its end moves with the last keyframe). In a loop (settings.loop)
+ * the last keyframe's segment is the closing one, back to the first keyframe. The input
+ * document when `id` is the last keyframe of an open path, unknown, or the times would
+ * leave the allowed range.
  */
 export function setSegmentDuration(doc: CameraDocument, id: string, seconds: number): CameraDocument {
   const keys = doc.keyframes;
   const i = keys.findIndex((k) => k.id === id);
-  if (i < 0 || i >= keys.length - 1 || !(seconds > 0) || !Number.isFinite(seconds)) return doc;
+  if (i < 0 || !(seconds > 0) || !Number.isFinite(seconds)) return doc;
+  if (i === keys.length - 1) return doc.settings.loop && keys.length >= 2 && seconds <= LIMITS.maxTime ? withClosing(doc, seconds) : doc;
   const delta = keys[i]!.time + seconds - keys[i + 1]!.time;
   return setKeyframeTimes(doc, keys.map((k, j) => (j === i + 1 ? keys[i]!.time + seconds : j > i ? k.time + delta : k.time)));
 }
 
-/** Keyframe times `seconds` apart from the first keyframe's (nerfstudio's "seconds per transition"); the input document when they would leave the range. */
+/**
+ * Keyframe times `seconds` apart from the first keyframe's (nerfstudio's "seconds per
+ * transition"; a loop's closing segment takes `seconds` too); the input document when they
+ * would leave the range.
+ */
 export function spaceEvenly(doc: CameraDocument, seconds: number): CameraDocument {
   const keys = doc.keyframes;
   if (keys.length < 2 || !(seconds > 0) || !Number.isFinite(seconds)) return doc;
   const first = keys[0]!.time;
-  return setKeyframeTimes(doc, keys.map((_, i) => first + i * seconds));
+  const times = keys.map((_, i) => first + i * seconds);
+  const next = setKeyframeTimes(doc, times);
+  if (!doc.settings.loop) return next;
+  // setKeyframeTimes refuses by returning its input; the same times give it back too.
+  const refused = next === doc && keys.some((k, i) => k.time !== times[i]);
+  return refused || seconds > LIMITS.maxTime ? doc : withClosing(next, seconds);
+}
+
+/** The document with its loop's closing segment `seconds` long (a loop only; see model/loop.ts). */
+function withClosing(doc: CameraDocument, seconds: number): CameraDocument {
+  return doc.settings.loop?.closing === seconds ? doc : { ...doc, settings: { ...doc.settings, loop: { closing: seconds } } };
 }
 
 /** Removes one keyframe. */
@@ -131,14 +148,21 @@ export function setKeyframeTimes(doc: CameraDocument, times: readonly number[]):
   return checked(doc, withKeyframes(doc, doc.keyframes.map((k, i) => (k.time === times[i] ? k : { ...k, time: times[i]! }))));
 }
 
-/** Scales all times about the first keyframe so that last − first = `newDuration` (seconds, > 0). */
+/**
+ * Scales all times about the first keyframe so that last − first = `newDuration`
+ * (seconds, > 0); a loop (settings.loop) scales its closing segment too, so the loop
+ * end lands at first + `newDuration`.
+ */
 export function scaleDuration(doc: CameraDocument, newDuration: number): CameraDocument {
   const keys = doc.keyframes;
   if (keys.length < 2 || !(newDuration > 0) || !Number.isFinite(newDuration)) return doc;
   const first = keys[0]!.time;
-  const factor = newDuration / (keys[keys.length - 1]!.time - first);
-  const times = keys.map((k, i) => (i === keys.length - 1 ? first + newDuration : first + (k.time - first) * factor));
-  return setKeyframeTimes(doc, times);
+  const closing = doc.settings.loop?.closing;
+  const factor = newDuration / (keys[keys.length - 1]!.time + (closing ?? 0) - first);
+  const times = keys.map((k, i) => (i === keys.length - 1 && closing === undefined ? first + newDuration : first + (k.time - first) * factor));
+  const next = setKeyframeTimes(doc, times);
+  if (next === doc || closing === undefined) return next;
+  return { ...next, settings: { ...next.settings, loop: { closing: first + newDuration - times[times.length - 1]! } } };
 }
 
 /**

@@ -162,7 +162,9 @@ function isCoordinate(v: unknown): v is [number, number, number] {
 /**
  * Version 2 → 3: the global ease moves onto the keyframes. `settings.timing.ease`
  * "in-out" becomes `easeOut: 1` on the first keyframe (by time) and `easeIn: 1` on the
- * last; "none" (or no timing) adds nothing. The `ease` field is dropped either way.
+ * last — for a loop (`settings.loop`, kept) `easeIn: 1` on the first keyframe too, whose
+ * ease-in is the arrival at the loop end (analysis/timing.ts), so the one eased run still
+ * spans [first key, loop end]; "none" (or no timing) adds nothing. The `ease` field is dropped either way.
  * Anything that is not a version-2 shape (no timing object, keyframes without valid
  * times) is left as it is for validation to report; an unknown `ease` value is kept so
  * that validation names it.
@@ -181,6 +183,11 @@ function fromVersion2(input: unknown): unknown {
   // First and last by time; the first index among equal times (validation reports those).
   const first = timed.reduce((a, b) => (b.time < a.time ? b : a)).i;
   const last = timed.reduce((a, b) => (b.time > a.time ? b : a)).i;
-  const keyframes = keys.map((k, i) => (i === first ? { ...(k as object), easeOut: 1 } : i === last ? { ...(k as object), easeIn: 1 } : k));
+  // A loop arrives at its end, keyframe 0 again: the closing point takes the first keyframe's ease-in.
+  const arrival = isPlainObject(settings.loop) ? first : last;
+  const keyframes = keys.map((k, i) => {
+    if (i !== first && i !== arrival) return k;
+    return { ...(k as object), ...(i === first ? { easeOut: 1 } : {}), ...(i === arrival ? { easeIn: 1 } : {}) };
+  });
   return { ...migrated, keyframes };
 }

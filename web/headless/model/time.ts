@@ -2,17 +2,28 @@
  * Time on the timeline, in seconds. Frames are at integer multiples of 1/fps:
  * frame n is at time n / fps, and time t belongs to frame round(t · fps).
  */
-import type { CameraDocument } from './schema';
+import type { CameraDocument, Keyframe, Settings } from './schema';
 
 /** A time within this many frames of a frame boundary counts as on it (absorbs float noise such as 0.1 · 30). */
 export const ON_FRAME_TOLERANCE = 1e-6;
 
 export type TimeRange = readonly [start: number, end: number];
 
-/** Last − first keyframe time, seconds; 0 with fewer than 2 keyframes. */
+/** The closing segment's duration of a closed path (settings.loop with ≥ 2 keyframes), else null. */
+export function loopClosing(keys: readonly Keyframe[], settings: Pick<Settings, 'loop'>): number | null {
+  return keys.length >= 2 && settings.loop ? settings.loop.closing : null;
+}
+
+/** Where the path ends, seconds: the last keyframe time, or a loop's end (last + closing); 0 without keyframes. */
+export function pathEnd(keys: readonly Keyframe[], settings: Pick<Settings, 'loop'>): number {
+  if (keys.length === 0) return 0;
+  return keys[keys.length - 1]!.time + (loopClosing(keys, settings) ?? 0);
+}
+
+/** The path's length in time: last − first keyframe time (a loop: to the loop end), seconds; 0 with fewer than 2 keyframes. */
 export function duration(doc: CameraDocument): number {
   const keys = doc.keyframes;
-  return keys.length < 2 ? 0 : keys[keys.length - 1]!.time - keys[0]!.time;
+  return keys.length < 2 ? 0 : pathEnd(keys, doc.settings) - keys[0]!.time;
 }
 
 /** Sum of every keyframe's hold, seconds (playback time the camera rests). */
@@ -30,21 +41,30 @@ export function playbackDuration(doc: CameraDocument): number {
   return doc.keyframes.length === 0 ? 0 : duration(doc) + totalHold(doc);
 }
 
-/** [first, last] keyframe time, seconds; [0, 0] for an empty document. */
+/** [first keyframe time, path end ({@link pathEnd})], seconds; [0, 0] for an empty document. */
 export function timeRange(doc: CameraDocument): [number, number] {
   const keys = doc.keyframes;
-  return keys.length === 0 ? [0, 0] : [keys[0]!.time, keys[keys.length - 1]!.time];
+  return keys.length === 0 ? [0, 0] : [keys[0]!.time, pathEnd(keys, doc.settings)];
 }
 
 /**
- * Frames at `settings.fps` from the start of playback, every 1/fps, up to and including
- * its end: floor(playback duration · fps) + 1, the playback duration being `seconds`
- * (e.g. the time warp's, with a speed limit) or the document's (keyframe times plus
- * holds). 0 for an empty document.
+ * Frames at `fps` from the start of playback, every 1/fps, up to and including its end:
+ * floor(seconds · fps) + 1, `seconds` being the playback duration (the time warp's, which
+ * knows a speed limit's extension, or the document's: {@link playbackDuration}, the path's
+ * time plus every hold); 0 without keyframes. A loop stops before its end (the first
+ * keyframe again): ceil(seconds · fps) frames, so played on repeat the last frame is one
+ * step before the first.
  */
-export function frameCount(doc: CameraDocument, seconds: number = playbackDuration(doc)): number {
+export function framesAt(doc: CameraDocument, fps: number, seconds: number = playbackDuration(doc)): number {
   if (doc.keyframes.length === 0) return 0;
-  return Math.floor(seconds * doc.settings.fps + ON_FRAME_TOLERANCE) + 1;
+  const span = seconds * fps;
+  if (loopClosing(doc.keyframes, doc.settings) !== null) return Math.max(1, Math.ceil(span - ON_FRAME_TOLERANCE));
+  return Math.floor(span + ON_FRAME_TOLERANCE) + 1;
+}
+
+/** {@link framesAt} the document's own fps. */
+export function frameCount(doc: CameraDocument, seconds: number = playbackDuration(doc)): number {
+  return framesAt(doc, doc.settings.fps, seconds);
 }
 
 /** The frame a time belongs to: round(t · fps). */

@@ -9,6 +9,7 @@
  */
 import { describeChoices, describeValue, isPlainObject } from './describe';
 import { isValidSceneFileName } from './sceneFileName';
+import { readRenderSettings } from './renderSettings';
 import {
   DEFAULT_TIMING,
   DOCUMENT_FORMAT,
@@ -30,6 +31,7 @@ import {
   type Keyframe,
   type KeyTiming,
   type DocumentSettings,
+  type Loop,
   type SceneRef,
   type Timing,
   type Vec3,
@@ -55,8 +57,11 @@ export function validateCurrentDocument(raw: unknown): ValidationResult {
   const scene = readScene(raw.scene, 'scene', issues);
   const settings = readSettings(raw.settings, 'settings', issues);
   const keyframes = readKeyframes(raw.keyframes, 'keyframes', issues);
+  const render = raw.render === undefined ? undefined : readRenderSettings(raw.render, 'render', issues);
   if (issues.length > 0 || !scene || !settings || !keyframes) return fail(issues);
-  return { ok: true, document: { format: DOCUMENT_FORMAT, version: DOCUMENT_VERSION, scene, settings, keyframes } };
+  const document: CameraDocument = { format: DOCUMENT_FORMAT, version: DOCUMENT_VERSION, scene, settings, keyframes };
+  if (render) document.render = render;
+  return { ok: true, document };
 }
 
 /**
@@ -141,8 +146,26 @@ function readSettings(raw: unknown, path: string, issues: Issue[]): DocumentSett
   const fps = readNumber(raw.fps, `${path}.fps`, LIMITS.fpsMin, LIMITS.fpsMax, 'Frames per second', '', issues);
   const aspect = readNumber(raw.aspect, `${path}.aspect`, LIMITS.aspectMin, LIMITS.aspectMax, 'The aspect ratio (width / height)', '', issues);
   const timing = readTiming(raw.timing, `${path}.timing`, issues);
+  const loop = readLoop(raw.loop, `${path}.loop`, issues);
   if (issues.length > before) return undefined;
-  return { method: method!, parametrization: parametrization!, rho: rho!, fps: fps!, aspect: aspect!, timing: timing! };
+  const settings: DocumentSettings = { method: method!, parametrization: parametrization!, rho: rho!, fps: fps!, aspect: aspect!, timing: timing! };
+  if (loop) settings.loop = loop;
+  return settings;
+}
+
+/** `loop` is optional (absent: an open path); a present one is `{ "closing": seconds > 0 }`. */
+function readLoop(raw: unknown, path: string, issues: Issue[]): Loop | undefined {
+  if (raw === undefined) return undefined;
+  if (!isPlainObject(raw)) {
+    issues.push({ path, message: `Must be an object { "closing": seconds } (or left out for an open path); got ${describeValue(raw)}.` });
+    return undefined;
+  }
+  const closing = raw.closing;
+  if (typeof closing !== 'number' || !Number.isFinite(closing) || closing <= 0 || closing > LIMITS.maxTime) {
+    issues.push({ path: `${path}.closing`, message: `The closing segment's duration must be a number of seconds above 0 and at most ${LIMITS.maxTime}; got ${describeValue(closing)}.` });
+    return undefined;
+  }
+  return { closing };
 }
 
 /**

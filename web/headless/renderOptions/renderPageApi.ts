@@ -4,6 +4,7 @@
  * it answers, and the page's `window.__optflowcamRender`.
  */
 import type { FrameRange, FrameSize, QualityId, RenderFormatId } from './renderOptions';
+import type { RenderLook } from './renderLook';
 
 export interface PageRenderInput {
   /** The project file's text (parsed, migrated and validated here as everywhere: parseDocumentText). */
@@ -13,6 +14,13 @@ export interface PageRenderInput {
   quality: QualityId;
   range: FrameRange;
   showPaths: boolean;
+  /** Kept FOV, background, supersampling, motion blur, projection; default the plain look. */
+  look?: RenderLook;
+  /**
+   * Stills at these playback times (seconds) instead of the document's frames: one PNG each,
+   * numbered from 0 in the ZIP (format png-zip; motion blur does not apply).
+   */
+  times?: number[];
   /**
    * The glTF scene to use instead of the document's: the scene file and the files it names
    * (a .gltf's buffers and images), paths relative to the scene's folder, each fetched from `base` + path.

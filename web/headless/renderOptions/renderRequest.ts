@@ -1,9 +1,10 @@
 /**
  * One render as asked for by the dialog or the command line — format, size,
- * quality, frames, overlays. The browser makes the sink that writes it
+ * quality, frames, overlays, look. The browser makes the sink that writes it
  * (web/browser/render/shot/createSink.ts).
  */
 import type { FrameRange, FrameSize, QualityId, RenderFormat } from './renderOptions';
+import type { RenderLook } from './renderLook';
 
 export interface RenderRequest {
   format: RenderFormat;
@@ -13,4 +14,6 @@ export interface RenderRequest {
   range: FrameRange;
   /** Draw the eye/POI paths and the keyframe glyphs into the shot. */
   showPaths: boolean;
+  /** Kept FOV, background, supersampling, motion blur, projection (renderLook.ts). */
+  look: RenderLook;
 }

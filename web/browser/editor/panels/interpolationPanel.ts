@@ -2,9 +2,10 @@
  * Interpolation settings: method ("Interpolation"), knot spacing (the
  * parametrization used by "Redistribute times"), playback timing ("Constant
  * speed", "Ease in/out": toggles from the action registry; "Max perceived speed",
- * the speed limit), "Seconds per transition" (every segment equally long), ρ
- * (zoom-out amount), frames per second, duration and output aspect. Every change
- * is validated and is one undo entry.
+ * the speed limit), "Seconds per transition" (every segment equally long, a loop's
+ * closing one too), ρ (zoom-out amount), frames per second, duration and output aspect,
+ * and "Loop path" (a closed path, model/loop.ts). Every change is validated and is one
+ * undo entry.
  */
 
 import type { Method, Parametrization, Issue } from '../../../headless/model/document';
@@ -80,6 +81,12 @@ export function createInterpolationPanel(editor: Editor, paths: PathCommands, ti
   const fps = numberField('Frames per second', (v) => report(paths.changeSettings({ fps: v })), { id: 'setting-fps' });
   const dur = numberField('Duration (s)', (v) => report(paths.changeDuration(v)), { id: 'setting-duration' });
   const aspect = numberField('Aspect (width / height)', (v) => report(paths.changeSettings({ aspect: v })), { id: 'setting-aspect' });
+  const loop = el('input', {
+    type: 'checkbox',
+    id: 'setting-loop',
+    title: 'Join the last keyframe back to the first, as smoothly as everywhere else: the shot plays seamlessly on repeat',
+  }) as HTMLInputElement;
+  loop.addEventListener('change', () => paths.setLoop(loop.checked));
 
   const row = (label: string, forId: string, control: HTMLElement, extra?: HTMLElement) =>
     el('div', { className: 'setting-row' }, el('label', { for: forId, className: 'field-label', text: label }), el('div', { className: 'setting-control' }, control, extra ?? null));
@@ -107,6 +114,7 @@ export function createInterpolationPanel(editor: Editor, paths: PathCommands, ti
     row('ρ zoom-out', 'setting-rho', rho.element),
     el('div', { className: 'setting-pair' }, row('FPS', 'setting-fps', fps.element), row('Duration s', 'setting-duration', dur.element)),
     row('Aspect', 'setting-aspect', aspect.element),
+    el('div', { className: 'setting-row' }, el('span'), el('div', { className: 'setting-control' }, el('label', { className: 'checkbox-label', for: 'setting-loop' }, loop, ' Loop path'))),
     error,
   );
 
@@ -124,7 +132,8 @@ export function createInterpolationPanel(editor: Editor, paths: PathCommands, ti
     perTransitionButton.disabled = keys.length < 2;
     perTransition.disabled = keys.length < 2;
     if (document.activeElement !== perTransition && keys.length >= 2 && perTransition.getAttribute('aria-invalid') !== 'true') {
-      perTransition.value = formatNumber((keys[keys.length - 1]!.time - keys[0]!.time) / (keys.length - 1), 4);
+      // The mean transition: a loop has one more (its closing segment).
+      perTransition.value = formatNumber(duration(editor.doc) / (keys.length - (settings.loop ? 0 : 1)), 4);
     }
     const limit = settings.timing.maxSpeed;
     if (limit === undefined) {
@@ -132,6 +141,8 @@ export function createInterpolationPanel(editor: Editor, paths: PathCommands, ti
     } else maxSpeed.field.show(limit);
     maxSpeedNote.textContent = limitNote(editor);
     maxSpeedNote.hidden = maxSpeedNote.textContent === '';
+    loop.checked = settings.loop !== undefined;
+    loop.disabled = editor.doc.keyframes.length < 2 && settings.loop === undefined;
   });
   return root;
 }

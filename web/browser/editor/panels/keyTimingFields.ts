@@ -9,6 +9,7 @@ import type { Issue, Keyframe } from '../../../headless/model/document';
 import { keyframeLabels } from '../../../headless/model/document';
 import type { Editor } from '../editor';
 import type { EaseSide, TimingCommands } from '../timingCommands';
+import { loopClosing, pathEnd } from '../../../headless/model/time';
 import { el, formatSeconds } from '../../ui/dom';
 import { numberField, type NumberField } from './numberField';
 
@@ -84,27 +85,32 @@ export function createKeyTimingFields(editor: Editor, timing: TimingCommands): K
     show(k) {
       const keys = editor.doc.keyframes;
       const i = keys.findIndex((x) => x.id === k.id);
+      const loop = loopClosing(keys, editor.doc.settings) !== null;
       const last = i === keys.length - 1;
+      // A loop's last keyframe leads into the closing segment, back to the first keyframe.
+      const nextKey = last ? (loop ? keys[0] : undefined) : keys[i + 1];
       hold.field.show(k.hold ?? 0);
       for (const e of eases) {
         const value = (e.side === 'in' ? k.easeIn : k.easeOut) ?? 0;
-        // Nothing arrives at the first keyframe, nothing leaves the last one.
-        const pointless = e.side === 'in' ? i === 0 : last;
+        // On an open path nothing arrives at the first keyframe, nothing leaves the last one.
+        const pointless = !loop && (e.side === 'in' ? i === 0 : last);
         e.box.checked = value > 0;
         e.box.disabled = pointless;
         e.label.title = pointless
           ? (e.side === 'in' ? 'The first keyframe: the camera does not arrive here' : 'The last keyframe: the camera does not leave here')
-          : (e.side === 'in' ? 'The camera slows down to rest as it arrives here' : 'The camera starts from rest as it leaves here');
+          : e.side === 'in'
+            ? (loop && i === 0 ? 'The camera slows down to rest as it arrives back here at the loop\'s end' : 'The camera slows down to rest as it arrives here')
+            : 'The camera starts from rest as it leaves here';
         e.strength.show(Math.round((value > 0 ? value : DEFAULT_EASE_STRENGTH) * 1000) / 10);
         e.strength.input.disabled = value === 0;
       }
-      segment.field.input.disabled = last;
-      segment.field.input.placeholder = last ? 'last keyframe' : '';
-      if (last) segment.field.input.value = '';
-      else segment.field.show(keys[i + 1]!.time - k.time);
+      segment.field.input.disabled = !nextKey;
+      segment.field.input.placeholder = nextKey ? '' : 'last keyframe';
+      if (!nextKey) segment.field.input.value = '';
+      else segment.field.show(last ? pathEnd(keys, editor.doc.settings) - k.time : nextKey.time - k.time);
       const labels = keyframeLabels(keys);
       const plays = editor.warp && i >= 0 ? editor.warp.playbackTimeOfKey(i) : k.time;
-      const next = last ? '' : ` Segment to ${labels.get(keys[i + 1]!.id)}.`;
+      const next = !nextKey ? '' : last ? ` Segment back to ${labels.get(nextKey.id)} (closing the loop).` : ` Segment to ${labels.get(nextKey.id)}.`;
       arrival.textContent = `Reached at ${formatSeconds(plays)} in playback${(k.hold ?? 0) > 0 ? `, left at ${formatSeconds(plays + (k.hold ?? 0))}` : ''}.${next}`;
     },
   };

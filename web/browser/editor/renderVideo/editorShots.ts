@@ -13,9 +13,11 @@ import type { Viewport } from '../viewport/viewport';
 import { MakingOfOverlay } from '../../render/shot/makingOfOverlay';
 import { PngEncoder } from '../../render/shot/pngZipSink';
 import type { RenderRequest } from '../../../headless/renderOptions/renderRequest';
-import { createSink } from '../../render/shot/createSink';
+import { createSink, frameLook } from '../../render/shot/createSink';
 import { renderShot } from '../../render/shot/renderShot';
 import type { RenderProgress } from '../../../headless/renderOptions/progressMeter';
+import { shotSamples } from '../../../headless/renderOptions/shotSamples';
+import type { SafeFrame } from '../viewport/safeFrame';
 
 /** A shot ready to draw: the frames and the stage; `dispose` frees the overlay. */
 export interface PreparedShot {
@@ -31,7 +33,7 @@ export function viewportStage(viewport: Viewport, doc: CameraDocument, frames: F
   const overlay = showPaths ? new MakingOfOverlay(frames, doc.keyframes, doc.settings.aspect) : null;
   return {
     frames,
-    stage: { scene: viewport.scene, clip: content, overlay, isolate: (draw) => viewport.withoutEditingOverlays(draw) },
+    stage: { scene: viewport.scene, clip: content, overlay, isolate: (draw) => viewport.withoutEditingOverlays(draw), settle: content.settle?.bind(content) },
     dispose: () => overlay?.dispose(),
   };
 }
@@ -62,6 +64,11 @@ export class EditorShots {
     return this.renderer;
   }
 
+  /** Shows the render's picture as a safe frame in the camera view (null: none; undefined: the document's render settings). */
+  showSafeFrame(frame: SafeFrame | null | undefined): void {
+    this.viewport.setSafeFrameOverride(frame);
+  }
+
   /** Every export frame of `doc`. */
   frames(doc: CameraDocument): Float64Array {
     if (!this.editor.core) throw new Error('the interpolation core did not load');
@@ -82,11 +89,12 @@ export class EditorShots {
 
   private async renderNow(doc: CameraDocument, request: RenderRequest, signal: AbortSignal, onProgress: (p: RenderProgress) => void): Promise<Blob> {
     const renderer = this.frameRenderer();
-    renderer.setSize(request.size.width, request.size.height);
+    renderer.setSize(request.size.width, request.size.height, frameLook(request, doc.settings.aspect));
     const shot = viewportStage(this.viewport, doc, this.frames(doc), request.showPaths);
     try {
       const sink = await createSink(request, doc.settings.fps);
-      return await renderShot({ renderer, stage: shot.stage, frames: shot.frames, range: request.range, sink, signal, onProgress });
+      const samples = shotSamples(doc, this.editor.core!, shot.frames, request.range, request.look);
+      return await renderShot({ renderer, stage: shot.stage, shot: samples, range: request.range, sink, signal, onProgress });
     } finally {
       shot.dispose();
       renderer.release();
@@ -100,10 +108,13 @@ export class EditorShots {
 
   private async renderStillNow(doc: CameraDocument, request: RenderRequest, frame: number): Promise<Blob> {
     const renderer = this.frameRenderer();
-    renderer.setSize(request.size.width, request.size.height);
+    renderer.setSize(request.size.width, request.size.height, frameLook(request, doc.settings.aspect));
     const shot = viewportStage(this.viewport, doc, this.frames(doc), request.showPaths);
     try {
-      const pixels = renderer.render(shot.stage, shot.frames, frame);
+      const samples = shotSamples(doc, this.editor.core!, shot.frames, { first: frame, last: frame }, request.look);
+      const indices = samples.indices(frame);
+      await renderer.prepare(shot.stage, samples.samples, indices[0]!);
+      const pixels = renderer.render(shot.stage, samples.samples, indices);
       return await new PngEncoder(request.size.width, request.size.height).encode(pixels);
     } finally {
       shot.dispose();

@@ -12,7 +12,7 @@ import type { Editor, GizmoHandle } from '../editor';
 import { el } from '../../ui/dom';
 import { eyeOf, type CameraView, type KeyframeCamera, type Vec3 } from '../../../headless/model/document';
 import { Navigation } from './navigation';
-import { pickSurface } from './picking';
+import { pickSurface, pickTarget, type PickedTarget } from './picking';
 import { KeyframeGlyphs, GLYPH_COLORS, frustumGeometry } from '../../render/overlays/keyframeGlyphs';
 import { KeyframeGizmo } from './keyframeGizmo';
 import { PathOverlay } from '../../render/overlays/pathOverlay';
@@ -20,6 +20,7 @@ import { CameraViewInset, insetLayout } from '../../render/overlays/cameraViewIn
 import { poseFromSample } from '../../render/shotCamera';
 import { worldPerPixelAt } from '../../render/overlays/screenScale';
 import { sampleCount, sampleOffset } from '../../../headless/core/layout';
+import { SafeFrameOutline, safeFrameLayout, type SafeFrame } from './safeFrame';
 import { findEyeCollisions } from './collisions';
 
 /** Quiet time after a change before the eye path is checked against the scene, ms. */
@@ -52,6 +53,8 @@ export class Viewport {
   readonly gizmo: KeyframeGizmo;
   readonly paths: PathOverlay;
   readonly inset = new CameraViewInset();
+  private readonly safeFrame = new SafeFrameOutline();
+  private safeFrameOverride: SafeFrame | null | undefined = undefined;
   content: SceneContent | null = null;
 
   private readonly overlays = new THREE.Group();
@@ -76,7 +79,7 @@ export class Viewport {
     this.canvas.tabIndex = 0;
     const labelLayer = el('div', { className: 'label-layer' });
     this.insetCaption = el('span', { className: 'inset-caption' });
-    this.insetFrame = el('div', { className: 'inset-frame', 'data-testid': 'camera-view-inset', hidden: true }, this.insetCaption);
+    this.insetFrame = el('div', { className: 'inset-frame', 'data-testid': 'camera-view-inset', hidden: true }, this.insetCaption, this.safeFrame.element);
     this.element = el('div', { className: 'viewport' }, this.canvas, labelLayer, this.insetFrame);
     host.appendChild(this.element);
 
@@ -105,7 +108,7 @@ export class Viewport {
     this.canvas.addEventListener('pointercancel', () => this.gizmo.cancel());
 
     this.navigation = new Navigation(this.camera, this.canvas, {
-      pick: (ndc) => pickSurface(this.content?.root ?? null, this.camera, ndc),
+      pick: (ndc) => pickSurface(this.content, this.camera, ndc, this.canvas.clientHeight),
       changed: () => this.requestRender(),
       click: (ndc, event) => this.onClick(ndc, event),
       ignorePress: (event) => this.gizmo.hovered || this.gizmo.dragging || (event.button === 0 && this.editor.state.pickingPoi),
@@ -157,15 +160,18 @@ export class Viewport {
       this.content.dispose();
     }
     this.content = content;
+    content.setRedraw?.(() => this.requestRender());
     this.scene.add(content.root);
     this.scheduleCollisionSearch();
     if (frame) this.frameContent();
     this.requestRender();
+    // Panels that depend on what the scene holds ("Point size" for point clouds) look again.
+    this.editor.requestRefresh();
   }
 
   frameContent(): void {
     if (!this.content) return;
-    const b = this.content.bounds;
+    const b = this.content.focus ?? this.content.bounds;
     this.navigation.frameSphere(new THREE.Vector3(...b.center), b.radius);
   }
 
@@ -188,7 +194,7 @@ export class Viewport {
    */
   captureView(): KeyframeCamera {
     const { target, offset } = this.navigation;
-    const hit = pickSurface(this.content?.root ?? null, this.camera, new THREE.Vector2(0, 0));
+    const hit = pickSurface(this.content, this.camera, new THREE.Vector2(0, 0), this.canvas.clientHeight);
     const poi = hit ?? target.clone();
     const eyeOffset = target.clone().sub(poi).add(offset);
     const up = new THREE.Vector3(0, 1, 0).applyQuaternion(this.camera.quaternion);
@@ -219,10 +225,17 @@ export class Viewport {
     return new THREE.Vector2(((event.clientX - rect.left) / rect.width) * 2 - 1, -((event.clientY - rect.top) / rect.height) * 2 + 1);
   }
 
+  /** While set, a click picks a shot target (New shot… → Fly to / Tour) and hands it here instead of selecting. */
+  shotPick: ((target: PickedTarget | null, event: PointerEvent) => void) | null = null;
+
   private onClick(ndc: THREE.Vector2, event: PointerEvent): void {
     const rect = this.canvas.getBoundingClientRect();
+    if (this.shotPick) {
+      this.shotPick(pickTarget(this.content?.root ?? null, this.camera, ndc), event);
+      return;
+    }
     if (this.editor.state.pickingPoi) {
-      const hit = pickSurface(this.content?.root ?? null, this.camera, ndc);
+      const hit = pickSurface(this.content, this.camera, ndc, this.canvas.clientHeight);
       if (hit) this.handlers.pickPoi(toVec3(hit));
       else this.editor.setStatus('No surface under the cursor — click on the scene geometry, or press Escape to cancel.', 'warning');
       return;
@@ -241,7 +254,7 @@ export class Viewport {
       this.glyphs.setKeyframes(doc.keyframes, doc.settings.aspect, state.selectedId);
     }
     const selected = this.editor.selected;
-    const showGizmo = selected && !state.playing && !state.pickingPoi;
+    const showGizmo = selected && !state.playing && !state.pickingPoi && !this.shotPick;
     this.gizmo.show(showGizmo ? (state.gizmoHandle === 'eye' ? eyeOf(selected) : selected.poi) : null, state.gizmoHandle);
     // Gap times are path times; the display samples are at playback times.
     this.paths.setGaps(this.editor.gaps.map((g) => this.editor.playbackTimeOfPathTime(g.time)), this.editor.samples);
@@ -288,9 +301,27 @@ export class Viewport {
     this.playheadGlyph.scale.setScalar(worldPerPixelAt(this.camera, pose.eye, height) * 26);
   }
 
+  /** The render picture the Render video dialog is set to; null = the document's render settings. */
+  setSafeFrameOverride(frame: SafeFrame | null | undefined): void {
+    this.safeFrameOverride = frame;
+    this.requestRender();
+  }
+
+  /** The render's picture when its aspect differs from the document's: the dialog's choice, else the saved render settings. */
+  private currentSafeFrame(): SafeFrame | null {
+    if (this.safeFrameOverride !== undefined) return this.safeFrameOverride;
+    const render = this.editor.doc.render;
+    if (!render?.size || render.projection !== 'perspective') return null;
+    return { aspect: render.size.width / render.size.height, keep: render.aspectKeep };
+  }
+
   private renderInset(width: number, height: number): void {
     const sample = this.editor.prefs.cameraView ? this.editor.sampleAt(this.editor.state.playhead) : null;
-    const aspect = this.editor.doc.settings.aspect;
+    const docAspect = this.editor.doc.settings.aspect;
+    const frame = this.currentSafeFrame();
+    const safe = frame && Math.abs(frame.aspect / docAspect - 1) > 1e-3 ? safeFrameLayout(docAspect, frame) : null;
+    // With a safe frame the inset shows the union of the document's frame and the render's picture.
+    const aspect = safe ? (docAspect * safe.union.width) / safe.union.height : docAspect;
     const layout = insetLayout(width, height, aspect);
     this.insetFrame.hidden = !this.editor.prefs.cameraView;
     if (!this.editor.prefs.cameraView) return;
@@ -299,6 +330,9 @@ export class Viewport {
     this.insetCaption.textContent = sample ? `Camera · ${this.editor.state.playhead.toFixed(2)} s` : 'Camera view: add two keyframes';
     if (!sample) return;
     const pose = poseFromSample(sample);
+    const p = layout.picture;
+    this.safeFrame.place(safe ? { x: p.x - b.x - 1, y: p.y - b.y - 1, width: p.width, height: p.height } : null, safe?.picture);
+    if (safe) pose.vfovRad = 2 * Math.atan(Math.tan(pose.vfovRad / 2) * safe.union.height);
     this.inset.setPose(pose, aspect);
     if (this.content) updateClipPlanes(this.inset.camera, this.content, Math.max(pose.poiDistance, Number.MIN_VALUE));
     this.withoutEditingOverlays(() => this.inset.render(this.renderer, this.scene, height, layout));

@@ -12,12 +12,13 @@ import type { FrameRenderer, ShotStage } from '../frameRenderer';
 import type { FrameSink } from './frameSink';
 import { ProgressMeter, type RenderProgress } from '../../../headless/renderOptions/progressMeter';
 import type { FrameRange } from '../../../headless/renderOptions/renderOptions';
+import type { ShotSamples } from '../../../headless/renderOptions/shotSamples';
 
 export interface RenderJob {
   renderer: FrameRenderer;
   stage: ShotStage;
-  /** Every frame of the document (web/headless/export sampleExportFrames). */
-  frames: Float64Array;
+  /** The cameras of every frame of the range (shotSamples.ts: the frames, or their motion-blur sub-frames). */
+  shot: ShotSamples;
   range: FrameRange;
   sink: FrameSink;
   signal?: AbortSignal;
@@ -44,13 +45,17 @@ export const isCancelled = (error: unknown) => error instanceof DOMException && 
 
 /** Renders `range` into the sink and returns the finished file; rejects with cancelledError() when cancelled. */
 export async function renderShot(job: RenderJob): Promise<Blob> {
-  const { renderer, stage, frames, range, sink, signal, onProgress } = job;
+  const { renderer, stage, shot, range, sink, signal, onProgress } = job;
   const meter = new ProgressMeter(range.last - range.first + 1, performance.now());
   let pixels: Uint8Array | undefined;
   try {
     for (let frame = range.first; frame <= range.last; frame++) {
       if (signal?.aborted) throw cancelledError();
-      pixels = renderer.render(stage, frames, frame, pixels);
+      const indices = shot.indices(frame);
+      // A splat sort for this frame's camera (the first sub-frame's under motion blur) before drawing it.
+      await renderer.prepare(stage, shot.samples, indices[0]!);
+      if (signal?.aborted) throw cancelledError();
+      pixels = renderer.render(stage, shot.samples, indices, pixels);
       await sink.add(pixels, frame);
       onProgress?.(meter.tick(performance.now()));
       await yieldToPage();
