@@ -24,7 +24,7 @@ import { buildTimeWarp, samplePlayback } from '../analysis/timing';
 import type { Core } from '../core/index';
 import { checkFiniteSamples } from '../core/finiteSamples';
 import { errorMessage } from '../model/errors';
-import { framesAt, playbackDuration } from '../model/time';
+import { framesAt, loopClosing, playbackDuration } from '../model/time';
 import { bakedCsvParts, bakedJsonParts } from './baked';
 import { gltfPrecisionWarnings, writeEmbeddedGltf, writeGlb } from './gltf';
 import { gscParts, type GscOptions } from './gsc';
@@ -122,6 +122,18 @@ export function frameTimes(doc: CameraDocument, fps: number, range: readonly [nu
   return Float64Array.from({ length: count }, (_, i) => Math.min(first + i / fps, last));
 }
 
+/** `times` within [warp.start, warp.end]: clamped, or for a loop wrapped by its period. */
+function withinPlayback(times: Float64Array, warp: { start: number; end: number }, loop: boolean): Float64Array {
+  const { start, end } = warp;
+  const period = end - start;
+  return times.map((u) => {
+    if (u >= start && u <= end) return u;
+    if (!loop || !(period > 0)) return Math.min(end, Math.max(start, u));
+    const w = start + ((((u - start) % period) + period) % period);
+    return Math.min(end, Math.max(start, w));
+  });
+}
+
 /** Whether `doc`'s timing needs the path measured (constant speed, a speed limit). */
 function needsMeasuring(doc: CameraDocument): boolean {
   const { mode, maxSpeed } = doc.settings.timing;
@@ -140,9 +152,12 @@ function sampleFrames(doc: CameraDocument, core: PathSampler, fps: number): Samp
 }
 
 /**
- * The camera at any playback `times` (seconds, within playback: the first keyframe time to
- * the warp's end), with the document's timing as for its frames: the motion-blur sub-frames
- * of the video renderer. Throws as {@link sampleExportFrames}.
+ * The camera at any playback `times` (seconds), with the document's timing as for its
+ * frames: the motion-blur sub-frames of the video renderer. A time outside playback (the
+ * first keyframe time to the warp's end) is the end it passes, or for a loop the time one
+ * period later or earlier (a loop plays on repeat: past its end comes its start again), so
+ * a blurred first or last frame of a loop is blurred across the seam. The samples' time
+ * field is that time within playback. Throws as {@link sampleExportFrames}.
  */
 export function samplePlaybackTimes(doc: CameraDocument, core: PathSampler, times: Float64Array): Float64Array {
   checkInput(doc, doc.settings.fps);
@@ -161,7 +176,7 @@ function sampleTimes(doc: CameraDocument, core: PathSampler, fps: number, given:
   const path = needsMeasuring(doc) ? core.path!(doc.keyframes, settings) : null;
   try {
     const warp = buildTimeWarp(path, doc.keyframes, settings);
-    const times = given ?? frameTimes(doc, fps, [warp.start, warp.end]);
+    const times = given ? withinPlayback(given, warp, loopClosing(doc.keyframes, doc.settings) !== null) : frameTimes(doc, fps, [warp.start, warp.end]);
     const samples = warp.identity ? core.samplePath(doc.keyframes, settings, times) : samplePlayback(path ?? core, doc.keyframes, settings, warp, times);
     checkFiniteSamples(samples, doc.keyframes, warp.identity ? undefined : (u) => warp.pathTime(u));
     return { samples, keyTimes: doc.keyframes.map((_, i) => warp.playbackTimeOfKey(i)) };

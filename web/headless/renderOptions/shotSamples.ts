@@ -2,8 +2,9 @@
  * The cameras a render draws: for each frame of the range, the frame's own
  * sample (web/export sampleExportFrames) or — with motion blur — its
  * sub-frames, each sampled at its exact playback time with the document's
- * timing (renderLook subframeTimes; the same time warp as the frames), all
- * in one call to the core for the whole range.
+ * timing (renderLook subframeTimes; the same time warp as the frames, a
+ * loop's sub-frames wrapping across its seam), all in one call to the core
+ * for the whole range.
  */
 import type { CameraDocument } from '../model/document';
 import { samplePlaybackTimes, type PathSampler } from '../export/exportDocument';
@@ -22,8 +23,9 @@ export interface ShotSamples {
 export function shotSamples(doc: CameraDocument, core: PathSampler, frames: Float64Array, range: FrameRange, look: RenderLook): ShotSamples {
   const n = subframesPerFrame(look);
   if (n === 1) return { samples: frames, indices: (frame) => [frame] };
-  const first = doc.keyframes[0]!.time;
-  const last = doc.keyframes[doc.keyframes.length - 1]!.time;
+  // No clamp here: samplePlaybackTimes keeps each time within playback (holds and the
+  // speed limit extend it past the last keyframe; a loop wraps around its seam).
+  const [first, last] = [-Infinity, Infinity];
   const count = range.last - range.first + 1;
   const times = new Float64Array(count * n);
   for (let f = 0; f < count; f++) {
