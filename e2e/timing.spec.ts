@@ -1,7 +1,8 @@
 /**
  * Shot timing as a user builds it (issue 19, items 1–5): "Seconds per transition" and the
  * segment duration, a keyframe's "Hold (s)" and its bar on the timeline (dragging its end),
- * "Ease in" / "Ease out" with their strengths, and Playback → "Max perceived speed". Each
+ * "Ease in" / "Ease out" with their strengths, Playback → "Max perceived speed", and a
+ * "Loop path" whose first keyframe holds and whose seam is reached eased in. Each
  * test builds its shot through the UI, checks one undo step, plays it and exports it as a
  * baked CSV, which must hold exactly what the editor plays. Screenshots go to the test's
  * output folder.
@@ -190,4 +191,66 @@ test('Max perceived speed slows the shot where it is faster, shades it in the sp
   await play(editor, 2);
   const frames = await exportCsv(editor);
   expect(frames).toHaveLength(framesOf(before + longer, 30));
+});
+
+test('A loop with a hold on its first keyframe and an ease in at the seam: the held camera stands still, the seam is continuous', async ({ editor }, testInfo) => {
+  await commit(editor, 'Seconds per transition', '1');
+  const loop = editor.page.getByRole('checkbox', { name: 'Loop path' });
+  await loop.check();
+  await expect.poll(async () => (await editor.document()).settings.loop?.closing).toBeGreaterThan(0);
+  const closing = (await editor.document()).settings.loop!.closing;
+  const loopEnd = 4 + closing;
+  await expect.poll(() => playbackEnd(editor)).toBeCloseTo(loopEnd, 9);
+
+  // Keyframe A: held 1 s at the start, and (on a loop) its ease in is the arrival at the seam.
+  await editor.options().nth(0).click();
+  await commit(editor, 'Hold (s)', '1');
+  await expect.poll(async () => (await editor.document()).keyframes[0]!.hold).toBe(1);
+  const easeIn = editor.page.getByRole('checkbox', { name: 'Ease in', exact: true });
+  await expect(easeIn).toBeEnabled();
+  await easeIn.check();
+  await expect.poll(async () => (await editor.document()).keyframes[0]!.easeIn).toBe(1);
+  await editor.button('Undo').click();
+  await expect.poll(async () => (await editor.document()).keyframes[0]!.easeIn).toBeUndefined();
+  await expect.poll(async () => (await editor.document()).keyframes[0]!.hold).toBe(1);
+  await editor.button('Redo').click();
+  await expect.poll(async () => (await editor.document()).keyframes[0]!.easeIn).toBe(1);
+  // Playback: the hold, then the loop to its end; the keyframe times themselves stay.
+  await expect.poll(() => playbackEnd(editor)).toBeCloseTo(loopEnd + 1, 9);
+  expect((await editor.document()).keyframes.map((k) => k.time)).toEqual([0, 1, 2, 3, 4]);
+
+  // The display samples: one camera during the hold; the loop end is keyframe A again, reached at rest.
+  const samples = await editor.samples();
+  const cameraAt = (i: number) => samples.slice(i * STRIDE + 1, (i + 1) * STRIDE);
+  const count = samples.length / STRIDE;
+  const held: string[] = [];
+  for (let i = 0; i < count; i++) if (samples[i * STRIDE]! <= 1) held.push(cameraAt(i).join());
+  expect(held.length).toBeGreaterThan(10);
+  expect(new Set(held).size).toBe(1);
+  expect(samples[(count - 1) * STRIDE]).toBeCloseTo(loopEnd + 1, 9);
+  // Eye, POI, scale and FOV as at the start; the orientation too (a quaternion and its negative are one rotation).
+  const [end, start] = [cameraAt(count - 1), cameraAt(0)];
+  for (const n of [0, 1, 2, 3, 4, 5, 10, 11]) expect(end[n]!, `component ${n} at the loop end`).toBeCloseTo(start[n]!, 6);
+  expect(Math.abs([6, 7, 8, 9].reduce((dot, n) => dot + end[n]! * start[n]!, 0))).toBeCloseTo(1, 9);
+  const speeds = await editor.page.evaluate(() => window.__optflowcamTest!.displaySpeeds());
+  const cruise = Math.max(...speeds);
+  expect(speeds[count - 2]! / cruise).toBeLessThan(0.01);
+  await editor.page.screenshot({ path: testInfo.outputPath('loop-hold-ease.png') });
+
+  // Playing passes the hold (the playhead moves while the camera stands) and goes on.
+  await play(editor, 1.5);
+  const frames = await exportCsv(editor);
+  // A loop's frames stop one step before its end: ceil(playback · fps).
+  expect(frames).toHaveLength(Math.ceil((loopEnd + 1) * 30 - 1e-6));
+  const heldFrames = frames.filter((f) => f.time <= 1);
+  expect(heldFrames).toHaveLength(31);
+  expect(new Set(heldFrames.map(eye)).size).toBe(1);
+  // On repeat the last frame leads into the first like any two consecutive frames (slower: it arrives at rest).
+  const step = (a: BakedFrame, b: BakedFrame) => Math.hypot(...[0, 1, 2].map((c) => b.eye[c]! - a.eye[c]!));
+  const steps = frames.slice(1).map((f, i) => step(frames[i]!, f));
+  const seam = step(frames[frames.length - 1]!, frames[0]!);
+  expect(seam).toBeGreaterThan(0);
+  expect(seam).toBeLessThan(0.05 * Math.max(...steps));
+  // Eased in: the steps shrink towards the seam.
+  expect(seam).toBeLessThan(steps[steps.length - 10]!);
 });
