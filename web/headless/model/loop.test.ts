@@ -3,7 +3,7 @@ import { closingFromSpacing, keepLoopEnd, roundToWholeLoop, setLoop, setTimesKee
 import { testDocument, testKey, versionOneDocument } from './testing';
 import { duration, frameCount, pathEnd, timeRange } from './time';
 import { parseDocument } from './document';
-import { scaleDuration } from './edit';
+import { scaleDuration, setSegmentDuration, spaceEvenly } from './edit';
 
 describe('loop paths (settings.loop)', () => {
   it('a loop ends one closing segment after the last keyframe; its frames stop before the end', () => {
@@ -62,5 +62,33 @@ describe('loop paths (settings.loop)', () => {
     expect(doc.keyframes.map((k) => k.time)).toEqual([0, 4, 10]);
     expect(doc.settings.loop!.closing).toBeCloseTo(2, 12);
     expect(duration(doc)).toBeCloseTo(12, 12);
+  });
+});
+
+describe('timing edits on a loop', () => {
+  const loop = setLoop(testDocument(), 1); // keys at 0, 2, 5; loop end 6
+
+  it('Seconds per transition spaces the closing segment too; an open path keeps no loop', () => {
+    const spaced = spaceEvenly(loop, 1.5);
+    expect(spaced.keyframes.map((k) => k.time)).toEqual([0, 1.5, 3]);
+    expect(spaced.settings.loop).toEqual({ closing: 1.5 });
+    expect(pathEnd(spaced.keyframes, spaced.settings)).toBe(4.5);
+    expect(spaceEvenly(testDocument(), 1.5).settings.loop).toBeUndefined();
+    // Already evenly spaced: the closing segment alone changes.
+    const closingOnly = spaceEvenly(setLoop(spaced, 3), 1.5);
+    expect(closingOnly.settings.loop).toEqual({ closing: 1.5 });
+    expect(closingOnly.keyframes).toEqual(spaced.keyframes);
+  });
+
+  it("the last keyframe's segment is the closing one; an inner one moves the loop end with the later keys", () => {
+    const closed = setSegmentDuration(loop, 'k3', 2.5);
+    expect(closed.settings.loop).toEqual({ closing: 2.5 });
+    expect(closed.keyframes).toEqual(loop.keyframes);
+    const open = testDocument();
+    expect(setSegmentDuration(open, 'k3', 2.5)).toBe(open); // an open path's last keyframe has no segment
+    const inner = setSegmentDuration(loop, 'k1', 3);
+    expect(inner.keyframes.map((k) => k.time)).toEqual([0, 3, 6]);
+    expect(pathEnd(inner.keyframes, inner.settings)).toBe(7);
+    expect(setSegmentDuration(loop, 'k3', 2e6)).toBe(loop);
   });
 });
