@@ -104,4 +104,27 @@ describe('timing on a loop', () => {
     expect(framesAt(doc, 30)).toBe(225);
     expect(framesAt(doc, 30, warp.end - warp.start)).toBe(225);
   });
+
+  it.each<Timing['mode']>(['keyframes', 'constant-speed'])('%s with a speed limit on the held, eased loop: never exceeded at 8× the frame rate, the closing segment too', (mode) => {
+    const keys = heldRing();
+    const free = buildTimeWarp(core, keys, loopSettings({ mode }));
+    const at8x = (warp: typeof free, settings: DocumentSettings) => {
+      const us = evenTimes(warp.start, warp.end, Math.ceil((warp.end - warp.start) * 30 * 8) + 1);
+      return { us, speeds: core.imageFlowSpeed(samplePlayback(core, keys, settings, warp, us)) };
+    };
+    const maxSpeed = 0.5 * Math.max(...at8x(free, loopSettings({ mode })).speeds);
+    const settings = loopSettings({ mode, maxSpeed });
+    const warp = buildTimeWarp(core, keys, settings);
+    const { us, speeds } = at8x(warp, settings);
+    expect(Math.max(...speeds)).toBeLessThanOrEqual(maxSpeed);
+    expect(warp.limit!.extension).toBeGreaterThan(0);
+    expect(warp.end).toBeCloseTo(free.end + warp.limit!.extension, 9);
+    expect(warp.pathTime(warp.end)).toBe(LOOP_END);
+    // The closing segment (path times past the last keyframe) is played, slower where it was fast.
+    const ts = warp.pathTimes(us);
+    for (let i = 1; i < ts.length; i++) expect(ts[i]! >= ts[i - 1]!).toBe(true);
+    expect(ts.some((t) => t > 4 && t < LOOP_END)).toBe(true);
+    // Still held at the start.
+    expect(warp.leaveTimeOfKey(0)).toBe(1.5);
+  });
 });
