@@ -10,7 +10,7 @@ import { buildTimeWarp } from '../analysis/timing';
 import { loadTestCore, sceneDocument } from '../analysis/testing';
 import { easedEnds } from '../model/testing';
 import { parseBakedJson, type BakedFrame } from './baked';
-import { exportDocument, exportText, frameTimes, type PathSampler } from './exportDocument';
+import { exportDocument, exportText, frameTimes, samplePlaybackTimes, type PathSampler } from './exportDocument';
 
 const core = loadTestCore();
 /** Frames this close to a keyframe's playback time are left out of the speed ratio (see speedRatio). */
@@ -143,5 +143,28 @@ describe('export timing', () => {
     const doc = withTiming(sceneDocument('solar'), { mode: 'constant-speed' });
     const samplerOnly: PathSampler = { samplePath: (k, s, t) => core.samplePath(k, s, t) };
     expect(() => exportDocument(doc, samplerOnly, 'csv')).toThrow(/constant-speed.*imageFlowSpeed/);
+  });
+});
+
+describe('sub-frame times (samplePlaybackTimes) stay within playback', () => {
+  const held = (doc: CameraDocument): CameraDocument => ({ ...doc, keyframes: doc.keyframes.map((k, i) => (i === 0 ? { ...k, hold: 0.5, easeIn: 1 } : k)) });
+  const cameraAt = (samples: Float64Array, i: number) => Array.from(samples.subarray(i * SAMPLE_STRIDE + 1, (i + 1) * SAMPLE_STRIDE));
+
+  test('an open path clamps at its ends; a loop wraps around its seam', () => {
+    const open = held(turnDocument());
+    const warp = buildTimeWarp(core, open.keyframes, open.settings);
+    const past = samplePlaybackTimes(open, core, Float64Array.from([warp.end + 0.2, warp.end, warp.start - 0.2, warp.start]));
+    expect(cameraAt(past, 0)).toEqual(cameraAt(past, 1));
+    expect(cameraAt(past, 2)).toEqual(cameraAt(past, 3));
+
+    const loop: CameraDocument = { ...open, settings: { ...open.settings, loop: { closing: 1.5 } } };
+    const loopWarp = buildTimeWarp(core, loop.keyframes, loop.settings);
+    const period = loopWarp.end - loopWarp.start;
+    const wrapped = samplePlaybackTimes(loop, core, Float64Array.from([loopWarp.end + 0.7, loopWarp.start + 0.7, loopWarp.start - 0.1, loopWarp.end - 0.1]));
+    expect(period).toBeCloseTo(turnDocument().keyframes.at(-1)!.time + 1.5 - turnDocument().keyframes[0]!.time + 0.5, 9);
+    cameraAt(wrapped, 0).forEach((c, n) => expect(c).toBeCloseTo(cameraAt(wrapped, 1)[n]!, 9));
+    cameraAt(wrapped, 2).forEach((c, n) => expect(c).toBeCloseTo(cameraAt(wrapped, 3)[n]!, 9));
+    // 0.1 s after the loop end is inside keyframe 0's hold: keyframe 0 exactly.
+    expect(cameraAt(samplePlaybackTimes(loop, core, Float64Array.from([loopWarp.end + 0.1])), 0)).toEqual(cameraAt(samplePlaybackTimes(loop, core, Float64Array.from([loopWarp.start])), 0));
   });
 });
