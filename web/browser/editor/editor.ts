@@ -21,7 +21,7 @@
 
 import { keyframeLabels, sortedByTime, type CameraDocument, type Keyframe } from '../../headless/model/document';
 import { History, type HistoryReason } from '../../headless/model/history';
-import { loopClosing, playbackDuration } from '../../headless/model/time';
+import { loopClosing, playbackDuration, playbackRange } from '../../headless/model/time';
 import type { Preferences } from '../../headless/model/preferences';
 import { CoreError, type Core, type CorePath, type Gap } from '../../headless/core/index';
 import { checkFiniteSamples } from '../../headless/core/finiteSamples';
@@ -165,11 +165,9 @@ export class Editor {
    * without keyframes.
    */
   get playbackRange(): [number, number] {
-    const keys = this.doc.keyframes;
-    if (keys.length === 0) return [0, 0];
+    if (this.doc.keyframes.length === 0) return [0, 0];
     const warp = this.warp;
-    if (warp) return [warp.start, warp.end];
-    return [keys[0]!.time, keys[0]!.time + playbackDuration(this.doc)];
+    return warp ? [warp.start, warp.end] : playbackRange(this.doc);
   }
 
   setState(patch: Partial<EphemeralState>): void {

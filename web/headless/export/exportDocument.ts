@@ -24,7 +24,7 @@ import { buildTimeWarp, samplePlayback } from '../analysis/timing';
 import type { Core } from '../core/index';
 import { checkFiniteSamples } from '../core/finiteSamples';
 import { errorMessage } from '../model/errors';
-import { framesAt, loopClosing, playbackDuration } from '../model/time';
+import { framesAt, loopClosing, playbackRange } from '../model/time';
 import { bakedCsvParts, bakedJsonParts } from './baked';
 import { gltfPrecisionWarnings, writeEmbeddedGltf, writeGlb } from './gltf';
 import { gscParts, type GscOptions } from './gsc';
@@ -87,24 +87,19 @@ export class ExportLimitError extends RangeError {
   override name = 'ExportLimitError';
 }
 
-/** Playback [start, end] of `doc` as the document states it: first keyframe time to the path's end (a loop's end) plus every hold (a speed limit's extension needs the warp). */
-function statedRange(doc: CameraDocument): [number, number] {
-  const first = doc.keyframes[0]?.time ?? 0;
-  return [first, first + playbackDuration(doc)];
-}
-
 /**
  * Frames an export of `doc` at `fps` writes: floor(playback duration·fps) + 1 (a loop:
  * ceil(playback duration·fps), its end being its first frame again), 0 with fewer than 2
  * keyframes (model/time.ts `framesAt`). Playback is `range` (the time warp's [start, end])
- * or the document's stated range (keyframe times, a loop's closing and every hold).
+ * or the document's stated range (model/time.ts `playbackRange`: keyframe times, a loop's
+ * closing and every hold).
  */
-export function exportFrameCount(doc: CameraDocument, fps: number, range: readonly [number, number] = statedRange(doc)): number {
+export function exportFrameCount(doc: CameraDocument, fps: number, range: readonly [number, number] = playbackRange(doc)): number {
   return doc.keyframes.length < 2 ? 0 : framesAt(doc, fps, range[1] - range[0]);
 }
 
 /** Why an export of `doc` at `fps` is refused for its size, or null when it fits (range as for {@link exportFrameCount}). */
-export function exportLimitProblem(doc: CameraDocument, fps: number, range: readonly [number, number] = statedRange(doc)): string | null {
+export function exportLimitProblem(doc: CameraDocument, fps: number, range: readonly [number, number] = playbackRange(doc)): string | null {
   const frames = exportFrameCount(doc, fps, range);
   if (frames <= MAX_EXPORT_FRAMES) return null;
   const seconds = range[1] - range[0];
@@ -113,7 +108,7 @@ export function exportLimitProblem(doc: CameraDocument, fps: number, range: read
 }
 
 /** Times of every frame, seconds (see module comment), over `range` as for {@link exportFrameCount}. Throws ExportLimitError beyond MAX_EXPORT_FRAMES. */
-export function frameTimes(doc: CameraDocument, fps: number, range: readonly [number, number] = statedRange(doc)): Float64Array {
+export function frameTimes(doc: CameraDocument, fps: number, range: readonly [number, number] = playbackRange(doc)): Float64Array {
   const problem = exportLimitProblem(doc, fps, range);
   if (problem) throw new ExportLimitError(problem);
   const count = exportFrameCount(doc, fps, range);

@@ -1,6 +1,6 @@
 import { describe, it, expect } from 'vitest';
 import { createDocument } from './document';
-import { clampTime, distinctTimeLabels, duration, frameCount, frameToTime, sampleTimes, stepFrame, timeRange, timeToFrame } from './time';
+import { clampTime, distinctTimeLabels, duration, frameCount, framesAt, frameToTime, playbackDuration, playbackRange, sampleTimes, stepFrame, timeRange, timeToFrame } from './time';
 import { testDocument, testKey } from './testing';
 
 describe('duration and frames', () => {
@@ -16,6 +16,19 @@ describe('duration and frames', () => {
     expect(frameCount(testDocument([testKey('a', 0), testKey('b', 0.05)]))).toBe(2);
     expect(frameCount(testDocument([testKey('a', 2)]))).toBe(1);
     expect(frameCount(createDocument())).toBe(0);
+  });
+  it('playback: the path (a loop to its end) plus every hold; a loop stops one frame before its end', () => {
+    const held = testDocument([testKey('a', 1, { hold: 0.5 }), testKey('b', 3), testKey('c', 4, { hold: 1 })]);
+    expect(timeRange(held)).toEqual([1, 4]);
+    expect(playbackDuration(held)).toBe(4.5);
+    expect(playbackRange(held)).toEqual([1, 5.5]);
+    expect(frameCount(held)).toBe(136); // 4.5 s at 30 fps, both ends
+    const loop = { ...held, settings: { ...held.settings, loop: { closing: 2 } } };
+    expect(timeRange(loop)).toEqual([1, 6]);
+    expect(playbackRange(loop)).toEqual([1, 7.5]);
+    expect(frameCount(loop)).toBe(195); // 6.5 s: frames 0 … 194, frame 195 is the first again
+    expect(framesAt(loop, 30, 6.55)).toBe(197); // a longer playback (the speed limit's) rounds up
+    expect(playbackRange(createDocument())).toEqual([0, 0]);
   });
   it('converts frames and times', () => {
     expect(timeToFrame(0.1, 30)).toBe(3);

@@ -41,10 +41,20 @@ export function playbackDuration(doc: CameraDocument): number {
   return doc.keyframes.length === 0 ? 0 : duration(doc) + totalHold(doc);
 }
 
-/** [first keyframe time, path end ({@link pathEnd})], seconds; [0, 0] for an empty document. */
+/** The path's own range in path time: [first keyframe time, path end ({@link pathEnd})], seconds; [0, 0] for an empty document. */
 export function timeRange(doc: CameraDocument): [number, number] {
   const keys = doc.keyframes;
   return keys.length === 0 ? [0, 0] : [keys[0]!.time, pathEnd(keys, doc.settings)];
+}
+
+/**
+ * Playback's range as the document states it: [first keyframe time, that + {@link playbackDuration}]
+ * (the path's range lengthened by every hold), seconds; [0, 0] for an empty document. A speed
+ * limit can make playback longer still: the time warp's [start, end] (analysis/timing.ts) has it.
+ */
+export function playbackRange(doc: CameraDocument): [number, number] {
+  const first = doc.keyframes[0]?.time ?? 0;
+  return [first, first + playbackDuration(doc)];
 }
 
 /**
