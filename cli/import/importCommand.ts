@@ -148,11 +148,15 @@ export function runImport(argv: readonly string[], io: ImportIo): number {
   }
   const { fit } = fitted;
   const seconds = rec.frames[rec.frames.length - 1]!.time - rec.frames[0]!.time;
-  const within = fit.worst <= tolerance ? 'within' : 'ABOVE';
-  io.out(`wrote ${out}: ${fit.keys.length} keyframes from ${rec.frames.length} frames at ${Number(rec.fps.toFixed(3))} fps (${seconds.toFixed(3)} s) of ${rec.name}; worst deviation ${fit.worst.toExponential(2)}, ${within} the tolerance ${tolerance}`);
+  // A float32 file's own rounding can be coarser than the tolerance: the fit then used its precision limit (fitRecording.ts).
+  const precision = fitted.precision;
+  if (precision) io.err(`note: ${precision.message}`);
+  const used = precision?.tolerance ?? tolerance;
+  const within = fit.worst <= used ? 'within' : 'ABOVE';
+  io.out(`wrote ${out}: ${fit.keys.length} keyframes from ${rec.frames.length} frames at ${Number(rec.fps.toFixed(3))} fps (${seconds.toFixed(3)} s) of ${rec.name}; worst deviation ${fit.worst.toExponential(2)}, ${within} the tolerance ${used}`);
   const mean = fit.deviations.reduce((a, b) => a + b, 0) / Math.max(1, fit.deviations.length);
   io.err(`note: the path departs from the raw poses by at most ${fit.worst.toExponential(2)}${rec.frames[fit.worstIndex]?.image ? ` (at ${rec.frames[fit.worstIndex]!.image})` : ''}, on average ${mean.toExponential(2)} (metric units: 1e-3 ≈ 1.9 px on a 1920-px-wide frame)`);
-  if (fit.worst > tolerance) io.err(`warning: --max-keys ${args.maxKeys} stopped the fit above the tolerance`);
+  if (fit.worst > used) io.err(`warning: --max-keys ${args.maxKeys} stopped the fit above the tolerance`);
   if (fit.gaps > 0) io.err(`warning: the fitted path has ${fit.gaps} gap(s); open it in the editor and use Fix gaps`);
   return EXIT_OK;
 }

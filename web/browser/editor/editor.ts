@@ -21,7 +21,7 @@
 
 import { keyframeLabels, sortedByTime, type CameraDocument, type Keyframe } from '../../headless/model/document';
 import { History, type HistoryReason } from '../../headless/model/history';
-import { duration, timeRange } from '../../headless/model/time';
+import { loopClosing, playbackDuration, playbackRange } from '../../headless/model/time';
 import type { Preferences } from '../../headless/model/preferences';
 import { CoreError, type Core, type CorePath, type Gap } from '../../headless/core/index';
 import { checkFiniteSamples } from '../../headless/core/finiteSamples';
@@ -160,9 +160,16 @@ export class Editor {
     return id === null ? undefined : this.doc.keyframes.find((k) => k.id === id);
   }
 
-  /** [first keyframe time, last keyframe time or a loop's end], or [0, 0] without keyframes. */
-  get pathRange(): [number, number] {
-    return timeRange(this.doc);
+  /**
+   * [start, end] of playback: the time warp's (the first keyframe time to the path's end —
+   * the last keyframe time or a loop's end — plus every hold and what the speed limit
+   * adds); without a path, the keyframe times (and a loop's closing) plus holds; [0, 0]
+   * without keyframes.
+   */
+  get playbackRange(): [number, number] {
+    if (this.doc.keyframes.length === 0) return [0, 0];
+    const warp = this.warp;
+    return warp ? [warp.start, warp.end] : playbackRange(this.doc);
   }
 
   setState(patch: Partial<EphemeralState>): void {
@@ -225,7 +232,7 @@ export class Editor {
     this.sampleError = null;
     if (!this.display) return;
     try {
-      this.display.update(doc, reason, this.sampleCountOverride ?? sampleCountFor(duration(doc)));
+      this.display.update(doc, reason, this.sampleCountOverride ?? sampleCountFor(playbackDuration(doc)));
       this.checkDisplaySamples(doc);
     } catch (error) {
       this.sampleError = this.describePathError(error);
@@ -302,11 +309,12 @@ export class Editor {
   playbackTimeOfPathTime(t: number): number {
     const warp = this.warp;
     if (!warp || warp.identity) return t;
-    // pathTime is continuous and nondecreasing on [start, end]: bisect.
+    // pathTime is continuous and nondecreasing on [start, end]: bisect (the first playback time it is there).
     let lo = warp.start;
     let hi = warp.end;
-    if (t <= lo) return lo;
-    if (t >= hi) return hi;
+    if (t <= warp.pathStart) return lo;
+    // The path's end: the last keyframe's arrival (before its hold), or a loop's end, where playback ends.
+    if (t >= warp.pathEnd) return loopClosing(this.doc.keyframes, this.doc.settings) === null ? warp.playbackTimeOfKey(this.doc.keyframes.length - 1) : warp.end;
     for (let i = 0; i < 60 && hi - lo > 1e-12 * (warp.end - warp.start); i++) {
       const mid = 0.5 * (lo + hi);
       if (warp.pathTime(mid) < t) lo = mid;

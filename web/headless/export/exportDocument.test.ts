@@ -8,8 +8,9 @@ import { SAMPLE_STRIDE } from '../core/index';
 import { createDocument, eyeOf, keyframeFromView, type CameraDocument, type Keyframe, type Timing, type Vec3 } from '../model/document';
 import { buildTimeWarp } from '../analysis/timing';
 import { loadTestCore, sceneDocument } from '../analysis/testing';
+import { easedEnds } from '../model/testing';
 import { parseBakedJson, type BakedFrame } from './baked';
-import { exportDocument, exportText, frameTimes, type PathSampler } from './exportDocument';
+import { exportDocument, exportText, frameTimes, samplePlaybackTimes, type PathSampler } from './exportDocument';
 
 const core = loadTestCore();
 /** Frames this close to a keyframe's playback time are left out of the speed ratio (see speedRatio). */
@@ -87,7 +88,7 @@ function nearestFrame(frames: readonly BakedFrame[], eye: readonly number[]): nu
 
 describe.each(speedCases)('export with constant-speed timing: speed (%s)', (_name, make) => {
   const keyed = make();
-  const constant = withTiming(keyed, { mode: 'constant-speed', ease: 'none' });
+  const constant = withTiming(keyed, { mode: 'constant-speed' });
 
   test('image-flow speed is constant per frame within 1 %, and was not before', () => {
     const aspect = keyed.settings.aspect;
@@ -100,7 +101,7 @@ describe.each(speedCases)('export with constant-speed timing: speed (%s)', (_nam
 });
 
 describe.each(speedCases)('export with constant-speed timing: keyframes (%s)', (_name, make) => {
-  const constant = withTiming(make(), { mode: 'constant-speed', ease: 'none' });
+  const constant = withTiming(make(), { mode: 'constant-speed' });
 
   test('the time column is playback time and every keyframe is on the frame of its playback time', () => {
     const frames = bakedFrames(constant);
@@ -130,7 +131,7 @@ describe('export timing', () => {
 
   test('ease in/out keeps the ends and slows the start', () => {
     const doc = sceneDocument('solar');
-    const eased = bakedFrames(withTiming(doc, { mode: 'keyframes', ease: 'in-out' }));
+    const eased = bakedFrames({ ...doc, keyframes: easedEnds(doc.keyframes) });
     const plain = bakedFrames(doc);
     expect(eased.length).toBe(plain.length);
     expect(eased[0]!.eye).toEqual(plain[0]!.eye);
@@ -139,8 +140,31 @@ describe('export timing', () => {
   });
 
   test('constant speed with a sampler that cannot measure speed is refused with a clear message', () => {
-    const doc = withTiming(sceneDocument('solar'), { mode: 'constant-speed', ease: 'none' });
+    const doc = withTiming(sceneDocument('solar'), { mode: 'constant-speed' });
     const samplerOnly: PathSampler = { samplePath: (k, s, t) => core.samplePath(k, s, t) };
     expect(() => exportDocument(doc, samplerOnly, 'csv')).toThrow(/constant-speed.*imageFlowSpeed/);
+  });
+});
+
+describe('sub-frame times (samplePlaybackTimes) stay within playback', () => {
+  const held = (doc: CameraDocument): CameraDocument => ({ ...doc, keyframes: doc.keyframes.map((k, i) => (i === 0 ? { ...k, hold: 0.5, easeIn: 1 } : k)) });
+  const cameraAt = (samples: Float64Array, i: number) => Array.from(samples.subarray(i * SAMPLE_STRIDE + 1, (i + 1) * SAMPLE_STRIDE));
+
+  test('an open path clamps at its ends; a loop wraps around its seam', () => {
+    const open = held(turnDocument());
+    const warp = buildTimeWarp(core, open.keyframes, open.settings);
+    const past = samplePlaybackTimes(open, core, Float64Array.from([warp.end + 0.2, warp.end, warp.start - 0.2, warp.start]));
+    expect(cameraAt(past, 0)).toEqual(cameraAt(past, 1));
+    expect(cameraAt(past, 2)).toEqual(cameraAt(past, 3));
+
+    const loop: CameraDocument = { ...open, settings: { ...open.settings, loop: { closing: 1.5 } } };
+    const loopWarp = buildTimeWarp(core, loop.keyframes, loop.settings);
+    const period = loopWarp.end - loopWarp.start;
+    const wrapped = samplePlaybackTimes(loop, core, Float64Array.from([loopWarp.end + 0.7, loopWarp.start + 0.7, loopWarp.start - 0.1, loopWarp.end - 0.1]));
+    expect(period).toBeCloseTo(turnDocument().keyframes.at(-1)!.time + 1.5 - turnDocument().keyframes[0]!.time + 0.5, 9);
+    cameraAt(wrapped, 0).forEach((c, n) => expect(c).toBeCloseTo(cameraAt(wrapped, 1)[n]!, 9));
+    cameraAt(wrapped, 2).forEach((c, n) => expect(c).toBeCloseTo(cameraAt(wrapped, 3)[n]!, 9));
+    // 0.1 s after the loop end is inside keyframe 0's hold: keyframe 0 exactly.
+    expect(cameraAt(samplePlaybackTimes(loop, core, Float64Array.from([loopWarp.end + 0.1])), 0)).toEqual(cameraAt(samplePlaybackTimes(loop, core, Float64Array.from([loopWarp.start])), 0));
   });
 });

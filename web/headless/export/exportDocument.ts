@@ -2,13 +2,17 @@
  * One entry point from a camera document to an export file, shared by the editor and the
  * headless CLI: sample the path at every frame, then write the chosen format.
  *
- * Frames: frame i is at `first key time + i / fps`, for i = 0 … floor(duration·fps) (the
- * model's `frameCount`); the last keyframe is exported only when it falls on a frame.
+ * Frames: frame i is at `first key time + i / fps`, for i = 0 … floor(playback duration·fps);
+ * the end is exported only when it falls on a frame. Playback lasts from the first keyframe
+ * time to the path's end plus every hold (and what a speed limit adds: the warp's end); the
+ * path's end is the last keyframe time, or a loop's end, which is never exported (it is the
+ * first frame again: a loop's frames stop one step before it, model/time.ts `framesAt`).
  *
- * Timing: frame times are *playback* times. `doc.settings.timing` (constant perceived speed,
- * ease in/out; web/headless/analysis/timing.ts) maps each to the path time that is sampled, and the
- * written time column is the playback time — so every export plays like the editor's preview.
- * Keyframe timing without easing samples the frame times directly (the identity).
+ * Timing: frame times are *playback* times. The document's timing (constant perceived speed,
+ * holds, eases, the speed limit; web/headless/analysis/timing.ts) maps each to the path time that is
+ * sampled, and the written time column is the playback time — so every export plays like the
+ * editor's preview. Keyframe timing without holds or eases samples the frame times directly
+ * (the identity).
  *
  * Bounded work: the frame count is checked against {@link MAX_EXPORT_FRAMES} before
  * anything is allocated (a valid 1e6 s path at 240 fps would otherwise need gigabytes),
@@ -20,7 +24,7 @@ import { buildTimeWarp, samplePlayback } from '../analysis/timing';
 import type { Core } from '../core/index';
 import { checkFiniteSamples } from '../core/finiteSamples';
 import { errorMessage } from '../model/errors';
-import { duration, framesAt, pathEnd } from '../model/time';
+import { framesAt, loopClosing, playbackRange } from '../model/time';
 import { bakedCsvParts, bakedJsonParts } from './baked';
 import { gltfPrecisionWarnings, writeEmbeddedGltf, writeGlb } from './gltf';
 import { gscParts, type GscOptions } from './gsc';
@@ -84,32 +88,51 @@ export class ExportLimitError extends RangeError {
 }
 
 /**
- * Frames an export of `doc` at `fps` writes: floor(duration·fps) + 1 (a loop:
- * ceil(duration·fps), its end being its first frame again), 0 with fewer than 2 keyframes.
+ * Frames an export of `doc` at `fps` writes: floor(playback duration·fps) + 1 (a loop:
+ * ceil(playback duration·fps), its end being its first frame again), 0 with fewer than 2
+ * keyframes (model/time.ts `framesAt`). Playback is `range` (the time warp's [start, end])
+ * or the document's stated range (model/time.ts `playbackRange`: keyframe times, a loop's
+ * closing and every hold).
  */
-export function exportFrameCount(doc: CameraDocument, fps: number): number {
-  return doc.keyframes.length < 2 ? 0 : framesAt(doc, fps);
+export function exportFrameCount(doc: CameraDocument, fps: number, range: readonly [number, number] = playbackRange(doc)): number {
+  return doc.keyframes.length < 2 ? 0 : framesAt(doc, fps, range[1] - range[0]);
 }
 
-/** Why an export of `doc` at `fps` is refused for its size, or null when it fits. */
-export function exportLimitProblem(doc: CameraDocument, fps: number): string | null {
-  const frames = exportFrameCount(doc, fps);
+/** Why an export of `doc` at `fps` is refused for its size, or null when it fits (range as for {@link exportFrameCount}). */
+export function exportLimitProblem(doc: CameraDocument, fps: number, range: readonly [number, number] = playbackRange(doc)): string | null {
+  const frames = exportFrameCount(doc, fps, range);
   if (frames <= MAX_EXPORT_FRAMES) return null;
-  const seconds = duration(doc);
+  const seconds = range[1] - range[0];
   const count = (n: number) => n.toLocaleString('en-US');
   return `this path is ${count(frames)} frames long (${count(seconds)} s at ${fps} fps), and an export holds at most ${count(MAX_EXPORT_FRAMES)} frames; lower the frame rate or shorten the path`;
 }
 
-/** Times of every frame, seconds (see module comment). Throws ExportLimitError beyond MAX_EXPORT_FRAMES. */
-export function frameTimes(doc: CameraDocument, fps: number): Float64Array {
-  const problem = exportLimitProblem(doc, fps);
+/** Times of every frame, seconds (see module comment), over `range` as for {@link exportFrameCount}. Throws ExportLimitError beyond MAX_EXPORT_FRAMES. */
+export function frameTimes(doc: CameraDocument, fps: number, range: readonly [number, number] = playbackRange(doc)): Float64Array {
+  const problem = exportLimitProblem(doc, fps, range);
   if (problem) throw new ExportLimitError(problem);
-  const keys = doc.keyframes;
-  const count = exportFrameCount(doc, fps);
+  const count = exportFrameCount(doc, fps, range);
   if (count === 0) return new Float64Array(0);
-  const first = keys[0]!.time;
-  const last = pathEnd(keys, doc.settings);
+  const [first, last] = range;
   return Float64Array.from({ length: count }, (_, i) => Math.min(first + i / fps, last));
+}
+
+/** `times` within [warp.start, warp.end]: clamped, or for a loop wrapped by its period. */
+function withinPlayback(times: Float64Array, warp: { start: number; end: number }, loop: boolean): Float64Array {
+  const { start, end } = warp;
+  const period = end - start;
+  return times.map((u) => {
+    if (u >= start && u <= end) return u;
+    if (!loop || !(period > 0)) return Math.min(end, Math.max(start, u));
+    const w = start + ((((u - start) % period) + period) % period);
+    return Math.min(end, Math.max(start, w));
+  });
+}
+
+/** Whether `doc`'s timing needs the path measured (constant speed, a speed limit). */
+function needsMeasuring(doc: CameraDocument): boolean {
+  const { mode, maxSpeed } = doc.settings.timing;
+  return mode === 'constant-speed' || maxSpeed !== undefined;
 }
 
 /** Sampled frames, and when (playback time, seconds) the camera is at each keyframe. */
@@ -120,46 +143,40 @@ interface SampledFrames {
 
 /** The path at every frame's playback time (layout SAMPLE_STRIDE, time field = playback time); only finite cameras. */
 function sampleFrames(doc: CameraDocument, core: PathSampler, fps: number): SampledFrames {
-  return sampleTimes(doc, core, fps, frameTimes(doc, fps));
+  return sampleTimes(doc, core, fps, null);
 }
 
 /**
- * The camera at any playback `times` (seconds, within the first and last keyframe times), with
- * the document's timing as for its frames: the motion-blur sub-frames of the video renderer.
- * Throws as {@link sampleExportFrames}.
+ * The camera at any playback `times` (seconds), with the document's timing as for its
+ * frames: the motion-blur sub-frames of the video renderer. A time outside playback (the
+ * first keyframe time to the warp's end) is the end it passes, or for a loop the time one
+ * period later or earlier (a loop plays on repeat: past its end comes its start again), so
+ * a blurred first or last frame of a loop is blurred across the seam. The samples' time
+ * field is that time within playback. Throws as {@link sampleExportFrames}.
  */
 export function samplePlaybackTimes(doc: CameraDocument, core: PathSampler, times: Float64Array): Float64Array {
   checkInput(doc, doc.settings.fps);
   return sampleTimes(doc, core, doc.settings.fps, times).samples;
 }
 
-function sampleTimes(doc: CameraDocument, core: PathSampler, fps: number, times: Float64Array): SampledFrames {
+/** The path at playback `given` times, or at every frame's (null: {@link frameTimes} over the warp's range). */
+function sampleTimes(doc: CameraDocument, core: PathSampler, fps: number, given: Float64Array | null): SampledFrames {
   const settings = { ...doc.settings, fps };
-  const { mode, ease } = settings.timing;
-  const keyTimesOf = (warp: { playbackTimeOfKey(i: number): number }) => doc.keyframes.map((_, i) => warp.playbackTimeOfKey(i));
-  if (mode === 'keyframes' && ease === 'none') {
-    const samples = core.samplePath(doc.keyframes, settings, times);
-    checkFiniteSamples(samples, doc.keyframes);
-    return { samples, keyTimes: doc.keyframes.map((k) => k.time) };
+  if (needsMeasuring(doc) && !core.path) {
+    throw new RangeError(`${doc.settings.timing.mode === 'constant-speed' ? 'settings.timing.mode "constant-speed"' : 'settings.timing.maxSpeed'} needs the core to measure the path by its imageFlowSpeed (core.path); this sampler has none`);
   }
-  if (!core.path) {
-    if (mode === 'constant-speed') {
-      throw new RangeError('settings.timing.mode "constant-speed" needs the core to measure the path by its imageFlowSpeed (core.path); this sampler has none');
-    }
-    const warp = buildTimeWarp(null, doc.keyframes, settings);
-    const samples = samplePlayback(core, doc.keyframes, settings, warp, times);
-    checkFiniteSamples(samples, doc.keyframes, (u) => warp.pathTime(u));
-    return { samples, keyTimes: keyTimesOf(warp) };
-  }
+  // The frame count is checked before the core builds anything (for a speed limit, again on the warp's range).
+  if (!given) frameTimes(doc, fps);
   // One path in the core for the measurement and every frame.
-  const path = core.path(doc.keyframes, settings);
+  const path = needsMeasuring(doc) ? core.path!(doc.keyframes, settings) : null;
   try {
     const warp = buildTimeWarp(path, doc.keyframes, settings);
-    const samples = samplePlayback(path, doc.keyframes, settings, warp, times);
-    checkFiniteSamples(samples, doc.keyframes, (u) => warp.pathTime(u));
-    return { samples, keyTimes: keyTimesOf(warp) };
+    const times = given ? withinPlayback(given, warp, loopClosing(doc.keyframes, doc.settings) !== null) : frameTimes(doc, fps, [warp.start, warp.end]);
+    const samples = warp.identity ? core.samplePath(doc.keyframes, settings, times) : samplePlayback(path ?? core, doc.keyframes, settings, warp, times);
+    checkFiniteSamples(samples, doc.keyframes, warp.identity ? undefined : (u) => warp.pathTime(u));
+    return { samples, keyTimes: doc.keyframes.map((_, i) => warp.playbackTimeOfKey(i)) };
   } finally {
-    path.free();
+    path?.free();
   }
 }
 
@@ -268,7 +285,8 @@ export function previewExport(doc: CameraDocument, core: PathSampler, fps: numbe
     checkInput(doc, fps);
     const limit = exportLimitProblem(doc, fps);
     if (limit) return { frames, fps, problem: limit, gltf: none };
-    return { frames, fps, problem: null, gltf: gltfPrecisionWarnings(sampleFrames(doc, core, fps).samples) };
+    const { samples } = sampleFrames(doc, core, fps);
+    return { frames: sampleCount(samples), fps, problem: null, gltf: gltfPrecisionWarnings(samples) };
   } catch (error) {
     return { frames, fps, problem: errorMessage(error), gltf: none };
   }

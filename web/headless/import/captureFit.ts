@@ -109,7 +109,7 @@ export function fitCapture(core: CaptureFitter, rec: Recording, poi: PoiChoice, 
     const fit = againstRaw(core, fitted, rec, raw);
     if (fit.worst > tolerance) continue;
     if (fit.keys.length < best.fit.keys.length || (fit.keys.length === best.fit.keys.length && fit.worst < best.fit.worst)) {
-      best = { document: fitted.document, fit, smoothing: sigma };
+      best = { document: fitted.document, fit, precision: fitted.precision, smoothing: sigma };
     }
   }
   return best;

@@ -26,28 +26,55 @@ export function duration(doc: CameraDocument): number {
   return keys.length < 2 ? 0 : pathEnd(keys, doc.settings) - keys[0]!.time;
 }
 
-/** [first keyframe time, path end ({@link pathEnd})], seconds; [0, 0] for an empty document. */
+/** Sum of every keyframe's hold, seconds (playback time the camera rests). */
+export function totalHold(doc: CameraDocument): number {
+  let sum = 0;
+  for (const k of doc.keyframes) sum += k.hold ?? 0;
+  return sum;
+}
+
+/**
+ * Playback duration as the document states it: last − first keyframe time plus every hold
+ * (a speed limit can add more; the time warp, web/analysis/timing.ts, knows how much).
+ */
+export function playbackDuration(doc: CameraDocument): number {
+  return doc.keyframes.length === 0 ? 0 : duration(doc) + totalHold(doc);
+}
+
+/** The path's own range in path time: [first keyframe time, path end ({@link pathEnd})], seconds; [0, 0] for an empty document. */
 export function timeRange(doc: CameraDocument): [number, number] {
   const keys = doc.keyframes;
   return keys.length === 0 ? [0, 0] : [keys[0]!.time, pathEnd(keys, doc.settings)];
 }
 
 /**
- * Frames at `fps` from the first keyframe time, every 1/fps, up to and including
- * the last keyframe time: floor(duration · fps) + 1; 0 without keyframes. A loop
- * stops before its end (the first keyframe again): ceil(duration · fps) frames, so
- * played on repeat the last frame is one step before the first.
+ * Playback's range as the document states it: [first keyframe time, that + {@link playbackDuration}]
+ * (the path's range lengthened by every hold), seconds; [0, 0] for an empty document. A speed
+ * limit can make playback longer still: the time warp's [start, end] (analysis/timing.ts) has it.
  */
-export function framesAt(doc: CameraDocument, fps: number): number {
+export function playbackRange(doc: CameraDocument): [number, number] {
+  const first = doc.keyframes[0]?.time ?? 0;
+  return [first, first + playbackDuration(doc)];
+}
+
+/**
+ * Frames at `fps` from the start of playback, every 1/fps, up to and including its end:
+ * floor(seconds · fps) + 1, `seconds` being the playback duration (the time warp's, which
+ * knows a speed limit's extension, or the document's: {@link playbackDuration}, the path's
+ * time plus every hold); 0 without keyframes. A loop stops before its end (the first
+ * keyframe again): ceil(seconds · fps) frames, so played on repeat the last frame is one
+ * step before the first.
+ */
+export function framesAt(doc: CameraDocument, fps: number, seconds: number = playbackDuration(doc)): number {
   if (doc.keyframes.length === 0) return 0;
-  const span = duration(doc) * fps;
+  const span = seconds * fps;
   if (loopClosing(doc.keyframes, doc.settings) !== null) return Math.max(1, Math.ceil(span - ON_FRAME_TOLERANCE));
   return Math.floor(span + ON_FRAME_TOLERANCE) + 1;
 }
 
 /** {@link framesAt} the document's own fps. */
-export function frameCount(doc: CameraDocument): number {
-  return framesAt(doc, doc.settings.fps);
+export function frameCount(doc: CameraDocument, seconds: number = playbackDuration(doc)): number {
+  return framesAt(doc, doc.settings.fps, seconds);
 }
 
 /** The frame a time belongs to: round(t · fps). */

@@ -9,7 +9,7 @@ import { DEFAULT_FIT_TOLERANCE, type KeyframeFit } from '../../../headless/core/
 import { DEFAULT_FOV, LIMITS } from '../../../headless/model/document';
 import { errorMessage } from '../../../headless/model/errors';
 import { METRES_TO_GAIA_IU } from '../../../headless/export/gsc';
-import { fitRecording, packRecording } from '../../../headless/import/fitRecording';
+import { fitRecording, packRecording, type FittedRecording } from '../../../headless/import/fitRecording';
 import { fitCapture } from '../../../headless/import/captureFit';
 import type { RecordingSource } from '../../../headless/import/openRecording';
 import { choosePoi, type PoiChoice } from '../../../headless/import/poi';
@@ -24,6 +24,8 @@ export interface SessionView {
   recording: Recording | null;
   poi: PoiChoice | null;
   fit: KeyframeFit | null;
+  /** The file's precision limit, when it is coarser than the tolerance (fitRecording). */
+  precision: FittedRecording['precision'];
   /** Why there is nothing to import (an unreadable recording, cameras the core rejects). */
   problem: string | null;
   /** σ (frames) of the smoothing the capture fit used; 0: none. */
@@ -56,6 +58,7 @@ export class ImportSession {
   private poi: PoiChoice | null = null;
   private packed: Float64Array | null = null;
   private fit: KeyframeFit | null = null;
+  private precision: FittedRecording['precision'] = null;
   private problem: string | null = null;
   private smoothing = 0;
   private readonly scene;
@@ -79,7 +82,7 @@ export class ImportSession {
   }
 
   get view(): SessionView {
-    return { recording: this.recording, poi: this.poi, fit: this.fit, problem: this.problem, smoothing: this.smoothing };
+    return { recording: this.recording, poi: this.poi, fit: this.fit, precision: this.precision, problem: this.problem, smoothing: this.smoothing };
   }
 
   /** Reads the chosen recording and its POIs (after a change of camera or .gsc assumptions), then fits. */
@@ -91,7 +94,7 @@ export class ImportSession {
       this.packed = packRecording(this.recording, this.poi);
       this.problem = null;
     } catch (error) {
-      this.recording = this.poi = this.packed = this.fit = null;
+      this.recording = this.poi = this.packed = this.fit = this.precision = null;
       this.problem = errorMessage(error);
     }
     this.ghost.show(this.recording);
@@ -110,6 +113,7 @@ export class ImportSession {
         : { ...fitRecording(editor.core, this.recording, this.poi, options, this.packed), smoothing: 0 };
       this.smoothing = fitted.smoothing;
       this.fit = fitted.fit;
+      this.precision = fitted.precision;
       this.problem = null;
       editor.history.update(() => fitted.document);
       editor.setState({ playhead: fitted.document.keyframes[0]!.time });
