@@ -8,7 +8,7 @@
  * upload, so a publish in progress never loses its scene to collection.
  */
 import { createHash } from 'node:crypto';
-import { parseDocument, type CameraDocument } from '../web/headless/model/document';
+import { parseDocument, scenePartsOf, type CameraDocument } from '../web/headless/model/document';
 import { MAX_LISTED_ISSUES, summarizeIssues } from '../web/headless/model/parseText';
 import { newDeleteToken, newShotId, tokenDigest, tokenMatches } from './ids';
 import { Problem, formatOverLimit } from './problem';
@@ -136,6 +136,11 @@ export class ShotService {
       throw new Problem(422, 'invalid-document', `The camera document is not valid: ${summarizeIssues(parsed.issues, MAX_LISTED_ISSUES)}`, { issues: shown });
     }
     const document = parsed.document;
+    const parts = scenePartsOf(document.scene);
+    if (parts.length > 0) {
+      // A shot stores one scene file; a published shot without its added files would show less than its author saw.
+      throw new Problem(422, 'scene-parts-unsupported', `The document's scene has ${parts.length} added file${parts.length === 1 ? '' : 's'} (Add to scene…); this server publishes a scene of one file. Remove the added files to publish, or share the document as a JSON file.`);
+    }
     const sceneSha256 = document.scene.kind === 'file' ? document.scene.sha256 : null;
     const canonical = JSON.stringify(document);
     for (let attempt = 0; attempt < ID_ATTEMPTS; attempt++) {

@@ -15,7 +15,7 @@ import { isTextInput } from '../ui/dom';
 export type ActionId =
   | 'add-keyframe' | 'delete-keyframe' | 'duplicate-keyframe' | 'go-to-keyframe' | 'set-to-view' | 'pick-poi'
   | 'previous-keyframe' | 'next-keyframe' | 'play-pause' | 'previous-frame' | 'next-frame' | 'go-to-start' | 'go-to-end'
-  | 'loop' | 'camera-view' | 'undo' | 'redo' | 'fix-gaps' | 'frame-scene' | 'frame-path' | 'open-scene' | 'help' | 'cancel'
+  | 'loop' | 'camera-view' | 'undo' | 'redo' | 'fix-gaps' | 'frame-scene' | 'frame-path' | 'open-scene' | 'add-to-scene' | 'help' | 'cancel'
   | 'import-json' | 'export-json' | 'export-gltf' | 'export' | 'copy-share-link' | 'render-video' | 'publish'
   | 'import-camera-path' | 'copy-player-link'
   | 'constant-speed' | 'ease-in-out' | 'compare' | 'speed-heatmap';
@@ -54,6 +54,8 @@ export interface ActionContext {
   paths: PathCommands;
   playback: Playback;
   openScene: () => void;
+  /** Add to scene… (a file into the open scene), with why it cannot run now (no scene open), or null. */
+  addToScene: { perform: () => void; unavailable: () => string | null };
   io: EditorIo;
   importPath: CameraPathImport;
   openRenderDialog: () => void;
@@ -62,7 +64,7 @@ export interface ActionContext {
 const fixed = (text: string) => () => text;
 
 /** Builds the registry for one editor instance. */
-export function createActions({ commands, paths, playback, openScene, io, importPath, openRenderDialog }: ActionContext): Action[] {
+export function createActions({ commands, paths, playback, openScene, addToScene, io, importPath, openRenderDialog }: ActionContext): Action[] {
   const editor = commands.editor;
   const hasSelection = () => editor.selected !== undefined;
   const hasKeys = () => editor.doc.keyframes.length > 0;
@@ -91,6 +93,7 @@ export function createActions({ commands, paths, playback, openScene, io, import
     { id: 'frame-scene', group: 'View', label: fixed('Frame scene'), shortcut: 'F', keys: [{ key: 'f' }], icon: 'frame', enabled: () => commands.viewport.content !== null, perform: () => commands.viewport.frameContent() },
     { id: 'frame-path', group: 'View', label: fixed('Frame path'), shortcut: 'Shift+F', keys: [{ key: 'f', shift: true }], icon: 'framePath', enabled: () => editor.samples !== null, perform: () => commands.viewport.framePath() },
     { id: 'open-scene', group: 'View', label: fixed('Open scene…'), shortcut: 'O', keys: [{ key: 'o' }], icon: 'open', enabled: notDragging, perform: openScene },
+    { id: 'add-to-scene', group: 'View', label: fixed('Add to scene…'), shortcut: 'Shift+O', keys: [{ key: 'o', shift: true }], icon: 'addToScene', enabled: notDragging, unavailable: addToScene.unavailable, perform: addToScene.perform },
     { id: 'undo', group: 'Edit', label: fixed('Undo'), shortcut: 'Ctrl+Z', keys: [{ key: 'z', ctrl: true }], icon: 'undo', enabled: () => editor.history.canUndo && notDragging(), perform: () => commands.undo() },
     { id: 'redo', group: 'Edit', label: fixed('Redo'), shortcut: 'Ctrl+Shift+Z', keys: [{ key: 'z', ctrl: true, shift: true }, { key: 'y', ctrl: true }], icon: 'redo', enabled: () => editor.history.canRedo && notDragging(), perform: () => commands.redo() },
     { id: 'fix-gaps', group: 'Edit', label: fixed('Fix gaps'), keys: [], icon: 'fix', enabled: () => editor.gaps.length > 0 && notDragging(), perform: () => paths.fixGaps() },

@@ -2,12 +2,17 @@
  * Which scene the viewport shows, kept in step with the document's scene
  * reference: the "Scene" select over the sample catalogue, "Open scene…"
  * (a file chooser taking several files, and drag-and-drop of files or a
- * folder: a .glb, or a .gltf with its .bin and textures), and what happens to the
- * document when the scene changes (load the sample's default path when the
- * document is empty, ask before replacing keyframes made for another scene).
+ * folder: a .glb, or a .gltf with its .bin and textures), "Add to scene…"
+ * (the same files added to the open scene in its world; a drop with Shift held),
+ * and what happens to the document when the scene changes (load the sample's
+ * default path when the document is empty, ask before replacing keyframes made
+ * for another scene). The added parts on screen follow the document's
+ * `scene.parts` (ScenePartsView), so Undo and Redo of an add or a removal work
+ * like any edit. Every scene file opened or added is kept in this browser
+ * (SceneFileStore), so a reload shows the autosaved document's whole scene.
  */
 
-import type { CameraDocument, SceneRef } from '../../headless/model/document';
+import { scenePartsOf, withScene, type CameraDocument, type ScenePart, type SceneRef } from '../../headless/model/document';
 import type { Editor } from './editor';
 import type { Viewport } from './viewport/viewport';
 import { el } from '../ui/dom';
@@ -17,23 +22,20 @@ import { confirmDialog } from './dialogs/confirmDialog';
 import { buildEmptyStage, realScene } from '../render/sceneLoading/emptyStage';
 import type { SceneContent } from '../render/scenes/sceneContent';
 import { SceneOpenError, type ChosenFile } from '../render/sceneLoading/gltfScene';
-import { isSplatChoice, openSceneFiles } from '../render/sceneLoading/openScene';
+import { describeOpenedScene, openSceneFiles, type OpenProgress } from '../render/sceneLoading/openScene';
 import { loadSampleScene } from '../render/sceneLoading/sampleScene';
 import { LoadProgress } from '../render/sceneLoading/loadProgress';
 import { LoadCancelled } from '../render/sceneLoading/readFile';
-import { formatBytes } from '../../headless/gltf/limits';
 import { dropContents, droppedFiles } from '../render/sceneLoading/droppedFiles';
-import { baseName } from '../../headless/gltf/uri';
 import { isDocumentFileName } from './io/documentFile';
 import { isCameraPathDrop } from '../../headless/import/openRecording';
 import { loadSceneManifest, type SceneListing, type SceneManifest } from '../render/sceneLoading/sceneCatalog';
-import { containsPointCloud } from '../render/points/pointCloudObject';
+import { SceneFileStore } from './io/sceneFileStore';
+import { ScenePartsView } from './scenePartsView';
 
 const OTHER_OPTION = '__current-file__';
 /** What the file chooser offers: scene files (glTF, splats, point clouds) and what a .gltf refers to (buffers, textures). */
 const SCENE_FILE_TYPES = '.glb,.gltf,.bin,.png,.jpg,.jpeg,.webp,.avif,.ktx2,.ply,.spz,.splat,.ksplat,.sog,.pcd,model/gltf-binary,model/gltf+json';
-/** Splat files above this get the hint to convert them to .spz/.sog (smaller to publish, faster to open). */
-const SUGGEST_COMPACT_BYTES = 100 * 1024 * 1024;
 
 export class SceneController {
   readonly select: HTMLSelectElement;
@@ -47,9 +49,16 @@ export class SceneController {
   openCameraPathFile: ((file: File) => void) | null = null;
   /** Where dropped capture cameras go (a COLMAP model folder or its files, transforms.json, camera_path.json). */
   openCameraPathFiles: ((files: ChosenFile[]) => void) | null = null;
-  /** The scene file last opened or received (Publish uploads it; a document naming its hash shows it). */
-  private sceneFile: { file: File; sha256: string } | null = null;
+  /** The scene files opened, added or received in this page, by SHA-256 (Publish uploads them; a document naming a hash shows it). */
+  private readonly files = new Map<string, File>();
+  private readonly store = new SceneFileStore();
   private readonly progress: LoadProgress;
+  /** The added parts on screen, kept in step with the document. */
+  readonly parts: ScenePartsView;
+  /** Whether the next file chosen in the file input is added (Add to scene…) rather than opened. */
+  private chooserAdds = false;
+  /** Opens of the scene itself under way (the added parts wait for them). */
+  private openingScene = 0;
 
   constructor(
     private readonly editor: Editor,
@@ -66,9 +75,16 @@ export class SceneController {
     this.fileInput.addEventListener('change', () => {
       const files = [...(this.fileInput.files ?? [])].map((file) => ({ path: file.webkitRelativePath || file.name, file }));
       this.fileInput.value = '';
-      if (files.length > 0) void this.openFiles(files);
+      if (files.length > 0) void (this.chooserAdds ? this.parts.addFiles(files) : this.openFiles(files));
     });
     this.progress = new LoadProgress(viewport.element);
+    this.parts = new ScenePartsView(editor, viewport, {
+      fileFor: (sha256) => this.fileFor(sha256),
+      restore: (sha256) => this.restoreFile(sha256),
+      remember: (file, sha256) => this.remember(file, sha256),
+      withProgress: (label, open) => this.withProgress(label, open),
+      busy: () => this.openingScene > 0,
+    });
     this.installDrop(viewport.element);
     editor.onRefresh(() => this.syncSelect());
   }
@@ -80,6 +96,15 @@ export class SceneController {
 
   /** Opens the file chooser for "Open scene…". */
   chooseFile(): void {
+    this.chooserAdds = false;
+    this.fileInput.click();
+  }
+
+  /** Opens the file chooser for "Add to scene…" (see ScenePartsView.unavailableReason for when it cannot). */
+  chooseFileToAdd(): void {
+    const reason = this.parts.unavailableReason();
+    if (reason) return this.editor.setStatus(reason, 'warning');
+    this.chooserAdds = true;
     this.fileInput.click();
   }
 
@@ -91,24 +116,59 @@ export class SceneController {
     if (this.select.value !== value) this.select.value = value;
   }
 
-  /** The file behind the document's scene, when this page has it (opened, or from a published shot). */
+  /** The scene file with this SHA-256, when this page has it (opened, added, or from a published shot). */
   fileFor(sha256: string): File | null {
-    return this.sceneFile?.sha256 === sha256 ? this.sceneFile.file : null;
+    return this.files.get(sha256) ?? null;
   }
 
   /** Hands over a scene file whose hash was checked (a published shot's), for showDocumentScene. */
   provideFile(file: File, sha256: string): void {
-    this.sceneFile = { file, sha256 };
+    void this.remember(file, sha256);
+  }
+
+  /** Keeps `file` for this page and in the browser's store; resolves to why the store refused it, or null. */
+  private remember(file: File, sha256: string): Promise<string | null> {
+    this.files.set(sha256, file);
+    return this.store.put(sha256, file);
+  }
+
+  /** The file from this page, else from the browser's store (a reload). */
+  private async restoreFile(sha256: string): Promise<File | null> {
+    const file = this.fileFor(sha256) ?? (await this.store.get(sha256));
+    if (file) this.files.set(sha256, file);
+    return file;
+  }
+
+  /** The files the document's scene needs that the viewport does not show (none there, or not opened yet). */
+  unshownFiles(): ScenePart[] {
+    const scene = this.editor.doc.scene;
+    const shown = new Set(this.viewport.partKeys());
+    const base = scene.kind === 'file' && !realScene(this.viewport.content) ? [{ name: scene.name, sha256: scene.sha256 }] : [];
+    return [...base, ...scenePartsOf(scene).filter((p) => !shown.has(p.sha256))];
+  }
+
+  /** Forgets the stored files the current document does not name (at startup, after its scene is shown). */
+  forgetUnusedFiles(): void {
+    const scene = this.editor.doc.scene;
+    const named = new Set([...(scene.kind === 'file' ? [scene.sha256] : []), ...scenePartsOf(scene).map((p) => p.sha256)]);
+    void this.store.keepOnly(named);
   }
 
   /** Shows the scene the (restored) document refers to, at startup. */
   async showDocumentScene(manifestView: SceneManifest['initialView'] | null): Promise<void> {
+    await this.showBaseScene(manifestView);
+    await this.parts.follow();
+  }
+
+  /** The document's scene without its added parts. */
+  private async showBaseScene(manifestView: SceneManifest['initialView'] | null): Promise<void> {
     const scene = this.editor.doc.scene;
-    const file = scene.kind === 'file' ? this.fileFor(scene.sha256) : null;
+    const token = ++this.loadToken;
+    const file = scene.kind === 'file' ? await this.restoreFile(scene.sha256) : null;
+    if (token !== this.loadToken) return;
     if (file) {
-      const token = ++this.loadToken;
       try {
-        const opened = await this.withProgress(file.name, (progress) => openSceneFiles([{ path: file.name, file }], this.viewport.renderer, progress));
+        const opened = await this.openScene(file.name, (progress) => openSceneFiles([{ path: file.name, file }], this.viewport.renderer, progress));
         if (token !== this.loadToken) return opened.content.dispose();
         this.viewport.setContent(opened.content, true);
         return;
@@ -118,8 +178,7 @@ export class SceneController {
     }
     if (scene.kind === 'sample') {
       try {
-        const token = ++this.loadToken;
-        const content = await this.withProgress(scene.id, (progress) => loadSampleScene(scene.id, this.viewport.renderer, progress));
+        const content = await this.openScene(scene.id, (progress) => loadSampleScene(scene.id, this.viewport.renderer, progress));
         if (token !== this.loadToken) return content.dispose();
         this.viewport.setContent(content, manifestView === null);
         if (manifestView) this.viewport.goTo(manifestView);
@@ -129,7 +188,7 @@ export class SceneController {
       }
     }
     this.viewport.setContent(buildEmptyStage(), true);
-    if (scene.kind === 'file') this.editor.setStatus(`This document was made for "${scene.name}". Open it with Open scene… to see it again; the keyframes are kept.`, 'warning');
+    if (scene.kind === 'file') this.editor.setStatus(`This document was made for "${scene.name}"${this.parts.andParts(scene)}. Open it with Open scene… to see it again; the keyframes are kept.`, 'warning');
   }
 
   /** The user picked a sample in the Scene select. */
@@ -140,7 +199,7 @@ export class SceneController {
     let content;
     try {
       manifest = await loadSceneManifest(id);
-      content = await this.withProgress(manifest.name, (progress) => loadSampleScene(id, this.viewport.renderer, progress));
+      content = await this.openScene(manifest.name, (progress) => loadSampleScene(id, this.viewport.renderer, progress));
     } catch (error) {
       editor.setStatus(`Could not load scene "${id}": ${errorMessage(error)}`, 'error');
       this.syncSelect();
@@ -166,6 +225,9 @@ export class SceneController {
         this.setSceneRef({ kind: 'sample', id }, `Scene: ${manifest.name}`);
         editor.setStatus(`Scene ${manifest.name} loaded; your keyframes were kept.`, 'info');
       }
+    } else if (scenePartsOf(doc.scene).length > 0) {
+      this.setSceneRef({ kind: 'sample', id }, `Scene: ${manifest.name}`);
+      editor.setStatus(`Scene ${manifest.name} loaded without the files added to it (Undo brings them back).`, 'info');
     } else {
       editor.setStatus(`Scene ${manifest.name} loaded.`, 'info');
     }
@@ -182,7 +244,7 @@ export class SceneController {
   }
 
   private setSceneRef(scene: SceneRef, label: string): void {
-    this.editor.history.apply(label, (d) => ({ ...d, scene }));
+    this.editor.history.apply(label, (d) => withScene(d, scene));
   }
 
   /**
@@ -196,18 +258,16 @@ export class SceneController {
     const first = sanitizeSceneFileName(files[0]!.file.name);
     this.editor.setStatus(files.length === 1 ? `Opening "${first}"…` : `Opening the scene among ${files.length} files…`);
     try {
-      const opened = await this.withProgress(files.length === 1 ? first : `${files.length} files`, (progress) => openSceneFiles(files, this.viewport.renderer, progress));
+      const opened = await this.openScene(files.length === 1 ? first : `${files.length} files`, (progress) => openSceneFiles(files, this.viewport.renderer, progress));
       if (token !== this.loadToken) return opened.content.dispose();
       const name = sanitizeSceneFileName(opened.name);
+      const dropped = scenePartsOf(this.editor.doc.scene).length;
       this.viewport.setContent(opened.content, true);
-      this.sceneFile = { file: opened.file, sha256: opened.sha256 };
+      const stored = this.remember(opened.file, opened.sha256);
       this.setSceneRef({ kind: 'file', name, sha256: opened.sha256 }, `Open scene ${name}`);
-      const r = opened.content.bounds.radius;
-      const withFiles = opened.resources.length > 0 ? ` with ${listNames(opened.resources)}` : '';
-      const points = containsPointCloud(opened.content.root);
-      const splats = 'count' in opened.content ? `${(opened.content.count as number).toLocaleString('en-US')} ${points ? 'points' : 'splats'}, ` : '';
-      const big = isSplatChoice(files) && !points && opened.file.size > SUGGEST_COMPACT_BYTES && !/\.(spz|sog)$/i.test(name) ? ` It is ${formatBytes(opened.file.size)}: converted to .spz or .sog (e.g. splat-transform in.ply out.spz) it opens and publishes several times faster.` : '';
-      this.editor.setStatus(`Opened "${name}"${withFiles} (${splats}radius ${r.toPrecision(3)} units). Your keyframes were kept.${big}`, 'success');
+      const replaced = dropped > 0 ? ` It replaced the scene and the ${dropped === 1 ? 'file' : `${dropped} files`} added to it (Undo brings them back; Add to scene… adds a file instead).` : '';
+      this.editor.setStatus(`Opened ${describeOpenedScene(opened, files)} Your keyframes were kept.${replaced}`, 'success');
+      this.parts.reportStored(name, await stored);
     } catch (error) {
       if (error instanceof LoadCancelled) {
         if (token === this.loadToken) this.editor.setStatus(`Opening "${first}" was cancelled. The current scene is unchanged.`, 'info');
@@ -220,8 +280,18 @@ export class SceneController {
     this.syncSelect();
   }
 
+  /** An open of the scene itself (not an added part), with the loading bar; the parts wait until it settles. */
+  private async openScene<T>(label: string, open: (progress: OpenProgress) => Promise<T>): Promise<T> {
+    this.openingScene++;
+    try {
+      return await this.withProgress(label, open);
+    } finally {
+      this.openingScene--;
+    }
+  }
+
   /** Runs an open with the loading bar shown (file name, bytes, Cancel); the bar goes when it settles. */
-  private async withProgress<T>(label: string, open: (progress: Parameters<typeof openSceneFiles>[2] & object) => Promise<T>): Promise<T> {
+  async withProgress<T>(label: string, open: (progress: Parameters<typeof openSceneFiles>[2] & object) => Promise<T>): Promise<T> {
     const signal = this.progress.begin(label);
     try {
       return await open({ reading: (loaded, total) => this.progress.reading(loaded, total), step: (text) => this.progress.step(text), signal });
@@ -245,6 +315,8 @@ export class SceneController {
       target.classList.remove('drop-target');
       if (!event.dataTransfer) return;
       const contents = dropContents(event.dataTransfer);
+      // Shift held: the files are added to the open scene (Add to scene…) instead of replacing it.
+      const open = event.shiftKey ? (files: readonly ChosenFile[]) => this.parts.addFiles(files) : (files: readonly ChosenFile[]) => this.openFiles(files);
       const single = contents.entries.length === 0 && contents.files.length === 1 ? contents.files[0]! : null;
       const toCameraPath = this.openCameraPathFiles;
       if (single && toCameraPath && isCameraPathDrop([single.name])) return toCameraPath([{ path: single.name, file: single }]);
@@ -252,16 +324,9 @@ export class SceneController {
       if (single && this.openCameraPathFile && /\.(gsc|csv)$/i.test(single.name)) return this.openCameraPathFile(single);
       if (contents.entries.length === 0 && contents.files.length === 0) return;
       void droppedFiles(contents).then(
-        (files) => (toCameraPath && isCameraPathDrop(files.map((f) => f.path)) ? toCameraPath(files) : this.openFiles(files)),
+        (files) => (toCameraPath && isCameraPathDrop(files.map((f) => f.path)) ? toCameraPath(files) : open(files)),
         (error: unknown) => this.editor.setStatus(`Could not open the drop: ${asSentence(errorMessage(error))} The current scene is unchanged.`, 'error'),
       );
     });
   }
-}
-
-/** "scene.bin", "scene.bin and wood.png", "scene.bin, wood.png and 3 more files". */
-function listNames(paths: readonly string[]): string {
-  const names = paths.map(baseName);
-  if (names.length <= 2) return names.join(' and ');
-  return names.length === 3 ? `${names[0]}, ${names[1]} and ${names[2]}` : `${names[0]}, ${names[1]} and ${names.length - 2} more files`;
 }

@@ -24,6 +24,7 @@ import { createActions, installShortcuts, type ActionId } from './actions';
 import { Viewport } from './viewport/viewport';
 import { SceneController } from './sceneController';
 import { createPointSizeControl } from './panels/pointSizeControl';
+import { createScenePartsPanel } from './panels/scenePartsPanel';
 import { loadSceneIndex, loadSceneManifest, type SceneListing, type SceneManifest } from '../render/sceneLoading/sceneCatalog';
 import { UserFacingError } from '../ui/errorCard';
 import { asSentence, errorMessage } from '../../headless/model/errors';
@@ -155,7 +156,8 @@ async function build(host: HTMLElement): Promise<TestTargets> {
   scenes.openCameraPathFile = (file) => void importPath.importFile(file);
   scenes.openCameraPathFiles = (files) => void importPath.importFiles(files);
   const shots = new EditorShots(editor, viewport);
-  const actions = createActions({ commands, paths, playback, openScene: () => scenes.chooseFile(), io, importPath, openRenderDialog: () => openRenderDialog(app, editor, shots) });
+  const addToScene = { perform: () => scenes.chooseFileToAdd(), unavailable: () => scenes.parts.unavailableReason() };
+  const actions = createActions({ commands, paths, playback, openScene: () => scenes.chooseFile(), addToScene, io, importPath, openRenderDialog: () => openRenderDialog(app, editor, shots) });
   const pointSize = createPointSizeControl(commands, viewport);
   const button = (id: ActionId, text = false, className?: string) => actionButton(actions.find((a) => a.id === id)!, { text, className });
 
@@ -163,6 +165,7 @@ async function build(host: HTMLElement): Promise<TestTargets> {
     el('div', { className: 'brand' }, el('span', { className: 'brand-mark', 'aria-hidden': 'true' }), el('h1', { className: 'brand-name', text: 'OptFlowCam' })),
     el('label', { className: 'toolbar-field', for: 'scene-select' }, el('span', { className: 'toolbar-field-name', text: 'Scene' }), scenes.select),
     button('open-scene', true),
+    button('add-to-scene', true),
     scenes.fileInput,
     pointSize.element,
     el('span', { className: 'toolbar-sep', 'aria-hidden': 'true' }),
@@ -188,7 +191,7 @@ async function build(host: HTMLElement): Promise<TestTargets> {
     button('frame-path'),
     button('help'),
   );
-  left.append(createKeyframePanel(commands, actions));
+  left.append(createScenePartsPanel(editor, () => io.loader.sceneName(editor.doc.scene), (sha256) => scenes.parts.remove(sha256)), createKeyframePanel(commands, actions));
   right.append(createInspector(commands), createInterpolationPanel(editor, paths, actions), createPathPanel(editor, paths, app));
   const timeline = createTimeline(commands, playback, actions);
   const analysis = installAnalysis(editor, viewport, actions, timeline.querySelector<HTMLElement>('[data-testid="timeline-track"]')!);
@@ -238,6 +241,7 @@ async function build(host: HTMLElement): Promise<TestTargets> {
   });
 
   await scenes.showDocumentScene(initial.manifest?.initialView ?? null);
+  scenes.forgetUnusedFiles();
   save();
   installShortcuts(actions);
   // The startup message keeps the buttons of a failed first save (e.g. an unreadable autosave that could not be backed up).

@@ -1,15 +1,19 @@
 /**
  * The scene a shot plays in: its sample scene, built in the page; the scene file it was made
  * for (a File, or a URL fetched once) opened as "Open scene…" opens it, and checked against
- * the SHA-256 the document names; otherwise the empty stage, with a note saying why.
+ * the SHA-256 the document names; otherwise the empty stage, with a note saying why. The
+ * files added to the scene (`scene.parts`) are opened the same way and shown with it in one
+ * CombinedScene; a part the player was not given (a link cannot carry files) is named in the note.
  */
 import type * as THREE from 'three';
 import type { CameraDocument } from '../../headless/model/document';
 import { errorMessage } from '../../headless/model/errors';
 import type { SceneContent } from '../render/scenes/sceneContent';
-import { buildEmptyStage } from '../render/sceneLoading/emptyStage';
+import { buildEmptyStage, realScene } from '../render/sceneLoading/emptyStage';
 import { openSceneFiles } from '../render/sceneLoading/openScene';
 import { isKnownSampleId, loadSampleScene } from '../render/sceneLoading/sampleScene';
+import { CombinedScene } from '../render/scenes/combinedScene';
+import { scenePartsOf } from '../../headless/model/document';
 
 export interface PlayerScene {
   content: SceneContent;
@@ -24,8 +28,36 @@ async function fileFrom(scene: File | string, name: string): Promise<File> {
   return new File([await response.blob()], name);
 }
 
-/** The content for `doc`'s scene; `scene` is the file a file scene needs. Never throws. */
-export async function playerScene(doc: CameraDocument, scene: File | string | null, renderer: THREE.WebGLRenderer): Promise<PlayerScene> {
+/** The content for `doc`'s scene; `scene` is the file a file scene needs, `parts` the files added to it. Never throws. */
+export async function playerScene(doc: CameraDocument, scene: File | string | null, renderer: THREE.WebGLRenderer, parts: readonly (File | string)[] = []): Promise<PlayerScene> {
+  const base = await baseScene(doc, scene, renderer);
+  const wanted = scenePartsOf(doc.scene);
+  if (wanted.length === 0 || !realScene(base.content)) return base;
+  const combined = new CombinedScene(base.content);
+  const problems: string[] = [];
+  const given = await Promise.all(
+    parts.map(async (p, i) => {
+      try {
+        const file = await fileFrom(p, wanted[i]?.name ?? `part ${i + 1}`);
+        return await openSceneFiles([{ path: file.name, file }], renderer);
+      } catch (error) {
+        problems.push(`an added file could not be opened: ${errorMessage(error)}`);
+        return null;
+      }
+    }),
+  );
+  for (const opened of given) {
+    if (!opened) continue;
+    if (wanted.some((w) => w.sha256 === opened.sha256) && !combined.has(opened.sha256)) combined.add(opened.sha256, opened.content);
+    else opened.content.dispose();
+  }
+  const missing = wanted.filter((w) => !combined.has(w.sha256)).map((w) => `"${w.name}"`);
+  if (missing.length > 0) problems.push(`the shot's added file${missing.length === 1 ? '' : 's'} ${missing.join(', ')} ${missing.length === 1 ? 'is' : 'are'} not shown (a link cannot carry files; open the shot in the editor and add ${missing.length === 1 ? 'it' : 'them'} with Add to scene…)`);
+  const note = [base.note, problems.length > 0 ? `${problems.join('; ')}.` : null].filter((n) => n !== null).join(' ');
+  return { content: combined, note: note === '' ? null : note.charAt(0).toUpperCase() + note.slice(1) };
+}
+
+async function baseScene(doc: CameraDocument, scene: File | string | null, renderer: THREE.WebGLRenderer): Promise<PlayerScene> {
   const ref = doc.scene;
   if (ref.kind === 'sample') {
     if (isKnownSampleId(ref.id)) {

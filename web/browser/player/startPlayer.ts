@@ -28,6 +28,8 @@ export interface PlayerOptions {
   document: CameraDocument;
   /** The scene file a document with `scene.kind === 'file'` was made for, as a File or a URL. */
   scene?: File | string | null;
+  /** The files added to the scene (`scene.parts`), each a File or a URL; each is checked against the SHA-256 the document names. */
+  parts?: readonly (File | string)[];
   /**
    * Where "Open in editor" goes. Default: this page's address without `?player`, with the
    * document as a share fragment (the editor asks before replacing autosaved work). A
@@ -107,7 +109,7 @@ export async function startPlayer(host: HTMLElement, options: PlayerOptions): Pr
   }
   const warp: TimeWarp = buildTimeWarp(core, doc.keyframes, doc.settings);
   const [start, end] = [warp.start, warp.end];
-  const { content, note } = await playerScene(doc, options.scene ?? null, renderer);
+  const { content, note } = await playerScene(doc, options.scene ?? null, renderer, options.parts ?? []);
   const scene = new THREE.Scene();
   scene.background = new THREE.Color(BACKGROUND);
   scene.add(content.root);

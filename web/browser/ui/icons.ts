@@ -23,6 +23,7 @@ const PATHS = {
   setView: 'M4 4h5M4 4v5M20 4h-5M20 4v5M4 20h5M4 20v-5M20 20h-5M20 20v-5M9 12h6M12 9v6',
   target: 'M12 2v4M12 18v4M2 12h4M18 12h4M12 7a5 5 0 1 0 0 10 5 5 0 0 0 0-10z',
   open: 'M3 7V5h7l2 2h9v12H3zM3 10h18',
+  addToScene: 'M3 7V5h7l2 2h9v12H3zM12 11v6M9 14h6',
   frame: 'M4 9V4h5M15 4h5v5M20 15v5h-5M9 20H4v-5',
   framePath: 'M4 9V4h5M15 4h5v5M20 15v5h-5M9 20H4v-5M7 16c3-1 2-7 5-8s3 4 5 3',
   help: 'M9 9a3 3 0 1 1 4 2.8c-.7.3-1 .8-1 1.6V14M12 17.5v.5',

@@ -13,7 +13,7 @@
  * can ask the recipient to open the same file.
  */
 import { deflateSync, Inflate } from 'fflate';
-import type { CameraDocument } from '../model/document';
+import { savedDocument, type CameraDocument } from '../model/document';
 import { errorMessage } from '../model/errors';
 import { parseDocumentText } from '../model/parseText';
 import { base64UrlToBytes, bytesToBase64Url } from './base64';
@@ -50,7 +50,7 @@ function sceneFileOf(doc: CameraDocument): SceneFileRef | undefined {
 
 /** The fragment (with `#`) for `doc`. */
 export function encodeShareFragment(doc: CameraDocument): string {
-  const deflated = deflateSync(new TextEncoder().encode(JSON.stringify(doc)), { level: 9 });
+  const deflated = deflateSync(new TextEncoder().encode(JSON.stringify(savedDocument(doc))), { level: 9 });
   return `#${SHARE_PREFIX}${SHARE_VERSION}.${bytesToBase64Url(deflated)}`;
 }
 

@@ -19,6 +19,7 @@
  */
 import { parseDocument } from './document';
 import { issueLine } from './parseText';
+import { savedDocument } from './sceneParts';
 import type { CameraDocument } from './schema';
 import { describeStorageError, isQuotaError, type StorageLike } from './storage';
 
@@ -97,7 +98,7 @@ export class Autosave {
 
 /** Writes the document. Storage errors (e.g. quota exceeded) are returned as a message, not thrown. */
 export function saveAutosave(storage: StorageLike, doc: CameraDocument, now: Date = new Date()): SaveOutcome {
-  const record: AutosaveRecord = { savedAt: now.toISOString(), document: doc };
+  const record: AutosaveRecord = { savedAt: now.toISOString(), document: savedDocument(doc) };
   try {
     storage.setItem(AUTOSAVE_KEY, JSON.stringify(record));
     return { ok: true };

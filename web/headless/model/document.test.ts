@@ -3,6 +3,7 @@ import {
   DEFAULT_SETTINGS,
   DOCUMENT_FORMAT,
   DOCUMENT_VERSION,
+  NEWEST_DOCUMENT_VERSION,
   LIMITS,
   alphabeticLabel,
   createDocument,
@@ -159,7 +160,7 @@ describe('parseDocument: never throws and names the path', () => {
     expect(issues).toHaveLength(1);
     expect(issues[0]!.path).toBe('version');
     expect(issues[0]!.message).toMatch(/newer version 7/);
-    expect(issues[0]!.message).toMatch(new RegExp(`reads version ${DOCUMENT_VERSION}`));
+    expect(issues[0]!.message).toMatch(new RegExp(`reads versions up to ${NEWEST_DOCUMENT_VERSION}`));
   });
 
   it('reports both keyframes of a duplicate time, by their input index', () => {

@@ -13,6 +13,7 @@ import { errorMessage } from './errors';
 
 export * from './schema';
 export * from './keyframeCamera';
+export * from './sceneParts';
 export { validateKeyframe, validateSettings } from './validate';
 export { migrations, type Migration } from './migrate';
 

@@ -13,7 +13,9 @@
  * `format`/`version`. Missing fields get defaults.
  *
  * Version 1 stored each keyframe's `eye` as an absolute position; version 2 stores
- * `eyeOffset = eye − poi` instead (full relative precision at any zoom).
+ * `eyeOffset = eye − poi` instead (full relative precision at any zoom). Version 3 is
+ * version 2 with `scene.parts` (Add to scene…): nothing to migrate, and a document is only
+ * version 3 while its scene has parts (sceneParts.ts), so older editors refuse exactly those.
  *
  * Work is bounded before any step runs: a keyframe list longer than
  * LIMITS.maxKeyframes is refused without being migrated.
@@ -26,6 +28,7 @@ import {
   DOCUMENT_FORMAT,
   DOCUMENT_VERSION,
   LIMITS,
+  NEWEST_DOCUMENT_VERSION,
   type Issue,
 } from './schema';
 import { tooManyKeyframes } from './validate';
@@ -40,7 +43,10 @@ export const migrations: Readonly<Record<number, Migration>> = Object.freeze({
 
 export type MigrationResult = { ok: true; document: unknown; from: number } | { ok: false; issues: Issue[] };
 
-/** Finds the input's version and migrates it to {@link DOCUMENT_VERSION}. The result still needs validation. */
+/**
+ * Finds the input's version and migrates it to {@link DOCUMENT_VERSION}; a version-3 document
+ * (version 2 plus added scene parts) is read as it is. The result still needs validation.
+ */
 export function migrateToCurrent(input: unknown): MigrationResult {
   const detected = detectVersion(input);
   if (!detected.ok) return detected;
@@ -69,16 +75,16 @@ function detectVersion(input: unknown): Detected {
   }
   const version = input.version;
   if (typeof version !== 'number' || !Number.isInteger(version)) {
-    return refuse('version', `Must be a whole number (this editor reads version ${DOCUMENT_VERSION}); got ${describeValue(version)}.`);
+    return refuse('version', `Must be a whole number (this editor reads versions up to ${NEWEST_DOCUMENT_VERSION}); got ${describeValue(version)}.`);
   }
-  if (version > DOCUMENT_VERSION) {
+  if (version > NEWEST_DOCUMENT_VERSION) {
     return refuse(
       'version',
-      `This document is from a newer version ${version} of the editor; this editor reads version ${DOCUMENT_VERSION}. Open it in a newer editor.`,
+      `This document is from a newer version ${version} of the editor; this editor reads versions up to ${NEWEST_DOCUMENT_VERSION}. Open it in a newer editor.`,
     );
   }
   if (version < 0 || (version < DOCUMENT_VERSION && !(version in migrations))) {
-    return refuse('version', `Version ${version} is unknown; this editor reads versions 0 to ${DOCUMENT_VERSION}.`);
+    return refuse('version', `Version ${version} is unknown; this editor reads versions 0 to ${NEWEST_DOCUMENT_VERSION}.`);
   }
   return { ok: true, version };
 }

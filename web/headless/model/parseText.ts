@@ -6,6 +6,7 @@
  * CLI's messages, bounded however many issues there are. Never throws.
  */
 import { parseDocument } from './document';
+import { savedDocument } from './sceneParts';
 import { errorMessage } from './errors';
 import { LIMITS, type CameraDocument, type Issue } from './schema';
 
@@ -57,7 +58,7 @@ export function issueLines(issues: readonly Issue[], max: number = MAX_LISTED_IS
 
 /** The document as the project JSON file holds it: pretty-printed, two spaces, final newline. */
 export function documentFileText(doc: CameraDocument): string {
-  return `${JSON.stringify(doc, null, 2)}\n`;
+  return `${JSON.stringify(savedDocument(doc), null, 2)}\n`;
 }
 
 /** Why `text` is too large to be a document (without a final full stop), or null. */

@@ -17,7 +17,18 @@
 import type { RenderSettings } from './renderSettings';
 
 export const DOCUMENT_FORMAT = 'optflowcam-document';
+/** The version of every document whose scene has no added parts (what editors before Add to scene… read). */
 export const DOCUMENT_VERSION = 2;
+/**
+ * Version 3 is version 2 plus `scene.parts` (files added to the scene with Add to scene…). A
+ * document is written in the oldest version that holds it (sceneParts.ts, `documentVersionFor`),
+ * so only a document with added parts is version 3, and an older editor refuses it with
+ * "from a newer version" instead of silently dropping the parts.
+ */
+export const PARTS_VERSION = 3;
+/** The newest version this editor reads. */
+export const NEWEST_DOCUMENT_VERSION = PARTS_VERSION;
+export type DocumentVersion = typeof DOCUMENT_VERSION | typeof PARTS_VERSION;
 
 export type Vec3 = [number, number, number];
 export type Method = 'optflowcam' | 'linear' | 'transformation' | 'euclidean-catmull-rom';
@@ -128,14 +139,26 @@ export interface DocumentSettings extends Settings {
   timing: Timing;
 }
 
+/** A file added to the scene (Add to scene…), in the same world coordinates as the scene: named and content-addressed like a file scene. */
+export interface ScenePart {
+  name: string;
+  sha256: string;
+}
+
+/**
+ * The scene the path is made for. A sample or a file scene may have `parts`: further files
+ * (glTF, splats, point clouds) shown with it in one world, in the order they were added.
+ * Absent when there are none (never an empty list); present only in version-3 documents.
+ */
 export type SceneRef =
-  | { kind: 'sample'; id: string }
-  | { kind: 'file'; name: string; sha256: string }
+  | { kind: 'sample'; id: string; parts?: ScenePart[] }
+  | { kind: 'file'; name: string; sha256: string; parts?: ScenePart[] }
   | { kind: 'none' };
 
 export interface CameraDocument {
   format: typeof DOCUMENT_FORMAT;
-  version: typeof DOCUMENT_VERSION;
+  /** {@link DOCUMENT_VERSION}, or {@link PARTS_VERSION} exactly when the scene has parts. */
+  version: DocumentVersion;
   scene: SceneRef;
   settings: DocumentSettings;
   /** Sorted by time, strictly increasing. 0 or 1 keyframes are allowed (the editor starts empty). */
@@ -181,6 +204,8 @@ export const LIMITS = Object.freeze({
   maxIdLength: 64,
   /** Longest scene file name, characters. */
   maxFileNameLength: 255,
+  /** Most files added to one scene with Add to scene… (besides the scene itself). */
+  maxSceneParts: 16,
   /**
    * Largest document text read (a project file, an autosave, the CLI's input), bytes of
    * UTF-8 (4 MiB). Checked before parsing, so an oversized file is refused at once; 1000

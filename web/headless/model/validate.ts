@@ -10,11 +10,13 @@
 import { describeChoices, describeValue, isPlainObject } from './describe';
 import { isValidSceneFileName } from './sceneFileName';
 import { readRenderSettings } from './renderSettings';
+import { documentVersionFor } from './sceneParts';
 import {
   DEFAULT_TIMING,
   DOCUMENT_FORMAT,
   DOCUMENT_VERSION,
   EASES,
+  PARTS_VERSION,
   ID_PATTERN,
   KEYFRAME_ORIGINS,
   LIMITS,
@@ -31,6 +33,7 @@ import {
   type Keyframe,
   type DocumentSettings,
   type Loop,
+  type ScenePart,
   type SceneRef,
   type Timing,
   type Vec3,
@@ -50,15 +53,16 @@ export function validateCurrentDocument(raw: unknown): ValidationResult {
   if (raw.format !== DOCUMENT_FORMAT) {
     issues.push({ path: 'format', message: `Must be "${DOCUMENT_FORMAT}"; got ${describeValue(raw.format)}.` });
   }
-  if (raw.version !== DOCUMENT_VERSION) {
-    issues.push({ path: 'version', message: `Must be ${DOCUMENT_VERSION}; got ${describeValue(raw.version)}.` });
+  if (raw.version !== DOCUMENT_VERSION && raw.version !== PARTS_VERSION) {
+    issues.push({ path: 'version', message: `Must be ${DOCUMENT_VERSION}, or ${PARTS_VERSION} for a scene with added parts; got ${describeValue(raw.version)}.` });
   }
-  const scene = readScene(raw.scene, 'scene', issues);
+  const scene = readScene(raw.scene, 'scene', issues, raw.version === PARTS_VERSION);
   const settings = readSettings(raw.settings, 'settings', issues);
   const keyframes = readKeyframes(raw.keyframes, 'keyframes', issues);
   const render = raw.render === undefined ? undefined : readRenderSettings(raw.render, 'render', issues);
   if (issues.length > 0 || !scene || !settings || !keyframes) return fail(issues);
-  const document: CameraDocument = { format: DOCUMENT_FORMAT, version: DOCUMENT_VERSION, scene, settings, keyframes };
+  // A version-3 document without parts reads as the version-2 document it is.
+  const document: CameraDocument = { format: DOCUMENT_FORMAT, version: documentVersionFor(scene), scene, settings, keyframes };
   if (render) document.render = render;
   return { ok: true, document };
 }
@@ -102,7 +106,7 @@ function fail(issues: Issue[]): ValidationResult {
   return { ok: false, issues };
 }
 
-function readScene(raw: unknown, path: string, issues: Issue[]): SceneRef | undefined {
+function readScene(raw: unknown, path: string, issues: Issue[], partsAllowed: boolean): SceneRef | undefined {
   const kinds = 'one of { "kind": "sample", "id" }, { "kind": "file", "name", "sha256" } or { "kind": "none" }';
   if (!isPlainObject(raw)) {
     issues.push({ path, message: `Must be a scene reference, ${kinds}; got ${describeValue(raw)}.` });
@@ -110,27 +114,78 @@ function readScene(raw: unknown, path: string, issues: Issue[]): SceneRef | unde
   }
   switch (raw.kind) {
     case 'none':
+      if (raw.parts !== undefined) issues.push({ path: `${path}.parts`, message: 'Only a sample or a file scene can have added parts; this document has no scene.' });
       return { kind: 'none' };
     case 'sample': {
       const id = readId(raw.id, `${path}.id`, issues);
-      return id === undefined ? undefined : { kind: 'sample', id };
+      const parts = readParts(raw.parts, `${path}.parts`, partsAllowed, [], issues);
+      return id === undefined || parts === undefined ? undefined : withParts({ kind: 'sample', id }, parts);
     }
     case 'file': {
       const name = readFileName(raw.name, `${path}.name`, issues);
-      const sha256 = raw.sha256;
-      if (typeof sha256 !== 'string' || !SHA256_PATTERN.test(sha256)) {
-        issues.push({
-          path: `${path}.sha256`,
-          message: `Must be the file's SHA-256 digest as 64 lowercase hexadecimal digits; got ${describeValue(sha256)}.`,
-        });
-        return undefined;
-      }
-      return name === undefined ? undefined : { kind: 'file', name, sha256 };
+      const sha256 = readSha256(raw.sha256, `${path}.sha256`, issues);
+      const parts = readParts(raw.parts, `${path}.parts`, partsAllowed, sha256 === undefined ? [] : [sha256], issues);
+      return name === undefined || sha256 === undefined || parts === undefined ? undefined : withParts({ kind: 'file', name, sha256 }, parts);
     }
     default:
       issues.push({ path: `${path}.kind`, message: `Must be "sample", "file" or "none"; got ${describeValue(raw.kind)}.` });
       return undefined;
   }
+}
+
+function withParts<T extends SceneRef>(scene: T, parts: ScenePart[]): T {
+  return parts.length > 0 ? { ...scene, parts } : scene;
+}
+
+function readSha256(raw: unknown, path: string, issues: Issue[]): string | undefined {
+  if (typeof raw === 'string' && SHA256_PATTERN.test(raw)) return raw;
+  issues.push({ path, message: `Must be the file's SHA-256 digest as 64 lowercase hexadecimal digits; got ${describeValue(raw)}.` });
+  return undefined;
+}
+
+/**
+ * `scene.parts`: absent, or (version 3 only) a list of at most LIMITS.maxSceneParts `{ name,
+ * sha256 }`, none the same file as the scene's or another part's. An empty list reads as none.
+ */
+function readParts(raw: unknown, path: string, allowed: boolean, taken: string[], issues: Issue[]): ScenePart[] | undefined {
+  if (raw === undefined) return [];
+  if (!allowed) {
+    issues.push({ path, message: `A scene with added parts is a version-${PARTS_VERSION} document; this one says version ${DOCUMENT_VERSION}.` });
+    return undefined;
+  }
+  if (!Array.isArray(raw)) {
+    issues.push({ path, message: `Must be a list of added files, each { "name", "sha256" }; got ${describeValue(raw)}.` });
+    return undefined;
+  }
+  if (raw.length > LIMITS.maxSceneParts) {
+    issues.push({ path, message: `Has ${raw.length} added files; a scene holds at most ${LIMITS.maxSceneParts}.` });
+    return undefined;
+  }
+  const seen = new Set(taken);
+  const parts: ScenePart[] = [];
+  let ok = true;
+  raw.forEach((item: unknown, i) => {
+    const at = `${path}[${i}]`;
+    if (!isPlainObject(item)) {
+      issues.push({ path: at, message: `Must be an added file { "name", "sha256" }; got ${describeValue(item)}.` });
+      ok = false;
+      return;
+    }
+    const name = readFileName(item.name, `${at}.name`, issues);
+    const sha256 = readSha256(item.sha256, `${at}.sha256`, issues);
+    if (name === undefined || sha256 === undefined) {
+      ok = false;
+      return;
+    }
+    if (seen.has(sha256)) {
+      issues.push({ path: `${at}.sha256`, message: `The file "${name}" is already in the scene (same SHA-256); each file is added once.` });
+      ok = false;
+      return;
+    }
+    seen.add(sha256);
+    parts.push({ name, sha256 });
+  });
+  return ok ? parts : undefined;
 }
 
 function readSettings(raw: unknown, path: string, issues: Issue[]): DocumentSettings | undefined {

@@ -4,16 +4,17 @@
  * asked — the viewport switched to the scene the document refers to.
  */
 
-import type { CameraDocument, SceneRef } from '../../../headless/model/document';
+import { scenePartsOf, type CameraDocument, type ScenePart, type SceneRef } from '../../../headless/model/document';
 import { asSentence } from '../../../headless/model/errors';
 import type { Editor, StatusTone } from '../editor';
 import type { SceneController } from '../sceneController';
 import { loadSceneManifest, type SceneListing } from '../../render/sceneLoading/sceneCatalog';
 
-/** True when both references name the same scene (a file by its content hash). */
+/** True when both references name the same scene (a file by its content hash) with the same added parts. */
 export function sameScene(a: SceneRef, b: SceneRef): boolean {
-  if (a.kind === 'sample' && b.kind === 'sample') return a.id === b.id;
-  if (a.kind === 'file' && b.kind === 'file') return a.sha256 === b.sha256;
+  const sameParts = () => scenePartsOf(a).map((p) => p.sha256).join() === scenePartsOf(b).map((p) => p.sha256).join();
+  if (a.kind === 'sample' && b.kind === 'sample') return a.id === b.id && sameParts();
+  if (a.kind === 'file' && b.kind === 'file') return a.sha256 === b.sha256 && sameParts();
   return a.kind === b.kind;
 }
 
@@ -62,6 +63,11 @@ export class DocumentLoader {
   /** Hands over the checked scene file a document names (a published shot's), so showScene can show it. */
   provideSceneFile(file: File, sha256: string): void {
     this.scenes.provideFile(file, sha256);
+  }
+
+  /** The files the current document's scene needs that are not on screen (SceneController.unshownFiles). */
+  unshownSceneFiles(): ScenePart[] {
+    return this.scenes.unshownFiles();
   }
 
   /** Shows the current document's scene in the viewport (see SceneController.showDocumentScene). */

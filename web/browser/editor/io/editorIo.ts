@@ -22,6 +22,8 @@ export class EditorIo {
   /** Publish to the share server, and opening its shot links. */
   readonly publisher: Publisher;
   readonly shots: ShotLinks;
+  /** Replacing the document and naming scenes (sceneName). */
+  readonly loader: DocumentLoader;
 
   constructor(
     private readonly editor: Editor,
@@ -30,6 +32,7 @@ export class EditorIo {
     private readonly dialogHost: HTMLElement,
   ) {
     const loader = new DocumentLoader(editor, scenes, listings);
+    this.loader = loader;
     this.files = new ProjectFiles(loader, dialogHost);
     this.shares = new ShareLinks(loader, dialogHost);
     this.publisher = new Publisher(editor, scenes, dialogHost);

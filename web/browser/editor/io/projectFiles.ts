@@ -5,7 +5,7 @@
  * offers to switch to that scene (in-page confirm).
  */
 
-import { LIMITS, type CameraDocument } from '../../../headless/model/document';
+import { LIMITS, withScene, type CameraDocument } from '../../../headless/model/document';
 import { chooseFile, el } from '../../ui/dom';
 import { errorMessage } from '../../../headless/model/errors';
 import { confirmDialog } from '../dialogs/confirmDialog';
@@ -94,7 +94,7 @@ export class ProjectFiles {
     }
     if (imported.scene.kind === 'none') {
       // A document without a scene fits the one on screen.
-      await loader.replace(label, { ...imported, scene: current }, false);
+      await loader.replace(label, withScene(imported, current), false);
       return done(` into ${loader.sceneName(current)}`);
     }
     if (imported.scene.kind === 'file') {
@@ -104,7 +104,7 @@ export class ProjectFiles {
     }
     const target = loader.sceneName(imported.scene);
     if (!loader.isKnownSample(imported.scene)) {
-      await loader.replace(label, { ...imported, scene: current }, false);
+      await loader.replace(label, withScene(imported, current), false);
       loader.report(`Imported "${fileName}"${migrated}: ${plural(imported.keyframes.length, 'keyframe')} made for a sample scene this editor does not have (${target}); they were loaded into ${loader.sceneName(current)}. Undo restores the previous document.`, 'warning');
       return;
     }
@@ -118,7 +118,7 @@ export class ProjectFiles {
       await loader.replace(label, imported, true);
       return done(` in ${target}`);
     }
-    await loader.replace(label, { ...imported, scene: current }, false);
+    await loader.replace(label, withScene(imported, current), false);
     done(` into ${loader.sceneName(current)}`);
   }
 }

@@ -5,7 +5,7 @@
  * travels as its id. Without a share server (`npm start`, static hosting) the button stays
  * visible but disabled, and a click says how to get one.
  */
-import type { CameraDocument } from '../../../headless/model/document';
+import { savedDocument, scenePartsOf, type CameraDocument } from '../../../headless/model/document';
 import type { Editor } from '../editor';
 import type { SceneController } from '../sceneController';
 import { errorMessage } from '../../../headless/model/errors';
@@ -44,7 +44,10 @@ export class Publisher {
   /** Why Publish cannot run in this page, or null when it can. */
   unavailableReason(): string | null {
     if (!this.checked) return CHECKING_REASON;
-    return this.info ? null : NO_SERVICE_REASON;
+    if (!this.info) return NO_SERVICE_REASON;
+    const parts = scenePartsOf(this.editor.doc.scene).length;
+    if (parts > 0) return `Publish uploads a scene of one file, and this scene has ${parts} added file${parts === 1 ? '' : 's'} (Add to scene…). Remove ${parts === 1 ? 'it' : 'them'} under Scene parts to publish, or share the document with Export JSON and the files.`;
+    return null;
   }
 
   async publish(): Promise<void> {
@@ -53,7 +56,7 @@ export class Publisher {
     if (reason || !this.info) return editor.setStatus(reason ?? NO_SERVICE_REASON, 'warning');
     const doc = editor.doc;
     if (doc.keyframes.length === 0) return editor.setStatus('There is nothing to publish yet: add keyframes first (Add keyframe, K).', 'warning');
-    const json = JSON.stringify(doc);
+    const json = JSON.stringify(savedDocument(doc));
     const { maxDocumentBytes, maxSceneBytes } = this.info.limits;
     const documentBytes = new TextEncoder().encode(json).length;
     if (documentBytes > maxDocumentBytes) return editor.setStatus(`The document is ${megabytes(documentBytes)}; this share server accepts documents up to ${megabytes(maxDocumentBytes)}.`, 'error');

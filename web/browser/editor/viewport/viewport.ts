@@ -7,6 +7,7 @@
 
 import * as THREE from 'three';
 import type { SceneContent } from '../../render/scenes/sceneContent';
+import { CombinedScene } from '../../render/scenes/combinedScene';
 import { SHOT_BACKGROUND, updateClipPlanes } from '../../render/index';
 import type { Editor, GizmoHandle } from '../editor';
 import { el } from '../../ui/dom';
@@ -162,10 +163,46 @@ export class Viewport {
     this.content = content;
     content.setRedraw?.(() => this.requestRender());
     this.scene.add(content.root);
-    this.scheduleCollisionSearch();
     if (frame) this.frameContent();
-    this.requestRender();
     // Panels that depend on what the scene holds ("Point size" for point clouds) look again.
+    this.contentChanged();
+  }
+
+  /**
+   * Adds `part` to the scene on screen under `key`, in the same world (Add to scene…): the
+   * content becomes a CombinedScene on the first part. Not framed; the viewport only redraws.
+   */
+  addPart(key: string, part: SceneContent): void {
+    const current = this.content;
+    if (!current) throw new Error('There is no scene to add to.');
+    let combined: CombinedScene;
+    if (current instanceof CombinedScene) combined = current;
+    else {
+      this.scene.remove(current.root);
+      combined = new CombinedScene(current);
+      this.content = combined;
+      combined.setRedraw(() => this.requestRender());
+      this.scene.add(combined.root);
+    }
+    combined.add(key, part);
+    this.contentChanged();
+  }
+
+  /** Removes (and disposes) the added part `key`; false when the scene has no such part. */
+  removePart(key: string): boolean {
+    if (!(this.content instanceof CombinedScene) || !this.content.remove(key)) return false;
+    this.contentChanged();
+    return true;
+  }
+
+  /** The keys of the parts added to the scene on screen, in the order added. */
+  partKeys(): string[] {
+    return this.content instanceof CombinedScene ? this.content.addedKeys : [];
+  }
+
+  private contentChanged(): void {
+    this.scheduleCollisionSearch();
+    this.requestRender();
     this.editor.requestRefresh();
   }
 

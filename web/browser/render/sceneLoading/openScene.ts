@@ -8,6 +8,13 @@ import type * as THREE from 'three';
 import { isSplatOrPointFileName } from '../../../headless/splat/sceneFormat';
 import { openGltfFiles, SceneOpenError, type ChosenFile, type OpenedScene } from './gltfScene';
 import { openSplatFile, type OpenProgress } from './splatScene';
+import { sanitizeSceneFileName } from '../../../headless/model/sceneFileName';
+import { formatBytes } from '../../../headless/gltf/limits';
+import { baseName } from '../../../headless/gltf/uri';
+import { containsPointCloud } from '../points/pointCloudObject';
+
+/** Splat files above this get the hint to convert them to .spz/.sog (smaller to publish, faster to open). */
+const SUGGEST_COMPACT_BYTES = 100 * 1024 * 1024;
 
 export type { OpenProgress };
 
@@ -27,4 +34,25 @@ export async function openSceneFiles(files: readonly ChosenFile[], renderer: THR
   }
   progress.step('Reading the glTF…');
   return openGltfFiles(files, renderer);
+}
+
+/**
+ * What an opened file is, for the status: `"city.glb" with city.bin (radius 12.3 units).`, or
+ * with the splat or point count; a big splat file gets the hint to convert it.
+ */
+export function describeOpenedScene(opened: OpenedScene, files: readonly ChosenFile[]): string {
+  const name = sanitizeSceneFileName(opened.name);
+  const r = opened.content.bounds.radius;
+  const withFiles = opened.resources.length > 0 ? ` with ${listNames(opened.resources)}` : '';
+  const points = containsPointCloud(opened.content.root);
+  const splats = 'count' in opened.content ? `${(opened.content.count as number).toLocaleString('en-US')} ${points ? 'points' : 'splats'}, ` : '';
+  const big = isSplatChoice(files) && !points && opened.file.size > SUGGEST_COMPACT_BYTES && !/\.(spz|sog)$/i.test(name) ? ` It is ${formatBytes(opened.file.size)}: converted to .spz or .sog (e.g. splat-transform in.ply out.spz) it opens and publishes several times faster.` : '';
+  return `"${name}"${withFiles} (${splats}radius ${r.toPrecision(3)} units).${big}`;
+}
+
+/** "scene.bin", "scene.bin and wood.png", "scene.bin, wood.png and 3 more files". */
+function listNames(paths: readonly string[]): string {
+  const names = paths.map(baseName);
+  if (names.length <= 2) return names.join(' and ');
+  return names.length === 3 ? `${names[0]}, ${names[1]} and ${names[2]}` : `${names[0]}, ${names[1]} and ${names.length - 2} more files`;
 }
