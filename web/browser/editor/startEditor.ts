@@ -191,7 +191,7 @@ async function build(host: HTMLElement): Promise<TestTargets> {
     button('frame-path'),
     button('help'),
   );
-  left.append(createScenePartsPanel(editor, () => io.loader.sceneName(editor.doc.scene), (sha256) => scenes.parts.remove(sha256)), createKeyframePanel(commands, actions));
+  left.append(createScenePartsPanel(editor, () => (editor.doc.scene.kind === 'file' ? editor.doc.scene.name : io.loader.sceneName(editor.doc.scene)), (sha256) => scenes.parts.remove(sha256)), createKeyframePanel(commands, actions));
   right.append(createInspector(commands), createInterpolationPanel(editor, paths, actions), createPathPanel(editor, paths, app));
   const timeline = createTimeline(commands, playback, actions);
   const analysis = installAnalysis(editor, viewport, actions, timeline.querySelector<HTMLElement>('[data-testid="timeline-track"]')!);

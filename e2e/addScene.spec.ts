@@ -1,0 +1,182 @@
+/**
+ * Add to scene… (issue 18 item 1): a splat opened with Open scene… (the orange ball with its blue
+ * band, radius 1 at the origin) and a glTF added to it (a green box beside it, written here by
+ * glTF-Transform) show together in one world; Pick POI on the box puts the POI on the box's
+ * surface; Remove takes the part away and Undo brings it back; a reload reopens both files from
+ * the browser's store; a truncated point cloud given to Add to scene… says so and keeps both
+ * parts; a drop with Shift held adds instead of replacing (the same file again is refused).
+ * Splat fixture: e2e/fixtures/splats (splat-transform). Screenshots: test-results/addScene/.
+ */
+import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { basename, dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { Document, NodeIO } from '@gltf-transform/core';
+import { EditorPage, expect, test } from './fixtures';
+import { screenshotImage, type Image } from './pixels';
+import { collectErrors, openSceneFile } from './sceneFiles';
+
+const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..');
+const SPLAT = join(ROOT, 'e2e/fixtures/splats/ball.spz');
+const OUT = join(ROOT, 'test-results', 'addScene');
+mkdirSync(OUT, { recursive: true });
+/** The box: centre and half size (the ball has radius 1 around the origin). */
+const BOX_CENTRE = [3, 0, 0] as const;
+const BOX_HALF = 0.6;
+const BOX = join(OUT, 'green-box.glb');
+
+/** A green box of half size BOX_HALF at BOX_CENTRE (its node's translation), as a .glb. */
+async function writeBox(): Promise<void> {
+  const doc = new Document();
+  const buffer = doc.createBuffer();
+  const h = BOX_HALF;
+  const positions: number[] = [];
+  const normals: number[] = [];
+  const indices: number[] = [];
+  for (let axis = 0; axis < 3; axis++) {
+    for (const sign of [-1, 1]) {
+      const [u, v] = [(axis + 1) % 3, (axis + 2) % 3];
+      const base = positions.length / 3;
+      for (const [a, b] of [[-1, -1], [1, -1], [1, 1], [-1, 1]]) {
+        const p = [0, 0, 0];
+        p[axis] = sign * h;
+        p[u] = a! * h;
+        p[v] = b! * h;
+        positions.push(...p);
+        const n = [0, 0, 0];
+        n[axis] = sign;
+        normals.push(...n);
+      }
+      indices.push(...(sign > 0 ? [base, base + 1, base + 2, base, base + 2, base + 3] : [base, base + 2, base + 1, base, base + 3, base + 2]));
+    }
+  }
+  const primitive = doc
+    .createPrimitive()
+    .setAttribute('POSITION', doc.createAccessor().setType('VEC3').setArray(new Float32Array(positions)).setBuffer(buffer))
+    .setAttribute('NORMAL', doc.createAccessor().setType('VEC3').setArray(new Float32Array(normals)).setBuffer(buffer))
+    .setIndices(doc.createAccessor().setType('SCALAR').setArray(new Uint16Array(indices)).setBuffer(buffer))
+    .setMaterial(doc.createMaterial('green').setBaseColorFactor([0.05, 0.8, 0.1, 1]).setMetallicFactor(0).setRoughnessFactor(0.8).setDoubleSided(true));
+  const node = doc.createNode('green-box').setMesh(doc.createMesh('box').addPrimitive(primitive)).setTranslation([...BOX_CENTRE]);
+  doc.createScene('scene').addChild(node);
+  writeFileSync(BOX, await new NodeIO().writeBinary(doc));
+}
+
+/** Shares of the canvas in the ball's orange and the box's green. */
+function shares(image: Image): { orange: number; green: number } {
+  let orange = 0;
+  let green = 0;
+  const n = image.width * image.height;
+  for (let i = 0; i < n; i++) {
+    const [r, g, b] = [image.rgba[4 * i]!, image.rgba[4 * i + 1]!, image.rgba[4 * i + 2]!];
+    if (r > 150 && r > g + 40 && g > b + 20) orange++;
+    else if (g > 90 && g > r + 60 && g > b + 60) green++;
+  }
+  return { orange: orange / n, green: green / n };
+}
+
+async function shoot(editor: EditorPage, name: string): Promise<{ orange: number; green: number }> {
+  // Spark sorts in a worker: let the viewport draw the sorted splats.
+  await editor.nextFrame();
+  await editor.nextFrame();
+  const found = shares((await screenshotImage(editor.canvas, join(OUT, `${name}.png`))).image);
+  console.log(`${name}: ${JSON.stringify(found)}`);
+  return found;
+}
+
+/** Waits until both the ball and the box are on screen. */
+async function expectBothVisible(editor: EditorPage, name: string): Promise<void> {
+  await expect.poll(async () => {
+    const { orange, green } = await shoot(editor, name);
+    return orange > 0.005 && green > 0.005;
+  }, { message: `${name}: the orange ball and the green box on screen`, timeout: 30_000 }).toBe(true);
+}
+
+async function addSceneFile(editor: EditorPage, path: string): Promise<void> {
+  const chooser = editor.page.waitForEvent('filechooser');
+  await editor.button('Add to scene…').click();
+  await (await chooser).setFiles(path);
+}
+
+async function openSplatAndAddBox(editor: EditorPage): Promise<void> {
+  await writeBox();
+  await openSceneFile(editor, SPLAT);
+  await expect(editor.status).toContainText('Opened "ball.spz"', { timeout: 60_000 });
+  await addSceneFile(editor, BOX);
+  await expect(editor.status).toContainText('Added "green-box.glb"', { timeout: 60_000 });
+  await editor.button('Frame scene').click();
+}
+
+test('a glTF added to a splat scene shows with it, takes a picked POI, and Remove / Undo take it away and back', async ({ editor }) => {
+  test.setTimeout(180_000);
+  const errors = collectErrors(editor.page);
+  await editor.open();
+  await openSplatAndAddBox(editor);
+  const doc = await editor.document();
+  expect(doc.version).toBe(3);
+  expect(doc.scene).toMatchObject({ kind: 'file', name: 'ball.spz', parts: [{ name: 'green-box.glb' }] });
+  const panel = editor.page.getByRole('region', { name: 'Scene parts panel' });
+  await expect(panel.getByRole('list', { name: 'Scene parts' }).getByRole('listitem')).toHaveText(['ball.spz', 'green-box.glb']);
+  await expectBothVisible(editor, 'both');
+  await editor.page.screenshot({ path: join(OUT, 'page.png') });
+
+  // Pick POI on the box: the first keyframe's POI lands on the box's surface (a face is BOX_HALF from its centre).
+  await editor.options().first().click();
+  await editor.button('Pick POI').click();
+  const at = await editor.screenPosition([...BOX_CENTRE]);
+  await editor.page.mouse.click(at.x, at.y);
+  await expect.poll(async () => {
+    const poi = (await editor.document()).keyframes[0]!.poi;
+    return Math.max(...poi.map((c, i) => Math.abs(c - BOX_CENTRE[i]!)));
+  }, { message: 'the picked POI on the box surface' }).toBeCloseTo(BOX_HALF, 3);
+
+  await panel.getByRole('button', { name: 'Remove green-box.glb from the scene' }).click();
+  await expect(editor.status).toContainText('Removed "green-box.glb" from the scene');
+  const removed = await editor.document();
+  expect(removed.version).toBe(2);
+  expect(removed.scene).not.toHaveProperty('parts');
+  await expect(panel).toBeHidden();
+  await expect.poll(async () => (await shoot(editor, 'removed')).green, { message: 'no green box after Remove' }).toBeLessThan(0.0005);
+
+  await editor.button('Undo').click();
+  await expect.poll(async () => (await editor.document()).scene).toMatchObject({ parts: [{ name: 'green-box.glb' }] });
+  await expectBothVisible(editor, 'undone');
+  expect(errors).toEqual([]);
+});
+
+test('a reload reopens every part, and a truncated file given to Add to scene… keeps both', async ({ editor }) => {
+  test.setTimeout(180_000);
+  const errors = collectErrors(editor.page);
+  await editor.open();
+  await openSplatAndAddBox(editor);
+  const saved = await editor.document();
+
+  await editor.page.reload();
+  await editor.page.waitForFunction(() => window.__optflowcamTest !== undefined);
+  await editor.page.evaluate(() => window.__optflowcamTest!.ready);
+  expect(await editor.document()).toEqual(saved);
+  await expect(editor.page.getByRole('list', { name: 'Scene parts' }).getByRole('listitem')).toHaveCount(2);
+  await editor.button('Frame scene').click();
+  await expectBothVisible(editor, 'reloaded');
+  await expect(editor.status).not.toContainText('not in this browser');
+
+  const ply = readFileSync(join(ROOT, 'e2e/fixtures/points/sphere.ply'));
+  const truncated = join(OUT, 'cut.ply');
+  writeFileSync(truncated, ply.subarray(0, ply.length - 50_000));
+  await addSceneFile(editor, truncated);
+  await expect(editor.status).toContainText('Could not add the file "cut.ply" to the scene', { timeout: 30_000 });
+  await expect(editor.status).toContainText('truncated');
+  await expect(editor.status).toContainText('The scene is unchanged.');
+  expect(await editor.document()).toEqual(saved);
+  await expectBothVisible(editor, 'after-truncated');
+
+  // A drop with Shift held adds; the same file again is refused as already there.
+  const viewport = editor.page.getByRole('main', { name: 'Viewport' }).locator('.viewport');
+  const transfer = await editor.page.evaluateHandle(({ name, base64 }) => {
+    const dt = new DataTransfer();
+    dt.items.add(new File([Uint8Array.from(atob(base64), (c) => c.charCodeAt(0))], name));
+    return dt;
+  }, { name: basename(BOX), base64: readFileSync(BOX).toString('base64') });
+  await viewport.dispatchEvent('drop', { dataTransfer: transfer, shiftKey: true });
+  await expect(editor.status).toContainText('"green-box.glb" is already in the scene', { timeout: 30_000 });
+  expect(await editor.document()).toEqual(saved);
+  expect(errors).toEqual([]);
+});
