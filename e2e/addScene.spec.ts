@@ -14,6 +14,7 @@ import { Document, NodeIO } from '@gltf-transform/core';
 import { EditorPage, expect, test } from './fixtures';
 import { screenshotImage, type Image } from './pixels';
 import { collectErrors, openSceneFile } from './sceneFiles';
+import { pngRgb, rgbImage } from './media';
 
 const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..');
 const SPLAT = join(ROOT, 'e2e/fixtures/splats/ball.spz');
@@ -178,5 +179,33 @@ test('a reload reopens every part, and a truncated file given to Add to scene…
   await viewport.dispatchEvent('drop', { dataTransfer: transfer, shiftKey: true });
   await expect(editor.status).toContainText('"green-box.glb" is already in the scene', { timeout: 30_000 });
   expect(await editor.document()).toEqual(saved);
+  expect(errors).toEqual([]);
+});
+
+test('Render frame of a combined scene shows every part (the splat sorted for the frame, the added glTF)', async ({ editor }) => {
+  test.setTimeout(180_000);
+  const errors = collectErrors(editor.page);
+  await editor.open();
+  await openSplatAndAddBox(editor);
+  // A path of two keyframes at the framed view, so frame 0 sees what the viewport sees.
+  await editor.clearKeyframes();
+  await editor.button('Add keyframe').click();
+  await editor.button('Add keyframe').click();
+  await expect.poll(() => editor.keyframeCount()).toBe(2);
+  await editor.button('Go to start').click();
+  await editor.button('Render video').click();
+  const dialog = editor.page.getByRole('dialog', { name: 'Render video' });
+  await expect(dialog.getByRole('combobox', { name: 'Format' })).toBeEnabled();
+  await dialog.getByRole('combobox', { name: 'Format' }).selectOption({ label: 'PNG sequence (.zip)' });
+  await dialog.getByRole('combobox', { name: 'Resolution' }).selectOption({ label: '640×360 (360p)' });
+  const [file] = await Promise.all([editor.page.waitForEvent('download', { timeout: 0 }), dialog.getByRole('button', { name: 'Render frame' }).click()]);
+  const path = join(OUT, 'render-frame.png');
+  await file.saveAs(path);
+  const { width, height, rgb } = pngRgb(new Uint8Array(readFileSync(path)));
+  expect([width, height]).toEqual([640, 360]);
+  const found = shares(rgbImage(rgb, width, height));
+  console.log(`render frame: ${JSON.stringify(found)}`);
+  expect(found.orange, 'the splat ball in the rendered frame').toBeGreaterThan(0.005);
+  expect(found.green, 'the added box in the rendered frame').toBeGreaterThan(0.005);
   expect(errors).toEqual([]);
 });

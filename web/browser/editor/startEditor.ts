@@ -165,7 +165,7 @@ async function build(host: HTMLElement): Promise<TestTargets> {
     el('div', { className: 'brand' }, el('span', { className: 'brand-mark', 'aria-hidden': 'true' }), el('h1', { className: 'brand-name', text: 'OptFlowCam' })),
     el('label', { className: 'toolbar-field', for: 'scene-select' }, el('span', { className: 'toolbar-field-name', text: 'Scene' }), scenes.select),
     button('open-scene', true),
-    button('add-to-scene', true),
+    button('add-to-scene', true, 'btn-compact-wide'),
     scenes.fileInput,
     pointSize.element,
     el('span', { className: 'toolbar-sep', 'aria-hidden': 'true' }),

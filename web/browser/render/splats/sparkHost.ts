@@ -214,7 +214,7 @@ export class SplatSentinel extends THREE.Mesh {
     const eye = camera.getWorldPosition(new THREE.Vector3());
     for (let attempt = 0; attempt < SETTLE_ATTEMPTS; attempt++) {
       await spark.generateAt(scene, camera, true);
-      while (spark.sorting || spark.sortDirty || (spark.sortTimeoutId as unknown as number) !== -1) await nextTask();
+      while (spark.sorting || spark.sortDirty || sortTimerPending(spark)) await nextTask();
       // A generation is skipped while a sort of an older mapping runs; then try again.
       const anchor = spark.currentAnchor();
       if (spark.display === spark.current && anchor && anchor.equals(eye)) return;
@@ -239,6 +239,16 @@ export class SplatSentinel extends THREE.Mesh {
     this.geometry.dispose();
     (this.material as THREE.Material).dispose();
   }
+}
+
+/**
+ * Whether Spark has a deferred sort scheduled. Its "no timer" value differs between releases
+ * (-1 before 2.4, undefined from 2.4 on, which the lock file installs); either means none, or
+ * settle would wait forever for a timer that does not exist.
+ */
+function sortTimerPending(spark: SparkRenderer): boolean {
+  const id = spark.sortTimeoutId as unknown;
+  return id !== undefined && id !== null && id !== -1;
 }
 
 /** Generations tried before settle gives up (each waits for one sort). */
