@@ -126,7 +126,7 @@ export class ShareLinks {
       const one = unshown.length === 1;
       const names = unshown.map((f) => `"${f.name}"`).join(', ');
       const how = shared.scene.kind === 'file' && unshown[0]!.sha256 === shared.scene.sha256 ? 'Open scene… (and Add to scene… for added files)' : 'Add to scene…';
-      loader.report(`${opened} (${plural(shared.keyframes.length, 'keyframe')}). It was made with the scene file${one ? '' : 's'} ${names}, which ${source === 'link' ? 'links cannot carry' : 'this page does not have'}: open ${one ? 'it' : 'them'} with ${how} to see ${one ? 'it' : 'them'}.`, 'warning');
+      loader.report(`${opened} (${plural(shared.keyframes.length, 'keyframe')}). It was made for the scene file${one ? '' : 's'} ${names}, which ${source === 'link' ? 'links cannot carry' : 'this page does not have'}: open ${one ? 'it' : 'them'} with ${how} to see ${one ? 'it' : 'them'}.`, 'warning');
     } else if (shared.scene.kind === 'sample' && !loader.isKnownSample(shared.scene)) {
       loader.report(`${opened} (${plural(shared.keyframes.length, 'keyframe')}); its sample scene (${sceneName}) is not available in this editor.`, 'warning');
     } else {
