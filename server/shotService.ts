@@ -12,7 +12,8 @@ import { parseDocument, scenePartsOf, type CameraDocument } from '../web/headles
 import { MAX_LISTED_ISSUES, summarizeIssues } from '../web/headless/model/parseText';
 import { newDeleteToken, newShotId, tokenDigest, tokenMatches } from './ids';
 import { Problem, formatOverLimit } from './problem';
-import { SceneInspector, type SceneFormat } from './sceneCheck';
+import { SceneInspector, type SceneCheck, type SceneFormat } from './sceneCheck';
+import { checkSplatScene, UploadEnds } from './splatCheck';
 import type { SceneBlobs, ShotIndex } from './storage';
 
 export interface ServiceLimits {
@@ -79,19 +80,23 @@ export class ShotService {
     try {
       const hash = createHash('sha256');
       const inspector = new SceneInspector();
+      const ends = new UploadEnds();
       let size = 0;
       for await (const chunk of body) {
         size += chunk.length;
         if (size > max) throw tooLarge(undefined, max);
         hash.update(chunk);
         inspector.push(chunk);
+        ends.push(chunk);
         await pending.write(chunk);
       }
       const digest = hash.digest('hex');
       if (digest !== sha256) {
         throw new Problem(400, 'hash-mismatch', `The uploaded bytes have SHA-256 ${digest}, not ${sha256} as the address says; the upload was damaged or the wrong file was sent.`);
       }
-      const check = inspector.finish(size);
+      let check: SceneCheck = inspector.finish(size);
+      // Not glTF: a Gaussian-splat or point-cloud file? (checked on the upload's start and end)
+      if (!check.ok && check.reason === 'not-gltf') check = (await checkSplatScene(ends.read, size)) ?? check;
       if (!check.ok) throw new Problem(check.reason === 'not-gltf' ? 415 : 422, 'invalid-scene', check.message);
       await pending.finish();
       return await this.index.lockScene(sha256, async () => {

@@ -75,3 +75,46 @@ async function checkSog(read: ReadAt, size: number): Promise<SplatCheck | null> 
   if (!/(^|\/)meta\.json/m.test(dir.replace(/[^\x20-\x7e]/g, '\n'))) return null;
   return { ok: true, format: 'sog' };
 }
+
+/** How much of an upload's end UploadEnds keeps: a .sog's end record and its (small) central directory before it. */
+const KEPT_TAIL_BYTES = 1024 * 1024 + ZIP_END_MAX;
+
+/**
+ * The start and the end of an upload as it streams past (at most PLY_HEADER_MAX_BYTES and
+ * KEPT_TAIL_BYTES), so checkSplatScene can run on an upload that is not kept in memory. A read
+ * outside what is kept fails, which checkSplatScene reports as a damaged file.
+ */
+export class UploadEnds {
+  private head = new Uint8Array(0);
+  /** The last chunks, together at least KEPT_TAIL_BYTES when the upload is that long (copies: callers may reuse their buffers). */
+  private readonly chunks: Uint8Array[] = [];
+  private chunkBytes = 0;
+  private size = 0;
+
+  push(chunk: Uint8Array): void {
+    if (this.head.length < PLY_HEADER_MAX_BYTES) {
+      const take = chunk.subarray(0, PLY_HEADER_MAX_BYTES - this.head.length);
+      const head = new Uint8Array(this.head.length + take.length);
+      head.set(this.head);
+      head.set(take, this.head.length);
+      this.head = head;
+    }
+    this.chunks.push(chunk.slice());
+    this.chunkBytes += chunk.length;
+    while (this.chunks.length > 1 && this.chunkBytes - this.chunks[0]!.length >= KEPT_TAIL_BYTES) this.chunkBytes -= this.chunks.shift()!.length;
+    this.size += chunk.length;
+  }
+
+  readonly read = async (offset: number, length: number): Promise<Uint8Array> => {
+    if (offset + length <= this.head.length) return this.head.subarray(offset, offset + length);
+    const tailStart = this.size - this.chunkBytes;
+    if (offset < tailStart) throw new Error(`bytes ${offset}–${offset + length} lie between the start and the end the check reads`);
+    const tail = new Uint8Array(this.chunkBytes);
+    let at = 0;
+    for (const c of this.chunks) {
+      tail.set(c, at);
+      at += c.length;
+    }
+    return tail.subarray(offset - tailStart, offset - tailStart + length);
+  };
+}
