@@ -165,6 +165,7 @@ export class ShareApi {
       playerUrl: playerPath(id),
       document: shot.document,
       scene: shot.scene && { ...shot.scene, url: apiScenePath(shot.scene.sha256) },
+      parts: shot.parts.map((p) => ({ ...p, url: apiScenePath(p.sha256) })),
     } satisfies ShotResponse);
   }
 

@@ -42,7 +42,17 @@ export const MIGRATIONS: readonly string[] = [
   // column's inline CHECK scenes_format_check.
   `ALTER TABLE scenes DROP CONSTRAINT scenes_format_check;
    ALTER TABLE scenes ADD CONSTRAINT scenes_format_check CHECK (format IN ('glb', 'gltf', 'ply', 'spz', 'sog', 'pcd', 'ksplat', 'splat'));`,
+  // 3: the files added to a shot's scene (Add to scene…), each referencing a scene row.
+  `CREATE TABLE shot_parts (
+     shot_id TEXT NOT NULL REFERENCES shots(id) ON DELETE CASCADE,
+     position INTEGER NOT NULL,
+     scene_sha256 TEXT NOT NULL REFERENCES scenes(sha256),
+     PRIMARY KEY (shot_id, position)
+   );
+   CREATE INDEX shot_parts_by_scene ON shot_parts(scene_sha256);`,
 ];
+/** A scene no shot uses, as its file or as an added part. */
+const UNUSED = 'NOT EXISTS (SELECT 1 FROM shots WHERE scene_sha256 = scenes.sha256) AND NOT EXISTS (SELECT 1 FROM shot_parts WHERE scene_sha256 = scenes.sha256)';
 export const SCHEMA_VERSION = MIGRATIONS.length;
 
 /** Advisory-lock key of the migration (an arbitrary constant: "OFCmigr"). */
@@ -130,7 +140,12 @@ export class PgShotIndex implements ShotIndex {
 
   async insertShot(shot: ShotRecord): Promise<'ok' | 'scene-missing' | 'id-taken'> {
     try {
-      await this.query('INSERT INTO shots (id, document, scene_sha256, delete_token_sha256, created_at) VALUES ($1, $2, $3, $4, $5)', [shot.id, shot.document, shot.sceneSha256, shot.deleteTokenDigest, shot.createdAt]);
+      // One statement, so the shot and its parts go in together (or not at all).
+      await this.query(
+        `WITH shot AS (INSERT INTO shots (id, document, scene_sha256, delete_token_sha256, created_at) VALUES ($1, $2, $3, $4, $5) RETURNING id)
+         INSERT INTO shot_parts (shot_id, position, scene_sha256) SELECT shot.id, part.ord - 1, part.sha FROM shot, unnest($6::text[]) WITH ORDINALITY AS part(sha, ord)`,
+        [shot.id, shot.document, shot.sceneSha256, shot.deleteTokenDigest, shot.createdAt, shot.partSha256s],
+      );
       return 'ok';
     } catch (error) {
       const code = (error as { code?: string }).code;
@@ -143,7 +158,9 @@ export class PgShotIndex implements ShotIndex {
   async shot(id: string): Promise<ShotRecord | undefined> {
     const { rows } = await this.query<ShotRow>('SELECT id, document, scene_sha256, delete_token_sha256, created_at FROM shots WHERE id = $1', [id]);
     const row = rows[0];
-    return row && { id: row.id, document: row.document, sceneSha256: row.scene_sha256, deleteTokenDigest: row.delete_token_sha256, createdAt: Number(row.created_at) };
+    if (!row) return undefined;
+    const parts = await this.query<{ scene_sha256: string }>('SELECT scene_sha256 FROM shot_parts WHERE shot_id = $1 ORDER BY position', [id]);
+    return { id: row.id, document: row.document, sceneSha256: row.scene_sha256, partSha256s: parts.rows.map((p) => p.scene_sha256), deleteTokenDigest: row.delete_token_sha256, createdAt: Number(row.created_at) };
   }
 
   async deleteShot(id: string): Promise<boolean> {
@@ -151,13 +168,13 @@ export class PgShotIndex implements ShotIndex {
   }
 
   async unusedScenes(before: number): Promise<string[]> {
-    const { rows } = await this.query<{ sha256: string }>('SELECT sha256 FROM scenes WHERE claimed_at < $1 AND NOT EXISTS (SELECT 1 FROM shots WHERE scene_sha256 = scenes.sha256)', [before]);
+    const { rows } = await this.query<{ sha256: string }>(`SELECT sha256 FROM scenes WHERE claimed_at < $1 AND ${UNUSED}`, [before]);
     return rows.map((r) => r.sha256);
   }
 
   async forgetScene(sha256: string, before: number): Promise<boolean> {
     try {
-      const result = await this.query('DELETE FROM scenes WHERE sha256 = $1 AND claimed_at < $2 AND NOT EXISTS (SELECT 1 FROM shots WHERE scene_sha256 = scenes.sha256)', [sha256, before]);
+      const result = await this.query(`DELETE FROM scenes WHERE sha256 = $1 AND claimed_at < $2 AND ${UNUSED}`, [sha256, before]);
       return (result.rowCount ?? 0) > 0;
     } catch (error) {
       // A shot published on another server at this moment references the scene: it stays.

@@ -8,7 +8,7 @@
  * upload, so a publish in progress never loses its scene to collection.
  */
 import { createHash } from 'node:crypto';
-import { parseDocument, scenePartsOf, type CameraDocument } from '../web/headless/model/document';
+import { parseDocument, sceneFilesOf, scenePartsOf, type CameraDocument } from '../web/headless/model/document';
 import { MAX_LISTED_ISSUES, summarizeIssues } from '../web/headless/model/parseText';
 import { newDeleteToken, newShotId, tokenDigest, tokenMatches } from './ids';
 import { Problem, formatOverLimit } from './problem';
@@ -26,6 +26,8 @@ export interface PublishedShot {
   createdAt: number;
   document: CameraDocument;
   scene: { sha256: string; format: SceneFormat; bytes: number } | null;
+  /** The files added to the scene (`document.scene.parts`), in the same order. */
+  parts: { sha256: string; format: SceneFormat; bytes: number }[];
 }
 
 /** A health check waits this long for each backend. */
@@ -141,24 +143,26 @@ export class ShotService {
       throw new Problem(422, 'invalid-document', `The camera document is not valid: ${summarizeIssues(parsed.issues, MAX_LISTED_ISSUES)}`, { issues: shown });
     }
     const document = parsed.document;
-    const parts = scenePartsOf(document.scene);
-    if (parts.length > 0) {
-      // A shot stores one scene file; a published shot without its added files would show less than its author saw.
-      throw new Problem(422, 'scene-parts-unsupported', `The document's scene has ${parts.length} added file${parts.length === 1 ? '' : 's'} (Add to scene…); this server publishes a scene of one file. Remove the added files to publish, or share the document as a JSON file.`);
-    }
     const sceneSha256 = document.scene.kind === 'file' ? document.scene.sha256 : null;
+    const partSha256s = scenePartsOf(document.scene).map((p) => p.sha256);
     const canonical = JSON.stringify(document);
     for (let attempt = 0; attempt < ID_ATTEMPTS; attempt++) {
       const id = newShotId();
       const deleteToken = newDeleteToken();
       const createdAt = this.now();
-      const outcome = await this.index.insertShot({ id, document: canonical, sceneSha256, deleteTokenDigest: tokenDigest(deleteToken), createdAt });
+      const outcome = await this.index.insertShot({ id, document: canonical, sceneSha256, partSha256s, deleteTokenDigest: tokenDigest(deleteToken), createdAt });
       if (outcome === 'ok') return { id, deleteToken, createdAt };
-      if (outcome === 'scene-missing' && document.scene.kind === 'file') {
-        throw new Problem(409, 'scene-missing', `The scene "${document.scene.name}" is not on the server; upload it first (PUT /api/scenes/${document.scene.sha256}).`, { sha256: document.scene.sha256 });
-      }
+      if (outcome === 'scene-missing') throw await this.missingScene(document);
     }
     throw new Error('Could not find a free shot id.');
+  }
+
+  /** The 409 naming the first of the document's scene files the server lacks (the scene file, then the added parts). */
+  private async missingScene(document: CameraDocument): Promise<Problem> {
+    for (const file of sceneFilesOf(document.scene)) {
+      if (!(await this.index.scene(file.sha256))) return new Problem(409, 'scene-missing', `The scene "${file.name}" is not on the server; upload it first (PUT /api/scenes/${file.sha256}).`, { sha256: file.sha256 });
+    }
+    return new Problem(409, 'scene-missing', 'A scene file of the document was collected while it was published; upload it again.');
   }
 
   async shot(id: string): Promise<PublishedShot | null> {
@@ -166,13 +170,13 @@ export class ShotService {
     if (!record) return null;
     const parsed = parseDocument(JSON.parse(record.document));
     if (!parsed.ok) throw new Error(`The stored document of shot ${id} no longer validates: ${parsed.issues[0]?.message ?? 'unknown problem'}`);
-    const scene = record.sceneSha256 === null ? null : await this.index.scene(record.sceneSha256);
-    return {
-      id,
-      createdAt: record.createdAt,
-      document: parsed.document,
-      scene: scene ? { sha256: scene.sha256, format: scene.format, bytes: scene.bytes } : null,
+    const facts = async (sha256: string) => {
+      const scene = await this.index.scene(sha256);
+      return scene ? { sha256: scene.sha256, format: scene.format, bytes: scene.bytes } : null;
     };
+    const scene = record.sceneSha256 === null ? null : await facts(record.sceneSha256);
+    const parts = (await Promise.all(record.partSha256s.map(facts))).filter((p) => p !== null);
+    return { id, createdAt: record.createdAt, document: parsed.document, scene, parts };
   }
 
   /** Deletes a shot when `token` is its delete token; its scene goes once no shot uses it. */
@@ -182,7 +186,7 @@ export class ShotService {
     if (!token) throw new Problem(401, 'token-required', 'Deleting a published shot needs its delete token (from the delete link the publisher got).', {}, { 'WWW-Authenticate': 'Bearer' });
     if (!tokenMatches(token, record.deleteTokenDigest)) throw new Problem(403, 'wrong-token', 'This delete token does not belong to this shot; nothing was deleted.');
     await this.index.deleteShot(id);
-    if (record.sceneSha256) await this.collectScene(record.sceneSha256, this.now() - this.sceneGraceMs);
+    for (const sha256 of [...(record.sceneSha256 ? [record.sceneSha256] : []), ...record.partSha256s]) await this.collectScene(sha256, this.now() - this.sceneGraceMs);
   }
 
   /**

@@ -19,14 +19,14 @@ describe('SqliteShotIndex schema migration', () => {
       const index = new SqliteShotIndex(dir);
       try {
         expect(await index.scene('a'.repeat(64))).toMatchObject({ format: 'glb', bytes: 12 });
-        expect(await index.shot('shot1')).toMatchObject({ id: 'shot1' });
+        expect(await index.shot('shot1')).toMatchObject({ id: 'shot1', partSha256s: [] });
         await index.claimScene({ sha256: 'b'.repeat(64), format: 'spz', bytes: 40, claimedAt: 3 });
         expect(await index.scene('b'.repeat(64))).toMatchObject({ format: 'spz', bytes: 40 });
       } finally {
         await index.close();
       }
       const reopened = new Database(join(dir, INDEX_FILE), { readonly: true });
-      expect(reopened.pragma('user_version', { simple: true })).toBe(2);
+      expect(reopened.pragma('user_version', { simple: true })).toBe(3);
       reopened.close();
     } finally {
       rmSync(dir, { recursive: true, force: true });

@@ -15,8 +15,8 @@ import type { SceneFormat } from './sceneCheck';
 import { KeyedLock } from './keyedLock';
 import type { SceneRecord, ShotIndex, ShotRecord } from './storage';
 
-/** 2: scenes may also be splat and point-cloud files (the format list below). */
-const SCHEMA_VERSION = 2;
+/** 2: scenes may also be splat and point-cloud files (the format list below). 3: shot_parts (files added to a shot's scene). */
+const SCHEMA_VERSION = 3;
 
 /** The `format` values the scenes table admits (SceneFormat). */
 const FORMATS = "('glb', 'gltf', 'ply', 'spz', 'sog', 'pcd', 'ksplat', 'splat')";
@@ -36,7 +36,16 @@ CREATE TABLE IF NOT EXISTS shots (
   created_at INTEGER NOT NULL
 );
 CREATE INDEX IF NOT EXISTS shots_by_scene ON shots(scene_sha256);
+CREATE TABLE IF NOT EXISTS shot_parts (
+  shot_id TEXT NOT NULL REFERENCES shots(id) ON DELETE CASCADE,
+  position INTEGER NOT NULL,
+  scene_sha256 TEXT NOT NULL REFERENCES scenes(sha256),
+  PRIMARY KEY (shot_id, position)
+) WITHOUT ROWID;
+CREATE INDEX IF NOT EXISTS shot_parts_by_scene ON shot_parts(scene_sha256);
 `;
+/** A scene no shot uses, as its file or as an added part. */
+const UNUSED = 'NOT EXISTS (SELECT 1 FROM shots WHERE scene_sha256 = scenes.sha256) AND NOT EXISTS (SELECT 1 FROM shot_parts WHERE scene_sha256 = scenes.sha256)';
 
 interface SceneRow {
   sha256: string;
@@ -105,9 +114,11 @@ export class SqliteShotIndex implements ShotIndex {
       shotExists: db.prepare<[string], { one: number }>('SELECT 1 AS one FROM shots WHERE id = ?'),
       insertShot: db.prepare('INSERT INTO shots (id, document, scene_sha256, delete_token_sha256, created_at) VALUES (@id, @document, @sceneSha256, @deleteTokenDigest, @createdAt)'),
       shot: db.prepare<[string], ShotRow>('SELECT id, document, scene_sha256, delete_token_sha256, created_at FROM shots WHERE id = ?'),
+      insertPart: db.prepare<[string, number, string]>('INSERT INTO shot_parts (shot_id, position, scene_sha256) VALUES (?, ?, ?)'),
+      parts: db.prepare<[string], { scene_sha256: string }>('SELECT scene_sha256 FROM shot_parts WHERE shot_id = ? ORDER BY position'),
       deleteShot: db.prepare<[string]>('DELETE FROM shots WHERE id = ?'),
-      unusedScenes: db.prepare<[number], { sha256: string }>('SELECT sha256 FROM scenes WHERE claimed_at < ? AND NOT EXISTS (SELECT 1 FROM shots WHERE scene_sha256 = scenes.sha256)'),
-      forgetScene: db.prepare<[string, number]>('DELETE FROM scenes WHERE sha256 = ? AND claimed_at < ? AND NOT EXISTS (SELECT 1 FROM shots WHERE scene_sha256 = scenes.sha256)'),
+      unusedScenes: db.prepare<[number], { sha256: string }>(`SELECT sha256 FROM scenes WHERE claimed_at < ? AND ${UNUSED}`),
+      forgetScene: db.prepare<[string, number]>(`DELETE FROM scenes WHERE sha256 = ? AND claimed_at < ? AND ${UNUSED}`),
       counts: db.prepare<[], { shots: number; scenes: number; sceneBytes: number | null }>('SELECT (SELECT count(*) FROM shots) AS shots, (SELECT count(*) FROM scenes) AS scenes, (SELECT sum(bytes) FROM scenes) AS sceneBytes'),
     };
   }
@@ -124,16 +135,21 @@ export class SqliteShotIndex implements ShotIndex {
   async insertShot(shot: ShotRecord): Promise<'ok' | 'scene-missing' | 'id-taken'> {
     const { statements } = this;
     return this.db.transaction(() => {
-      if (shot.sceneSha256 !== null && !statements.sceneExists.get(shot.sceneSha256)) return 'scene-missing' as const;
+      const needed = shot.sceneSha256 === null ? shot.partSha256s : [shot.sceneSha256, ...shot.partSha256s];
+      if (needed.some((sha) => !statements.sceneExists.get(sha))) return 'scene-missing' as const;
       if (statements.shotExists.get(shot.id)) return 'id-taken' as const;
-      statements.insertShot.run(shot);
+      const { partSha256s: _parts, ...row } = shot;
+      statements.insertShot.run(row);
+      shot.partSha256s.forEach((sha, i) => statements.insertPart.run(shot.id, i, sha));
       return 'ok' as const;
     }).immediate();
   }
 
   async shot(id: string): Promise<ShotRecord | undefined> {
     const row = this.statements.shot.get(id);
-    return row && { id: row.id, document: row.document, sceneSha256: row.scene_sha256, deleteTokenDigest: row.delete_token_sha256, createdAt: row.created_at };
+    if (!row) return undefined;
+    const partSha256s = this.statements.parts.all(id).map((p) => p.scene_sha256);
+    return { id: row.id, document: row.document, sceneSha256: row.scene_sha256, partSha256s, deleteTokenDigest: row.delete_token_sha256, createdAt: row.created_at };
   }
 
   async deleteShot(id: string): Promise<boolean> {

@@ -45,7 +45,7 @@ async function readAll(stream: NodeJS.ReadableStream): Promise<Buffer> {
   return Buffer.concat(chunks);
 }
 
-const shotRecord = (id: string, sceneSha256: string | null, createdAt = 1000) => ({ id, document: JSON.stringify({ ...testDocument(), note: 'naïve ✓ 😀' }), sceneSha256, deleteTokenDigest: tokenDigest(`token-${id}`), createdAt });
+const shotRecord = (id: string, sceneSha256: string | null, createdAt = 1000, partSha256s: string[] = []) => ({ id, document: JSON.stringify({ ...testDocument(), note: 'naïve ✓ 😀' }), sceneSha256, partSha256s, deleteTokenDigest: tokenDigest(`token-${id}`), createdAt });
 
 describe.each(COMBOS)('$name', (combo) => {
   const reason = skipReason(combo);
@@ -80,6 +80,21 @@ describe.each(COMBOS)('$name', (combo) => {
         expect(await index.shot('AAAAAAAAAAAAAAAA')).toEqual(shotRecord('AAAAAAAAAAAAAAAA', sha));
         expect(await index.shot('CCCCCCCCCCCCCCCC')).toBeUndefined();
         expect(await index.counts()).toEqual({ shots: 2, scenes: 1, sceneBytes: 300 * 1024 * 1024 });
+      }));
+
+    test('index: the added parts of a shot reference existing scenes, read back in order, keep their scenes from collection, and go with the shot', () =>
+      withBackends(async ({ index }) => {
+        const [base, first, second, missing] = ['4', '5', '6', '7'].map((c) => c.repeat(64)) as [string, string, string, string];
+        for (const sha256 of [base, first, second]) await index.claimScene({ sha256, format: 'ply', bytes: 10, claimedAt: 10 });
+        expect(await index.insertShot(shotRecord('PPPPPPPPPPPPPPPP', base, 1000, [second, missing]))).toBe('scene-missing');
+        expect(await index.shot('PPPPPPPPPPPPPPPP')).toBeUndefined();
+        expect(await index.insertShot(shotRecord('PPPPPPPPPPPPPPPP', null, 1000, [second, first]))).toBe('ok');
+        expect(await index.shot('PPPPPPPPPPPPPPPP')).toEqual(shotRecord('PPPPPPPPPPPPPPPP', null, 1000, [second, first]));
+        expect(await index.unusedScenes(100)).toEqual([base]);
+        expect(await index.forgetScene(first, 100)).toBe(false);
+        expect(await index.deleteShot('PPPPPPPPPPPPPPPP')).toBe(true);
+        expect((await index.unusedScenes(100)).sort()).toEqual([base, first, second].sort());
+        expect(await index.forgetScene(first, 100)).toBe(true);
       }));
 
     test('index: a scene is forgotten only when unused and claimed before the cut-off', () =>

@@ -39,6 +39,8 @@ export interface ShotRecord {
   document: string;
   /** The scene file the shot needs, or null for sample scenes / no scene. */
   sceneSha256: string | null;
+  /** The files added to its scene (the document's `scene.parts`), in order; each references a scene row like `sceneSha256`. */
+  partSha256s: string[];
   /** SHA-256 (hex) of the delete token. */
   deleteTokenDigest: string;
   createdAt: number;

@@ -19,7 +19,7 @@ async function shotFromLocation(): Promise<PlayerOptions> {
       if (error.status === 404) throw new UserFacingError('This shot does not exist (or was deleted)', `There is no published shot "${id}" on this server.`, 'Check the link, or ask its sender for a new one.');
       throw new UserFacingError('The shot could not be opened', error.message, 'Reload the page to try again.');
     });
-    return { document: shot.document, scene: shot.sceneFile, editorUrl: `${window.location.origin}/s/${id}` };
+    return { document: shot.document, scene: shot.sceneFile, parts: shot.partFiles.map((p) => p.file), editorUrl: `${window.location.origin}/s/${id}` };
   }
   const hash = window.location.hash;
   if (!isShareFragment(hash)) {

@@ -81,6 +81,8 @@ export interface ShotResponse {
   /** Untrusted on the client: validate with parseDocument. */
   document: unknown;
   scene: { sha256: string; format: SceneFileFormat; bytes: number; url: string } | null;
+  /** The files added to the scene (`document.scene.parts`), in the same order; absent from servers before Add to scene…. */
+  parts?: { sha256: string; format: SceneFileFormat; bytes: number; url: string }[];
 }
 
 /** Every refusal: a stable machine-readable code and a sentence for the user, plus details such as `maxBytes`. */

@@ -93,15 +93,16 @@ export class ShareLinks {
    * scene file it names — asking first when it would replace the user's work. Resolves true
    * when the document is open afterwards.
    */
-  async offer(shared: CameraDocument, hasWork: boolean, source: 'link' | 'published', sceneFile: File | null = null): Promise<boolean> {
+  async offer(shared: CameraDocument, hasWork: boolean, source: 'link' | 'published', sceneFile: File | null = null, partFiles: readonly { file: File; sha256: string }[] = []): Promise<boolean> {
     const { editor, loader } = this;
     const what = source === 'link' ? 'shared document' : 'published shot';
     const provideScene = () => {
       if (sceneFile && shared.scene.kind === 'file') loader.provideSceneFile(sceneFile, shared.scene.sha256);
+      for (const part of partFiles) loader.provideSceneFile(part.file, part.sha256);
     };
     if (sameDocument(shared, editor.doc)) {
       provideScene();
-      if (sceneFile) await loader.showScene();
+      if (sceneFile || partFiles.length > 0) await loader.showScene();
       editor.setStatus(`The ${what} is already open.`, 'info');
       return true;
     }

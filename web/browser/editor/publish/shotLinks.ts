@@ -47,7 +47,7 @@ export class ShotLinks {
     editor.setStatus('Opening the published shot…');
     try {
       const shot = await loadPublishedShot(id, (done, total) => editor.setStatus(`Loading the published shot's scene… ${Math.floor((100 * done) / Math.max(1, total))} %`));
-      await this.shares.offer(shot.document, hasWork, 'published', shot.sceneFile);
+      await this.shares.offer(shot.document, hasWork, 'published', shot.sceneFile, shot.partFiles);
     } catch (error) {
       editor.setStatus(`Could not open the published shot: ${messageOf(error)}${hasWork ? ' Your document was kept.' : ''}`, 'error');
     }
