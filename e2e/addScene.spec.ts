@@ -10,69 +10,15 @@
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { basename, dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { Document, NodeIO } from '@gltf-transform/core';
 import { EditorPage, expect, test } from './fixtures';
-import { screenshotImage, type Image } from './pixels';
-import { collectErrors, openSceneFile } from './sceneFiles';
+import { screenshotImage } from './pixels';
+import { BOX_CENTRE, BOX_HALF, collectErrors, openSceneFile, orangeAndGreen as shares, writeGreenBox } from './sceneFiles';
 import { pngRgb, rgbImage } from './media';
 
 const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..');
 const SPLAT = join(ROOT, 'e2e/fixtures/splats/ball.spz');
 const OUT = join(ROOT, 'test-results', 'addScene');
 mkdirSync(OUT, { recursive: true });
-/** The box: centre and half size (the ball has radius 1 around the origin). */
-const BOX_CENTRE = [3, 0, 0] as const;
-const BOX_HALF = 0.6;
-const BOX = join(OUT, 'green-box.glb');
-
-/** A green box of half size BOX_HALF at BOX_CENTRE (its node's translation), as a .glb. */
-async function writeBox(): Promise<void> {
-  const doc = new Document();
-  const buffer = doc.createBuffer();
-  const h = BOX_HALF;
-  const positions: number[] = [];
-  const normals: number[] = [];
-  const indices: number[] = [];
-  for (let axis = 0; axis < 3; axis++) {
-    for (const sign of [-1, 1]) {
-      const [u, v] = [(axis + 1) % 3, (axis + 2) % 3];
-      const base = positions.length / 3;
-      for (const [a, b] of [[-1, -1], [1, -1], [1, 1], [-1, 1]]) {
-        const p = [0, 0, 0];
-        p[axis] = sign * h;
-        p[u] = a! * h;
-        p[v] = b! * h;
-        positions.push(...p);
-        const n = [0, 0, 0];
-        n[axis] = sign;
-        normals.push(...n);
-      }
-      indices.push(...(sign > 0 ? [base, base + 1, base + 2, base, base + 2, base + 3] : [base, base + 2, base + 1, base, base + 3, base + 2]));
-    }
-  }
-  const primitive = doc
-    .createPrimitive()
-    .setAttribute('POSITION', doc.createAccessor().setType('VEC3').setArray(new Float32Array(positions)).setBuffer(buffer))
-    .setAttribute('NORMAL', doc.createAccessor().setType('VEC3').setArray(new Float32Array(normals)).setBuffer(buffer))
-    .setIndices(doc.createAccessor().setType('SCALAR').setArray(new Uint16Array(indices)).setBuffer(buffer))
-    .setMaterial(doc.createMaterial('green').setBaseColorFactor([0.05, 0.8, 0.1, 1]).setMetallicFactor(0).setRoughnessFactor(0.8).setDoubleSided(true));
-  const node = doc.createNode('green-box').setMesh(doc.createMesh('box').addPrimitive(primitive)).setTranslation([...BOX_CENTRE]);
-  doc.createScene('scene').addChild(node);
-  writeFileSync(BOX, await new NodeIO().writeBinary(doc));
-}
-
-/** Shares of the canvas in the ball's orange and the box's green. */
-function shares(image: Image): { orange: number; green: number } {
-  let orange = 0;
-  let green = 0;
-  const n = image.width * image.height;
-  for (let i = 0; i < n; i++) {
-    const [r, g, b] = [image.rgba[4 * i]!, image.rgba[4 * i + 1]!, image.rgba[4 * i + 2]!];
-    if (r > 150 && r > g + 40 && g > b + 20) orange++;
-    else if (g > 90 && g > r + 60 && g > b + 60) green++;
-  }
-  return { orange: orange / n, green: green / n };
-}
 
 async function shoot(editor: EditorPage, name: string): Promise<{ orange: number; green: number }> {
   // Spark sorts in a worker: let the viewport draw the sorted splats.
@@ -97,8 +43,10 @@ async function addSceneFile(editor: EditorPage, path: string): Promise<void> {
   await (await chooser).setFiles(path);
 }
 
+const BOX = join(OUT, 'green-box.glb');
+
 async function openSplatAndAddBox(editor: EditorPage): Promise<void> {
-  await writeBox();
+  await writeGreenBox(BOX);
   await openSceneFile(editor, SPLAT);
   await expect(editor.status).toContainText('Opened "ball.spz"', { timeout: 60_000 });
   await addSceneFile(editor, BOX);

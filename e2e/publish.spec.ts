@@ -13,6 +13,7 @@ import { EditorPage } from './fixtures';
 import { startE2eShareServer, type E2eShareServer } from './shareServer';
 import { makeGlb } from '../server/testing';
 import { l1, screenshotImage, type Image } from './pixels';
+import { orangeAndGreen, writeGreenBox } from './sceneFiles';
 
 const FIXTURES = fileURLToPath(new URL('fixtures', import.meta.url));
 const CUBE = readFileSync(join(FIXTURES, 'orange-cube.glb'));
@@ -287,6 +288,62 @@ test('a splat scene (.spz, SPZ v4) → Publish → a fresh browser opens the lin
         return splatOrangeShare((await screenshotImage(viewer.canvas, testInfo.outputPath('published-splat.png'))).image);
       }, { message: 'the splat ball is rendered in the opened shot', timeout: 30_000 })
       .toBeGreaterThan(0.02);
+  } finally {
+    await other.close();
+  }
+  expect(pageErrors).toEqual([]);
+});
+
+test('a splat scene with an added glTF → Publish uploads both → a fresh browser opens the link with the whole scene, in the editor and the player', async ({ page, browser, pageErrors }, testInfo) => {
+  test.setTimeout(240_000);
+  const box = testInfo.outputPath('green-box.glb');
+  await writeGreenBox(box);
+  const editor = await openEditor(page);
+  await openSceneFile(editor, join(FIXTURES, 'splats', 'ball.spz'));
+  await expect(editor.status).toContainText('Opened "ball.spz"', { timeout: 60_000 });
+  const chooser = editor.page.waitForEvent('filechooser');
+  await editor.button('Add to scene…').click();
+  await (await chooser).setFiles(box);
+  await expect(editor.status).toContainText('Added "green-box.glb"', { timeout: 60_000 });
+  await editor.button('Frame scene').click();
+  await editor.clearKeyframes();
+  await editor.button('Add keyframe').click();
+  await editor.orbit(30, 0);
+  await editor.button('Add keyframe').click();
+  const published = await editor.document();
+  expect(published).toMatchObject({ version: 3, scene: { kind: 'file', name: 'ball.spz', parts: [{ name: 'green-box.glb' }] } });
+  const { url } = await publish(editor);
+  await expect(editor.page.getByRole('dialog', { name: 'Publish' })).toContainText('Uploaded with it: "ball.spz", "green-box.glb".');
+  await editor.page.getByRole('button', { name: 'Done' }).click();
+  const id = new URL(url).pathname.split('/').pop()!;
+  const parts = published.scene.kind === 'file' ? published.scene.parts ?? [] : [];
+  expect(await server.service.index.shot(id)).toMatchObject({ partSha256s: parts.map((p) => p.sha256) });
+
+  const other = await freshPage(browser);
+  try {
+    const viewer = await openEditor(other.page, new URL(url).pathname);
+    await expect(viewer.status).toContainText('Opened the published shot', { timeout: 60_000 });
+    expect(await viewer.document()).toEqual(published);
+    await expect(viewer.page.getByRole('list', { name: 'Scene parts' }).getByRole('listitem')).toHaveText(['ball.spz', 'green-box.glb']);
+    await viewer.button('Frame scene').click();
+    await expect
+      .poll(async () => {
+        await viewer.nextFrame();
+        const { orange, green } = orangeAndGreen((await screenshotImage(viewer.canvas, testInfo.outputPath('published-parts.png'))).image);
+        return orange > 0.005 && green > 0.005;
+      }, { message: 'the splat ball and the added box in the opened shot', timeout: 30_000 })
+      .toBe(true);
+
+    await other.page.goto(`${url}?player`);
+    const canvas = other.page.getByTestId('player-canvas');
+    await expect(canvas).toBeVisible({ timeout: 60_000 });
+    await expect(other.page.getByRole('note')).toHaveCount(0);
+    await expect
+      .poll(async () => {
+        const { orange, green } = orangeAndGreen((await screenshotImage(canvas, testInfo.outputPath('published-parts-player.png'))).image);
+        return orange > 0.005 && green > 0.005;
+      }, { message: 'the player shows the splat ball and the added box', timeout: 30_000 })
+      .toBe(true);
   } finally {
     await other.close();
   }
