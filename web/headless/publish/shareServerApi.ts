@@ -10,7 +10,7 @@
  *   PUT    /api/scenes/<sha256>      upload a scene (raw glTF/GLB bytes; the hash must match)
  *   GET    /api/scenes/<sha256>      the scene bytes (as an attachment, sandboxed)
  *   POST   /api/shots                publish a camera document → id, link, delete token
- *   GET    /api/shots/<id>           a published shot: document and scene reference
+ *   GET    /api/shots/<id>           a published shot: document, scene reference and the added parts
  *   DELETE /api/shots/<id>           delete (Authorization: Bearer <delete token>)
  *
  * A published shot's link is `/s/<id>` (the editor opens it), its player link `/s/<id>?player`
