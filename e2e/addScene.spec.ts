@@ -7,11 +7,14 @@
  * parts; a drop with Shift held adds instead of replacing (the same file again is refused).
  * Splat fixture: e2e/fixtures/splats (splat-transform). Screenshots: test-results/addScene/.
  */
+import { spawnSync } from 'node:child_process';
+import { createHash } from 'node:crypto';
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { unzipSync } from 'fflate';
 import { basename, dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { EditorPage, expect, test } from './fixtures';
-import { screenshotImage } from './pixels';
+import { decodePng, screenshotImage } from './pixels';
 import { BOX_CENTRE, BOX_HALF, collectErrors, openSceneFile, orangeAndGreen as shares, writeGreenBox } from './sceneFiles';
 import { pngRgb, rgbImage } from './media';
 
@@ -156,4 +159,33 @@ test('Render frame of a combined scene shows every part (the splat sorted for th
   expect(found.orange, 'the splat ball in the rendered frame').toBeGreaterThan(0.005);
   expect(found.green, 'the added box in the rendered frame').toBeGreaterThan(0.005);
   expect(errors).toEqual([]);
+});
+
+test('npm run render takes the added files with --add and renders every part', async () => {
+  test.slow(); // starts vite and Chromium for the command line
+  await writeGreenBox(BOX);
+  const sha = (path: string) => createHash('sha256').update(readFileSync(path)).digest('hex');
+  const look = (time: number, eye: [number, number, number]) => ({ id: `k${time}`, time, poi: [1.5, 0, 0], eyeOffset: [eye[0] - 1.5, eye[1], eye[2]], up: [0, 1, 0], fov: 45, origin: 'user' });
+  const doc = {
+    format: 'optflowcam-document',
+    version: 3,
+    scene: { kind: 'file', name: 'ball.spz', sha256: sha(SPLAT), parts: [{ name: 'green-box.glb', sha256: sha(BOX) }] },
+    settings: { method: 'optflowcam', parametrization: 'centripetal', rho: Math.SQRT2, fps: 30, aspect: 16 / 9, timing: { mode: 'keyframes', ease: 'none' } },
+    keyframes: [look(0, [1.5, 1.5, 8]), look(1, [2.5, 1.5, 8])],
+  };
+  const project = join(OUT, 'parts.json');
+  writeFileSync(project, JSON.stringify(doc));
+  const out = join(OUT, 'parts-cli.zip');
+  const run = (args: string[]) => spawnSync(process.execPath, ['cli/run.mjs', 'render', project, ...args], { cwd: ROOT, encoding: 'utf8' });
+  const missing = run(['--scene', SPLAT, '--out', out]);
+  expect(missing.status).toBe(2);
+  expect(missing.stderr).toContain('pass each with --add (got 0)');
+  const done = run(['--scene', SPLAT, '--add', BOX, '--out', out, '--size', '320x180', '--frames', '0:0']);
+  expect(done.status, done.stderr).toBe(0);
+  const frames = Object.entries(unzipSync(new Uint8Array(readFileSync(out))));
+  expect(frames).toHaveLength(1);
+  const found = shares(decodePng(Buffer.from(frames[0]![1])));
+  console.log(`cli frame: ${JSON.stringify(found)}`);
+  expect(found.orange, 'the splat ball in the CLI frame').toBeGreaterThan(0.005);
+  expect(found.green, 'the added box in the CLI frame').toBeGreaterThan(0.005);
 });

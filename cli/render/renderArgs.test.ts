@@ -20,7 +20,7 @@ const usageError = (f: () => unknown) => {
 describe('parseRenderArgs', () => {
   it('reads every option', () => {
     expect(parseRenderArgs(['p.json', '--out', 'f.webm', '--size', '1920x1080', '--format', 'webm', '--codec', 'av1', '--quality', 'draft', '--frames', '3:40', '--scene', 'x.glb', '--show-paths'])).toEqual({
-      input: 'p.json', out: 'f.webm', size: { width: 1920, height: 1080 }, kind: 'webm', codec: 'av1', quality: 'draft', frames: { first: 3, last: 40 }, scene: 'x.glb', showPaths: true,
+      input: 'p.json', out: 'f.webm', size: { width: 1920, height: 1080 }, kind: 'webm', codec: 'av1', quality: 'draft', frames: { first: 3, last: 40 }, scene: 'x.glb', add: [], showPaths: true,
     });
     expect(parseRenderArgs(['p.json', '--size', '1080p']).size).toEqual({ preset: 1080 });
   });
@@ -74,6 +74,15 @@ describe('resolveRender', () => {
     expect(usageError(() => resolve(['p.json'], fileScene))).toMatch(/made for the scene file "rover.glb"; pass it with --scene/);
     expect(resolve(['p.json', '--scene', 'rover.glb'], fileScene).format.id).toBe('mp4-avc');
     expect(resolve(['p.json', '--size', '1000x1000']).warnings[0]).toMatch(/not the document's aspect/);
+  });
+
+  it('takes --add once per file added to the scene, and refuses a count that does not match the document', () => {
+    expect(parseRenderArgs(['p.json', '--scene', 's.spz', '--add', 'a.glb', '--add', 'b.ply']).add).toEqual(['a.glb', 'b.ply']);
+    expect(usageError(() => parseRenderArgs(['p.json', '--add', 'notes.txt']))).toMatch(/^--add must be a \.glb or \.gltf/);
+    const withParts = { ...sample(), version: 3 as const, scene: { kind: 'sample' as const, id: 'tabletop', parts: [{ name: 'a.glb', sha256: 'a'.repeat(64) }, { name: 'b.ply', sha256: 'b'.repeat(64) }] } };
+    expect(usageError(() => resolve(['p.json', '--add', 'a.glb'], withParts))).toBe('the document\'s scene has 2 added files ("a.glb", "b.ply"); pass each with --add (got 1)');
+    expect(resolve(['p.json', '--add', 'a.glb', '--add', 'b.ply'], withParts).format.id).toBe('mp4-avc');
+    expect(usageError(() => resolve(['p.json', '--add', 'a.glb']))).toMatch(/^--add: the document's scene has no added files/);
   });
 });
 

@@ -4,7 +4,7 @@
  * (RenderUsageError → exit code 2). What needs the document (its aspect,
  * frame count and scene) is settled by `resolveRender`.
  */
-import type { CameraDocument } from '../../web/headless/model/document';
+import { scenePartsOf, type CameraDocument } from '../../web/headless/model/document';
 import type { VideoCodecId } from '../../web/headless/renderOptions/codecLevels';
 import {
   DEFAULT_QUALITY, DEFAULT_RESOLUTION_HEIGHT, QUALITY_PRESETS, RESOLUTION_HEIGHTS, rangeProblem, sizeAtAspect, videoFormatFor,
@@ -15,7 +15,7 @@ import { ASPECT_KEEPS, PROJECTIONS, RENDER_BACKGROUNDS, RENDER_LIMITS, renderSet
 
 export const RENDER_USAGE =
   'usage: npm run render -- <project.json> [--out file.mp4|.webm|.zip] [--size WxH|360p|720p|1080p|1440p|2160p|4320p] [--format mp4|webm|png-zip] ' +
-  '[--codec avc|vp9|av1] [--quality draft|standard|high|maximum] [--frames A:B] [--scene file.glb|capture.spz] [--show-paths] ' +
+  '[--codec avc|vp9|av1] [--quality draft|standard|high|maximum] [--frames A:B] [--scene file.glb|capture.spz] [--add part.ply …] [--show-paths] ' +
   '[--aspect-keep vertical|horizontal] [--background scene|transparent] [--supersample 1|2|4] [--motion-blur 0-360 [--subframes 4-64]] ' +
   '[--projection perspective|equirect]';
 
@@ -41,6 +41,8 @@ export interface RenderArgs {
   quality: QualityId;
   frames?: FrameRange;
   scene?: string;
+  /** `--add`, repeatable: the files added to the document's scene (Add to scene…). */
+  add: string[];
   showPaths: boolean;
   /** Look options given on the command line (the document's render settings fill the rest). */
   aspectKeep?: AspectKeep;
@@ -90,7 +92,7 @@ function parseFrames(text: string): FrameRange {
 }
 
 export function parseRenderArgs(argv: readonly string[]): RenderArgs {
-  const args: Partial<RenderArgs> & { quality: QualityId; showPaths: boolean } = { quality: DEFAULT_QUALITY, showPaths: false };
+  const args: Partial<RenderArgs> & { quality: QualityId; showPaths: boolean; add: string[] } = { quality: DEFAULT_QUALITY, showPaths: false, add: [] };
   const seen = new Set<string>();
   for (let i = 0; i < argv.length; i++) {
     const a = argv[i]!;
@@ -99,7 +101,7 @@ export function parseRenderArgs(argv: readonly string[]): RenderArgs {
       if (v === undefined || v.startsWith('--')) throw new RenderUsageError(`${a} needs a value`);
       return v;
     };
-    if (a.startsWith('--')) {
+    if (a.startsWith('--') && a !== '--add') {
       if (seen.has(a)) throw new RenderUsageError(`${a} is given twice`);
       seen.add(a);
     }
@@ -110,6 +112,7 @@ export function parseRenderArgs(argv: readonly string[]): RenderArgs {
     else if (a === '--quality') args.quality = oneOf('--quality', value(), QUALITY_PRESETS.map((q) => q.id));
     else if (a === '--frames') args.frames = parseFrames(value());
     else if (a === '--scene') args.scene = value();
+    else if (a === '--add') args.add.push(value());
     else if (a === '--show-paths') args.showPaths = true;
     else if (a === '--aspect-keep') args.aspectKeep = oneOf(a, value(), ASPECT_KEEPS);
     else if (a === '--background') args.background = oneOf(a, value(), RENDER_BACKGROUNDS);
@@ -122,7 +125,9 @@ export function parseRenderArgs(argv: readonly string[]): RenderArgs {
     else throw new RenderUsageError(`unexpected argument "${a}" (one project file only)`);
   }
   if (args.input === undefined) throw new RenderUsageError('missing <project.json>');
-  if (args.scene !== undefined && !/\.(glb|gltf|ply|spz|splat|ksplat|sog|pcd)$/i.test(args.scene)) throw new RenderUsageError(`--scene must be a .glb or .gltf, a splat (.ply, .spz, .splat, .ksplat, .sog) or a point cloud (.ply, .pcd); got "${args.scene}"`);
+  for (const [flag, file] of [...(args.scene === undefined ? [] : [['--scene', args.scene] as const]), ...args.add.map((f) => ['--add', f] as const)]) {
+    if (!/\.(glb|gltf|ply|spz|splat|ksplat|sog|pcd)$/i.test(file)) throw new RenderUsageError(`${flag} must be a .glb or .gltf, a splat (.ply, .spz, .splat, .ksplat, .sog) or a point cloud (.ply, .pcd); got "${file}"`);
+  }
   return args as RenderArgs;
 }
 
@@ -191,6 +196,9 @@ export function resolveRender(args: RenderArgs, doc: CameraDocument, frameCount:
   const problem = rangeProblem(range, frameCount);
   if (problem) throw new RenderUsageError(`--frames ${range.first}:${range.last}: ${problem}`);
   if (doc.scene.kind === 'file' && args.scene === undefined) throw new RenderUsageError(`the document was made for the scene file "${doc.scene.name}"; pass it with --scene`);
+  const parts = scenePartsOf(doc.scene);
+  if (parts.length === 0 && args.add.length > 0) throw new RenderUsageError(`--add: the document's scene has no added files (Add to scene…)${doc.scene.kind === 'file' ? '; its scene file goes with --scene' : ''}`);
+  if (parts.length !== args.add.length) throw new RenderUsageError(`the document's scene has ${parts.length} added file${parts.length === 1 ? '' : 's'} (${parts.map((p) => `"${p.name}"`).join(', ')}); pass each with --add (got ${args.add.length})`);
   const stem = args.input.replace(/\.json$/i, '');
   const out = args.out ?? `${stem}-${size.width}x${size.height}${format.kind === 'png-zip' ? '-png.zip' : `.${format.extension}`}`;
   return { format, size, range, look, out, warnings };

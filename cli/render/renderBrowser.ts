@@ -23,6 +23,8 @@ import { checkoutRoot } from '../checkout';
 export const ROOT = checkoutRoot();
 const PAGE = '/web/browser/renderPage/index.html';
 const SCENE_ROUTE = '/__optflowcam-render/scene/';
+/** Where the files added to the scene are served: `<PART_ROUTE><i>/<path>`. */
+const PART_ROUTE = '/__optflowcam-render/part/';
 
 /**
  * The files a scene consists of, relative to its folder: a .glb alone, a .gltf with the
@@ -103,24 +105,26 @@ export async function renderInBrowser(session: RenderSession, job: BrowserJob, p
     await page.exposeFunction('__optflowcamRenderProgress', (p: RenderProgress) => progress(p));
     const errors: string[] = [];
     page.on('pageerror', (e) => errors.push(e.message));
-    const { scenePath, out: _out, ...input } = job;
-    let scene: PageRenderInput['scene'] = null;
-    if (scenePath) {
-      const folder = dirname(resolve(scenePath));
-      const paths = sceneFiles(scenePath);
-      // Only the scene's own files are served, nothing else of the folder.
-      await page.route(`${session.origin}${SCENE_ROUTE}**`, (route) => {
-        const path = decodeURIComponent(new URL(route.request().url()).pathname.slice(SCENE_ROUTE.length));
-        return paths.includes(path) ? route.fulfill({ path: join(folder, path) }) : route.fulfill({ status: 404 });
+    const { scenePath, partPaths, out: _out, ...input } = job;
+    /** Serves one scene file with the files it names under `route` (only those, nothing else of its folder). */
+    const serve = async (file: string, route: string): Promise<{ base: string; paths: string[] }> => {
+      const folder = dirname(resolve(file));
+      const paths = sceneFiles(file);
+      await page.route(`${session.origin}${route}**`, (r) => {
+        const path = decodeURIComponent(new URL(r.request().url()).pathname.slice(route.length));
+        return paths.includes(path) ? r.fulfill({ path: join(folder, path) }) : r.fulfill({ status: 404 });
       });
-      scene = { base: SCENE_ROUTE, paths };
-    }
+      return { base: route, paths };
+    };
+    const scene: PageRenderInput['scene'] = scenePath ? await serve(scenePath, SCENE_ROUTE) : null;
+    const parts: NonNullable<PageRenderInput['parts']> = [];
+    for (const [i, path] of partPaths.entries()) parts.push(await serve(path, `${PART_ROUTE}${i}/`));
     await page.goto(`${session.origin}${PAGE}`);
     await page.waitForFunction(() => window.__optflowcamRender !== undefined, undefined, { timeout: 120_000 });
     await page.evaluate(() => window.__optflowcamRender!.ready);
     const download = page.waitForEvent('download', { timeout: 0 });
     download.catch(() => undefined);
-    const pageInput: PageRenderInput = { ...input, scene };
+    const pageInput: PageRenderInput = { ...input, scene, parts };
     let result: PageRenderResult;
     try {
       result = await page.evaluate((i) => window.__optflowcamRender!.render(i), pageInput);

@@ -23,9 +23,11 @@ export const EXIT_FAILURE = 1;
 export const EXIT_INVALID = 2;
 
 /** A render handed to the browser: the page's input, without the scene URL (the driver serves the file). */
-export interface BrowserJob extends Omit<PageRenderInput, 'scene'> {
+export interface BrowserJob extends Omit<PageRenderInput, 'scene' | 'parts'> {
   /** Path of the glTF file to use as the scene, if any. */
   scenePath: string | null;
+  /** Paths of the files added to the scene (`--add`), checked against the document's parts by the page. */
+  partPaths: string[];
   /** Where the finished file goes (written whole, or not at all). */
   out: string;
 }
@@ -89,11 +91,13 @@ export async function runRender(argv: readonly string[], io: RenderIo): Promise<
     throw e;
   }
   for (const w of resolved.warnings) io.err(`warning: ${w}`);
-  try {
-    if (args.scene !== undefined) io.checkReadable(args.scene);
-  } catch (e) {
-    io.err(`error: cannot read the scene ${args.scene}: ${errorMessage(e)}`);
-    return EXIT_FAILURE;
+  for (const path of [...(args.scene === undefined ? [] : [args.scene]), ...args.add]) {
+    try {
+      io.checkReadable(path);
+    } catch (e) {
+      io.err(`error: cannot read the scene ${path}: ${errorMessage(e)}`);
+      return EXIT_FAILURE;
+    }
   }
   try {
     io.checkWritable(resolved.out);
@@ -111,7 +115,7 @@ export async function runRender(argv: readonly string[], io: RenderIo): Promise<
     bytes = await io.render(
       {
         documentText: text, format: format.id, size, quality: args.quality, range, showPaths: args.showPaths, look,
-        fileName: out.split(/[\\/]/).pop()!, scenePath: args.scene ?? null, out,
+        fileName: out.split(/[\\/]/).pop()!, scenePath: args.scene ?? null, partPaths: args.add, out,
       },
       (p) => io.progress(`rendering ${out}: ${describeProgress(p)}`, p.done / p.total),
     );

@@ -8,7 +8,7 @@
  */
 import * as THREE from 'three';
 import { loadCore } from '../../headless/core/index';
-import type { CameraDocument } from '../../headless/model/document';
+import { scenePartsOf, type CameraDocument } from '../../headless/model/document';
 import { errorMessage } from '../../headless/model/errors';
 import { parseDocumentText } from '../../headless/model/parseText';
 import { sampleExportFrames } from '../../headless/export/exportDocument';
@@ -17,6 +17,8 @@ import { FrameRenderer } from '../render/frameRenderer';
 import { SHOT_BACKGROUND } from '../render/renderer';
 import { loadSampleScene } from '../render/sceneLoading/sampleScene';
 import { openSceneFiles } from '../render/sceneLoading/openScene';
+import type { OpenedScene } from '../render/sceneLoading/gltfScene';
+import { CombinedScene } from '../render/scenes/combinedScene';
 import type { SceneContent } from '../render/scenes/sceneContent';
 import { buildEmptyStage } from '../render/sceneLoading/emptyStage';
 import { downloadBlob } from '../ui/download';
@@ -49,17 +51,43 @@ class DiscardSink implements FrameSink {
   async cancel(): Promise<void> {}
 }
 
-async function sceneFor(doc: CameraDocument, override: PageRenderInput['scene'], renderer: FrameRenderer): Promise<SceneContent> {
-  if (override) {
-    const files = await Promise.all(
-      override.paths.map(async (path) => {
-        const response = await fetch(`${override.base}${path.split('/').map(encodeURIComponent).join('/')}`);
-        if (!response.ok) throw new Error(`could not read ${path} (HTTP ${response.status})`);
-        return { path, file: new File([await response.arrayBuffer()], path.split('/').pop()!) };
-      }),
-    );
-    return (await openSceneFiles(files, renderer.webgl)).content;
+/** Opens the scene file served at `served` (with the files it names). */
+async function openServed(served: { base: string; paths: string[] }, renderer: FrameRenderer): Promise<OpenedScene> {
+  const files = await Promise.all(
+    served.paths.map(async (path) => {
+      const response = await fetch(`${served.base}${path.split('/').map(encodeURIComponent).join('/')}`);
+      if (!response.ok) throw new Error(`could not read ${path} (HTTP ${response.status})`);
+      return { path, file: new File([await response.arrayBuffer()], path.split('/').pop()!) };
+    }),
+  );
+  return openSceneFiles(files, renderer.webgl);
+}
+
+/** The document's scene with the files added to it (`--add`), each checked against a part the document names. */
+async function sceneFor(doc: CameraDocument, input: PageRenderInput, renderer: FrameRenderer): Promise<SceneContent> {
+  const base = await baseSceneFor(doc, input.scene, renderer);
+  const wanted = scenePartsOf(doc.scene);
+  if (wanted.length === 0) return base;
+  const combined = new CombinedScene(base);
+  try {
+    for (const served of input.parts ?? []) {
+      const opened = await openServed(served, renderer);
+      const part = wanted.find((p) => p.sha256 === opened.sha256);
+      if (!part || combined.has(opened.sha256)) {
+        opened.content.dispose();
+        throw new Error(`--add ${opened.name} is not one of the files added to the document's scene (${wanted.map((p) => `"${p.name}"`).join(', ')}): its SHA-256 differs`);
+      }
+      combined.add(opened.sha256, opened.content);
+    }
+  } catch (error) {
+    combined.dispose();
+    throw error;
   }
+  return combined;
+}
+
+async function baseSceneFor(doc: CameraDocument, override: PageRenderInput['scene'], renderer: FrameRenderer): Promise<SceneContent> {
+  if (override) return (await openServed(override, renderer)).content;
   const scene = doc.scene;
   if (scene.kind === 'sample') return loadSampleScene(scene.id, renderer.webgl);
   if (scene.kind === 'file') throw new Error(`the document was made for the scene file "${scene.name}"; pass it with --scene`);
@@ -76,7 +104,7 @@ async function render(input: PageRenderInput, core: Awaited<ReturnType<typeof lo
   let content: SceneContent | null = null;
   const overlay = input.showPaths ? new MakingOfOverlay(frames, doc.keyframes, doc.settings.aspect) : null;
   try {
-    content = await sceneFor(doc, input.scene, renderer);
+    content = await sceneFor(doc, input, renderer);
     const scene = new THREE.Scene();
     scene.background = new THREE.Color(SHOT_BACKGROUND);
     scene.add(content.root);

@@ -26,6 +26,11 @@ export interface PageRenderInput {
    * (a .gltf's buffers and images), paths relative to the scene's folder, each fetched from `base` + path.
    */
   scene: { base: string; paths: string[] } | null;
+  /**
+   * The files added to the document's scene (`scene.parts`, `--add`), each like `scene`; the
+   * page opens them and checks each against the SHA-256 of a part the document names.
+   */
+  parts?: { base: string; paths: string[] }[];
   /** Name of the download. */
   fileName: string;
   /**
