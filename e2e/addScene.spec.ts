@@ -14,6 +14,9 @@ import { unzipSync } from 'fflate';
 import { basename, dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { EditorPage, expect, test } from './fixtures';
+import { freshEditor } from './io';
+import { E2E_ORIGIN } from './origin';
+import { encodeShareFragment } from '../web/headless/export/share';
 import { decodePng, screenshotImage } from './pixels';
 import { BOX_CENTRE, BOX_HALF, collectErrors, openSceneFile, orangeAndGreen as shares, writeGreenBox } from './sceneFiles';
 import { pngRgb, rgbImage } from './media';
@@ -94,7 +97,7 @@ test('a glTF added to a splat scene shows with it, takes a picked POI, and Remov
   expect(errors).toEqual([]);
 });
 
-test('a reload reopens every part, and a truncated file given to Add to scene… keeps both', async ({ editor }) => {
+test('a reload reopens every part, a truncated file given to Add to scene… keeps both, and a share link names every part', async ({ editor, browser }) => {
   test.setTimeout(180_000);
   const errors = collectErrors(editor.page);
   await editor.open();
@@ -131,6 +134,18 @@ test('a reload reopens every part, and a truncated file given to Add to scene…
   await expect(editor.status).toContainText('"green-box.glb" is already in the scene', { timeout: 30_000 });
   expect(await editor.document()).toEqual(saved);
   expect(errors).toEqual([]);
+
+  // A share link carries the names, not the files: a browser without them names both, and Add to scene… says why it cannot run.
+  const other = await freshEditor(browser, `${E2E_ORIGIN}/${encodeShareFragment(saved)}`);
+  try {
+    await expect(other.status).toContainText('made for the scene files "ball.spz", "green-box.glb", which links cannot carry', { timeout: 30_000 });
+    expect(await other.document()).toEqual(saved);
+    const add = other.button('Add to scene…');
+    await expect(add).toHaveAttribute('aria-disabled', 'true');
+    await expect(add).toHaveAttribute('aria-description', /"ball\.spz" is not open: open it with Open scene… first/);
+  } finally {
+    await other.page.context().close();
+  }
 });
 
 test('Render frame of a combined scene shows every part (the splat sorted for the frame, the added glTF)', async ({ editor }) => {

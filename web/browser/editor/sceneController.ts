@@ -59,6 +59,8 @@ export class SceneController {
   private chooserAdds = false;
   /** Opens of the scene itself under way (the added parts wait for them). */
   private openingScene = 0;
+  /** Which scene the viewport shows as the scene itself (baseKey), null for the empty stage. */
+  private shownBase: string | null = null;
 
   constructor(
     private readonly editor: Editor,
@@ -84,6 +86,7 @@ export class SceneController {
       remember: (file, sha256) => this.remember(file, sha256),
       withProgress: (label, open) => this.withProgress(label, open),
       busy: () => this.openingScene > 0,
+      showsDocumentScene: () => this.showsDocumentScene(),
     });
     this.installDrop(viewport.element);
     editor.onRefresh(() => this.syncSelect());
@@ -160,6 +163,17 @@ export class SceneController {
     await this.parts.follow();
   }
 
+  /** Shows `content` as the scene itself (the added parts go with the old one); `key` names it as baseKey does. */
+  private showBase(content: SceneContent, key: string | null, frame: boolean): void {
+    this.viewport.setContent(content, frame);
+    this.shownBase = key;
+  }
+
+  /** True when the viewport shows the document's own scene (so its parts belong on it). */
+  showsDocumentScene(): boolean {
+    return this.shownBase !== null && this.shownBase === baseKey(this.editor.doc.scene);
+  }
+
   /** The document's scene without its added parts. */
   private async showBaseScene(manifestView: SceneManifest['initialView'] | null): Promise<void> {
     const scene = this.editor.doc.scene;
@@ -170,7 +184,7 @@ export class SceneController {
       try {
         const opened = await this.openScene(file.name, (progress) => openSceneFiles([{ path: file.name, file }], this.viewport.renderer, progress));
         if (token !== this.loadToken) return opened.content.dispose();
-        this.viewport.setContent(opened.content, true);
+        this.showBase(opened.content, `file:${scene.kind === 'file' ? scene.sha256 : ''}`, true);
         return;
       } catch (error) {
         this.editor.setStatus(`Could not show the scene "${file.name}": ${errorMessage(error)}`, 'error');
@@ -180,14 +194,14 @@ export class SceneController {
       try {
         const content = await this.openScene(scene.id, (progress) => loadSampleScene(scene.id, this.viewport.renderer, progress));
         if (token !== this.loadToken) return content.dispose();
-        this.viewport.setContent(content, manifestView === null);
+        this.showBase(content, `sample:${scene.id}`, manifestView === null);
         if (manifestView) this.viewport.goTo(manifestView);
         return;
       } catch (error) {
         this.editor.setStatus(`The scene "${scene.id}" could not be built: ${errorMessage(error)}`, 'error');
       }
     }
-    this.viewport.setContent(buildEmptyStage(), true);
+    this.showBase(buildEmptyStage(), null, true);
     if (scene.kind === 'file') this.editor.setStatus(`This document was made for "${scene.name}"${this.parts.andParts(scene)}. Open it with Open scene… to see it again; the keyframes are kept.`, 'warning');
   }
 
@@ -206,7 +220,7 @@ export class SceneController {
       return;
     }
     if (token !== this.loadToken) return content.dispose();
-    this.viewport.setContent(content, false);
+    this.showBase(content, `sample:${id}`, false);
     this.viewport.goTo(manifest.initialView);
     const doc = editor.doc;
     const sameScene = doc.scene.kind === 'sample' && doc.scene.id === id;
@@ -262,7 +276,7 @@ export class SceneController {
       if (token !== this.loadToken) return opened.content.dispose();
       const name = sanitizeSceneFileName(opened.name);
       const dropped = scenePartsOf(this.editor.doc.scene).length;
-      this.viewport.setContent(opened.content, true);
+      this.showBase(opened.content, `file:${opened.sha256}`, true);
       const stored = this.remember(opened.file, opened.sha256);
       this.setSceneRef({ kind: 'file', name, sha256: opened.sha256 }, `Open scene ${name}`);
       const replaced = dropped > 0 ? ` It replaced the scene and the ${dropped === 1 ? 'file' : `${dropped} files`} added to it (Undo brings them back; Add to scene… adds a file instead).` : '';
@@ -329,4 +343,9 @@ export class SceneController {
       );
     });
   }
+}
+
+/** `sample:<id>` or `file:<sha256>`: which scene a reference names, without its parts (null for none). */
+function baseKey(scene: SceneRef): string | null {
+  return scene.kind === 'sample' ? `sample:${scene.id}` : scene.kind === 'file' ? `file:${scene.sha256}` : null;
 }

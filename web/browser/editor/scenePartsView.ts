@@ -30,6 +30,8 @@ export interface ScenePartFiles {
   withProgress<T>(label: string, open: (progress: OpenProgress) => Promise<T>): Promise<T>;
   /** True while the scene itself is being opened (the parts wait for it). */
   busy(): boolean;
+  /** True when the viewport shows the document's own scene (not another one, nor the empty stage). */
+  showsDocumentScene(): boolean;
 }
 
 /** The scene under the parts: the content itself, or a combined scene's base. */
@@ -54,8 +56,9 @@ export class ScenePartsView {
   /** Why Add to scene… cannot run now, or null. */
   unavailableReason(): string | null {
     const scene = this.editor.doc.scene;
-    if (scene.kind === 'file' && !realScene(this.viewport.content)) return `Add to scene… adds a file to the open scene, and "${scene.name}" is not open: open it with Open scene… first.`;
-    if (scene.kind === 'none' || !realScene(this.viewport.content)) return 'Add to scene… adds a file to the open scene: choose a sample under Scene or open a file with Open scene… first.';
+    const shown = this.files.showsDocumentScene() && realScene(this.viewport.content) !== null;
+    if (scene.kind === 'file' && !shown) return `Add to scene… adds a file to the open scene, and "${scene.name}" is not open: open it with Open scene… first.`;
+    if (scene.kind === 'none' || !shown) return 'Add to scene… adds a file to the open scene: choose a sample under Scene or open a file with Open scene… first.';
     if (scenePartsOf(scene).length >= LIMITS.maxSceneParts) return `This scene already has ${LIMITS.maxSceneParts} added files, the most one scene holds. Remove one (Scene parts) to add another.`;
     return null;
   }
@@ -88,7 +91,7 @@ export class ScenePartsView {
       opened.content.dispose();
       editor.setStatus(text, 'warning');
     };
-    if (baseOf(this.viewport.content) !== base || !realScene(this.viewport.content)) return refuse(`"${name}" was not added: the scene changed while it was opening.`);
+    if (baseOf(this.viewport.content) !== base || !this.files.showsDocumentScene()) return refuse(`"${name}" was not added: the scene changed while it was opening.`);
     if (this.viewport.partKeys().includes(opened.sha256) || (scene.kind === 'file' && scene.sha256 === opened.sha256)) return refuse(`"${name}" is already in the scene (the same file); it was not added again.`);
     const stored = this.files.remember(opened.file, opened.sha256);
     this.unshown.delete(opened.sha256);
@@ -126,7 +129,8 @@ export class ScenePartsView {
     const wanted = scenePartsOf(this.editor.doc.scene);
     const names = new Set(wanted.map((p) => p.sha256));
     for (const key of this.viewport.partKeys()) if (!names.has(key)) this.viewport.removePart(key);
-    if (this.files.busy() || !realScene(this.viewport.content)) return;
+    // Parts go on the document's own scene only (not on the one a replaced document showed).
+    if (this.files.busy() || !this.files.showsDocumentScene()) return;
     const shown = new Set(this.viewport.partKeys());
     const missing: ScenePart[] = [];
     for (const part of wanted.filter((p) => !shown.has(p.sha256) && !this.loading.has(p.sha256) && !this.unshown.has(p.sha256))) {
@@ -151,7 +155,7 @@ export class ScenePartsView {
       }
       const opened = await this.files.withProgress(part.name, (progress) => openSceneFiles([{ path: file.name, file }], this.viewport.renderer, progress));
       const stillWanted = scenePartsOf(this.editor.doc.scene).some((p) => p.sha256 === sha256);
-      if (baseOf(this.viewport.content) !== base || !stillWanted || this.viewport.partKeys().includes(sha256)) opened.content.dispose();
+      if (baseOf(this.viewport.content) !== base || !stillWanted || !this.files.showsDocumentScene() || this.viewport.partKeys().includes(sha256)) opened.content.dispose();
       else this.viewport.addPart(sha256, opened.content);
     } catch (error) {
       this.unshown.add(sha256);
