@@ -55,7 +55,7 @@ describe('loadAutosave', () => {
     ['corrupt JSON', '{"savedAt": "2025", "document": {"format": "optfl', /not valid JSON/],
     ['no document', '{"savedAt": "2025"}', /does not contain a document/],
     ['an invalid document', JSON.stringify({ savedAt: 'x', document: { ...testDocument(), settings: { ...testDocument().settings, fps: 0 } } }), /settings\.fps/],
-    ['a future version', JSON.stringify({ savedAt: 'x', document: { ...testDocument(), version: 3 } }), /newer version 3/],
+    ['a future version', JSON.stringify({ savedAt: 'x', document: { ...testDocument(), version: 4 } }), /newer version 4/],
   ];
   it.each(badData)('sets aside %s, keeping the exact text in a backup', (_name, raw, reason) => {
     const storage = new FakeStorage();
