@@ -313,10 +313,14 @@ test('a splat scene with an added glTF → Publish uploads both → a fresh brow
   const published = await editor.document();
   expect(published).toMatchObject({ version: 3, scene: { kind: 'file', name: 'ball.spz', parts: [{ name: 'green-box.glb' }] } });
   const { url } = await publish(editor);
-  await expect(editor.page.getByRole('dialog', { name: 'Publish' })).toContainText('Uploaded with it: "ball.spz", "green-box.glb".');
+  // The box is new to the server; the ball may be there already (the splat test before this one published it).
+  const dialog = editor.page.getByRole('dialog', { name: 'Publish' });
+  await expect(dialog).toContainText(/Uploaded with it: [^.]*"green-box\.glb"/);
+  await expect(dialog).toContainText('"ball.spz"');
   await editor.page.getByRole('button', { name: 'Done' }).click();
   const id = new URL(url).pathname.split('/').pop()!;
   const parts = published.scene.kind === 'file' ? published.scene.parts ?? [] : [];
+  for (const sha256 of [(published.scene as { sha256: string }).sha256, ...parts.map((p) => p.sha256)]) expect(await server.service.index.scene(sha256), `scene ${sha256} on the server`).toBeDefined();
   expect(await server.service.index.shot(id)).toMatchObject({ partSha256s: parts.map((p) => p.sha256) });
 
   const other = await freshPage(browser);
