@@ -15,6 +15,7 @@ import { basename, dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { EditorPage, expect, test } from './fixtures';
 import { freshEditor } from './io';
+import { seriousViolations } from './axe';
 import { E2E_ORIGIN } from './origin';
 import { encodeShareFragment } from '../web/headless/export/share';
 import { decodePng, screenshotImage } from './pixels';
@@ -70,6 +71,7 @@ test('a glTF added to a splat scene shows with it, takes a picked POI, and Remov
   expect(doc.scene).toMatchObject({ kind: 'file', name: 'ball.spz', parts: [{ name: 'green-box.glb' }] });
   const panel = editor.page.getByRole('region', { name: 'Scene parts panel' });
   await expect(panel.getByRole('list', { name: 'Scene parts' }).getByRole('listitem')).toHaveText(['ball.spz', 'green-box.glb']);
+  expect(await seriousViolations(editor.page, '.scene-parts-panel'), 'the Scene parts panel').toEqual([]);
   await expectBothVisible(editor, 'both');
   await editor.page.screenshot({ path: join(OUT, 'page.png') });
 
