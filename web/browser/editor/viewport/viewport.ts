@@ -161,7 +161,9 @@ export class Viewport {
       this.content.dispose();
     }
     this.content = content;
-    content.setRedraw?.(() => this.requestRender());
+    content.setRedraw?.((renderer) => {
+      if (renderer === this.renderer) this.requestRender();
+    });
     this.scene.add(content.root);
     if (frame) this.frameContent();
     // Panels that depend on what the scene holds ("Point size" for point clouds) look again.

@@ -165,7 +165,7 @@ function sparkFor(scene: THREE.Scene, renderer: THREE.WebGLRenderer, camera: THR
   }
   if (!spark) {
     spark = new OwnedSparkRenderer(renderer, camera, () => {
-      for (const sentinel of entry.sentinels) sentinel.redraw?.();
+      for (const sentinel of entry.sentinels) sentinel.redraw?.(renderer);
     });
     entry.renderers.set(camera, spark);
     scene.add(spark);
@@ -178,8 +178,8 @@ function sparkFor(scene: THREE.Scene, renderer: THREE.WebGLRenderer, camera: THR
  * SparkRenderer. An empty geometry, so it draws nothing itself.
  */
 export class SplatSentinel extends THREE.Mesh {
-  /** Asks the owner of the canvas for another frame (a sort finished); set by whoever draws on demand. */
-  redraw: (() => void) | null = null;
+  /** Asks the owner of `renderer`'s canvas for another frame (a sort finished); set by whoever draws on demand. */
+  redraw: ((renderer: THREE.WebGLRenderer) => void) | null = null;
   private readonly scenes = new Set<THREE.Scene>();
 
   constructor() {
@@ -196,7 +196,7 @@ export class SplatSentinel extends THREE.Mesh {
     if (!entry.renderers.has(camera) || entry.renderers.get(camera)!.renderer !== renderer) {
       sparkFor(scene, renderer, camera);
       // The new renderer joins the next frame's draw list.
-      this.redraw?.();
+      this.redraw?.(renderer);
     }
   }
 
@@ -214,7 +214,8 @@ export class SplatSentinel extends THREE.Mesh {
     const eye = camera.getWorldPosition(new THREE.Vector3());
     for (let attempt = 0; attempt < SETTLE_ATTEMPTS; attempt++) {
       await spark.generateAt(scene, camera, true);
-      while (spark.sorting || spark.sortDirty || sortTimerPending(spark)) await nextTask();
+      // Spark marks "no sort scheduled" with sortTimeoutId === undefined.
+      while (spark.sorting || spark.sortDirty || spark.sortTimeoutId !== undefined) await nextTask();
       // A generation is skipped while a sort of an older mapping runs; then try again.
       const anchor = spark.currentAnchor();
       if (spark.display === spark.current && anchor && anchor.equals(eye)) return;
@@ -239,16 +240,6 @@ export class SplatSentinel extends THREE.Mesh {
     this.geometry.dispose();
     (this.material as THREE.Material).dispose();
   }
-}
-
-/**
- * Whether Spark has a deferred sort scheduled. Its "no timer" value differs between releases
- * (-1 before 2.4, undefined from 2.4 on, which the lock file installs); either means none, or
- * settle would wait forever for a timer that does not exist.
- */
-function sortTimerPending(spark: SparkRenderer): boolean {
-  const id = spark.sortTimeoutId as unknown;
-  return id !== undefined && id !== null && id !== -1;
 }
 
 /** Generations tried before settle gives up (each waits for one sort). */
