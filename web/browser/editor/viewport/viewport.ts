@@ -154,6 +154,11 @@ export class Viewport {
     this.requestRender();
   }
 
+  /** What content calls when its picture changed by itself: a redraw, when it is this canvas's renderer that changed. */
+  private readonly redrawFor = (renderer: THREE.WebGLRenderer): void => {
+    if (renderer === this.renderer) this.requestRender();
+  };
+
   /** Replaces the scene content (the previous one is removed and disposed) and frames it. */
   setContent(content: SceneContent, frame = true): void {
     if (this.content) {
@@ -161,9 +166,7 @@ export class Viewport {
       this.content.dispose();
     }
     this.content = content;
-    content.setRedraw?.((renderer) => {
-      if (renderer === this.renderer) this.requestRender();
-    });
+    content.setRedraw?.(this.redrawFor);
     this.scene.add(content.root);
     if (frame) this.frameContent();
     // Panels that depend on what the scene holds ("Point size" for point clouds) look again.
@@ -183,7 +186,7 @@ export class Viewport {
       this.scene.remove(current.root);
       combined = new CombinedScene(current);
       this.content = combined;
-      combined.setRedraw(() => this.requestRender());
+      combined.setRedraw(this.redrawFor);
       this.scene.add(combined.root);
     }
     combined.add(key, part);

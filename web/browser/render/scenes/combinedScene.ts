@@ -22,7 +22,7 @@ const COMBINED_ROOT_NAME = 'combined-scene';
 export class CombinedScene implements SceneContent {
   readonly root = new THREE.Group();
   private readonly parts = new Map<string, SceneContent>();
-  private redraw: (() => void) | null = null;
+  private redraw: ((renderer: THREE.WebGLRenderer) => void) | null = null;
 
   /** `base` is the scene itself (key ''); it becomes the first part. */
   constructor(readonly base: SceneContent) {
@@ -98,7 +98,7 @@ export class CombinedScene implements SceneContent {
     for (const part of [...this.parts.values()]) await part.settle?.(renderer, scene, camera);
   }
 
-  setRedraw(redraw: () => void): void {
+  setRedraw(redraw: (renderer: THREE.WebGLRenderer) => void): void {
     this.redraw = redraw;
     for (const part of this.parts.values()) part.setRedraw?.(redraw);
   }
