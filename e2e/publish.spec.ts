@@ -315,7 +315,7 @@ test('a splat scene with an added glTF → Publish uploads both → a fresh brow
   const { url } = await publish(editor);
   // The box is new to the server; the ball may be there already (the splat test before this one published it).
   const dialog = editor.page.getByRole('dialog', { name: 'Publish' });
-  await expect(dialog).toContainText(/Uploaded with it: [^.]*"green-box\.glb"/);
+  await expect(dialog).toContainText(/Uploaded with it: (?:"[^"]*", )*"green-box\.glb"/);
   await expect(dialog).toContainText('"ball.spz"');
   await editor.page.getByRole('button', { name: 'Done' }).click();
   const id = new URL(url).pathname.split('/').pop()!;
