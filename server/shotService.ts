@@ -8,11 +8,12 @@
  * upload, so a publish in progress never loses its scene to collection.
  */
 import { createHash } from 'node:crypto';
-import { parseDocument, type CameraDocument } from '../web/headless/model/document';
+import { parseDocument, sceneFilesOf, scenePartsOf, type CameraDocument } from '../web/headless/model/document';
 import { MAX_LISTED_ISSUES, summarizeIssues } from '../web/headless/model/parseText';
 import { newDeleteToken, newShotId, tokenDigest, tokenMatches } from './ids';
 import { Problem, formatOverLimit } from './problem';
-import { SceneInspector, type SceneFormat } from './sceneCheck';
+import { SceneInspector, type SceneCheck, type SceneFormat } from './sceneCheck';
+import { checkSplatScene, UploadEnds } from './splatCheck';
 import type { SceneBlobs, ShotIndex } from './storage';
 
 export interface ServiceLimits {
@@ -25,6 +26,8 @@ export interface PublishedShot {
   createdAt: number;
   document: CameraDocument;
   scene: { sha256: string; format: SceneFormat; bytes: number } | null;
+  /** The files added to the scene (`document.scene.parts`), in the same order. */
+  parts: { sha256: string; format: SceneFormat; bytes: number }[];
 }
 
 /** A health check waits this long for each backend. */
@@ -79,19 +82,23 @@ export class ShotService {
     try {
       const hash = createHash('sha256');
       const inspector = new SceneInspector();
+      const ends = new UploadEnds();
       let size = 0;
       for await (const chunk of body) {
         size += chunk.length;
         if (size > max) throw tooLarge(undefined, max);
         hash.update(chunk);
         inspector.push(chunk);
+        ends.push(chunk);
         await pending.write(chunk);
       }
       const digest = hash.digest('hex');
       if (digest !== sha256) {
         throw new Problem(400, 'hash-mismatch', `The uploaded bytes have SHA-256 ${digest}, not ${sha256} as the address says; the upload was damaged or the wrong file was sent.`);
       }
-      const check = inspector.finish(size);
+      let check: SceneCheck = inspector.finish(size);
+      // Not glTF: a Gaussian-splat or point-cloud file? (checked on the upload's start and end)
+      if (!check.ok && check.reason === 'not-gltf') check = (await checkSplatScene(ends.read, size)) ?? check;
       if (!check.ok) throw new Problem(check.reason === 'not-gltf' ? 415 : 422, 'invalid-scene', check.message);
       await pending.finish();
       return await this.index.lockScene(sha256, async () => {
@@ -137,18 +144,25 @@ export class ShotService {
     }
     const document = parsed.document;
     const sceneSha256 = document.scene.kind === 'file' ? document.scene.sha256 : null;
+    const partSha256s = scenePartsOf(document.scene).map((p) => p.sha256);
     const canonical = JSON.stringify(document);
     for (let attempt = 0; attempt < ID_ATTEMPTS; attempt++) {
       const id = newShotId();
       const deleteToken = newDeleteToken();
       const createdAt = this.now();
-      const outcome = await this.index.insertShot({ id, document: canonical, sceneSha256, deleteTokenDigest: tokenDigest(deleteToken), createdAt });
+      const outcome = await this.index.insertShot({ id, document: canonical, sceneSha256, partSha256s, deleteTokenDigest: tokenDigest(deleteToken), createdAt });
       if (outcome === 'ok') return { id, deleteToken, createdAt };
-      if (outcome === 'scene-missing' && document.scene.kind === 'file') {
-        throw new Problem(409, 'scene-missing', `The scene "${document.scene.name}" is not on the server; upload it first (PUT /api/scenes/${document.scene.sha256}).`, { sha256: document.scene.sha256 });
-      }
+      if (outcome === 'scene-missing') throw await this.missingScene(document);
     }
     throw new Error('Could not find a free shot id.');
+  }
+
+  /** The 409 naming the first of the document's scene files the server lacks (the scene file, then the added parts). */
+  private async missingScene(document: CameraDocument): Promise<Problem> {
+    for (const file of sceneFilesOf(document.scene)) {
+      if (!(await this.index.scene(file.sha256))) return new Problem(409, 'scene-missing', `The scene "${file.name}" is not on the server; upload it first (PUT /api/scenes/${file.sha256}).`, { sha256: file.sha256 });
+    }
+    return new Problem(409, 'scene-missing', 'A scene file of the document was collected while it was published; upload it again.');
   }
 
   async shot(id: string): Promise<PublishedShot | null> {
@@ -156,13 +170,13 @@ export class ShotService {
     if (!record) return null;
     const parsed = parseDocument(JSON.parse(record.document));
     if (!parsed.ok) throw new Error(`The stored document of shot ${id} no longer validates: ${parsed.issues[0]?.message ?? 'unknown problem'}`);
-    const scene = record.sceneSha256 === null ? null : await this.index.scene(record.sceneSha256);
-    return {
-      id,
-      createdAt: record.createdAt,
-      document: parsed.document,
-      scene: scene ? { sha256: scene.sha256, format: scene.format, bytes: scene.bytes } : null,
+    const facts = async (sha256: string) => {
+      const scene = await this.index.scene(sha256);
+      return scene ? { sha256: scene.sha256, format: scene.format, bytes: scene.bytes } : null;
     };
+    const scene = record.sceneSha256 === null ? null : await facts(record.sceneSha256);
+    const parts = (await Promise.all(record.partSha256s.map(facts))).filter((p) => p !== null);
+    return { id, createdAt: record.createdAt, document: parsed.document, scene, parts };
   }
 
   /** Deletes a shot when `token` is its delete token; its scene goes once no shot uses it. */
@@ -172,7 +186,7 @@ export class ShotService {
     if (!token) throw new Problem(401, 'token-required', 'Deleting a published shot needs its delete token (from the delete link the publisher got).', {}, { 'WWW-Authenticate': 'Bearer' });
     if (!tokenMatches(token, record.deleteTokenDigest)) throw new Problem(403, 'wrong-token', 'This delete token does not belong to this shot; nothing was deleted.');
     await this.index.deleteShot(id);
-    if (record.sceneSha256) await this.collectScene(record.sceneSha256, this.now() - this.sceneGraceMs);
+    for (const sha256 of [...(record.sceneSha256 ? [record.sceneSha256] : []), ...record.partSha256s]) await this.collectScene(sha256, this.now() - this.sceneGraceMs);
   }
 
   /**

@@ -10,7 +10,7 @@
  *   PUT    /api/scenes/<sha256>      upload a scene (raw glTF/GLB bytes; the hash must match)
  *   GET    /api/scenes/<sha256>      the scene bytes (as an attachment, sandboxed)
  *   POST   /api/shots                publish a camera document → id, link, delete token
- *   GET    /api/shots/<id>           a published shot: document and scene reference
+ *   GET    /api/shots/<id>           a published shot: document, scene reference and the added parts
  *   DELETE /api/shots/<id>           delete (Authorization: Bearer <delete token>)
  *
  * A published shot's link is `/s/<id>` (the editor opens it), its player link `/s/<id>?player`
@@ -81,6 +81,8 @@ export interface ShotResponse {
   /** Untrusted on the client: validate with parseDocument. */
   document: unknown;
   scene: { sha256: string; format: SceneFileFormat; bytes: number; url: string } | null;
+  /** The files added to the scene (`document.scene.parts`), in the same order; absent from servers before Add to scene…. */
+  parts?: { sha256: string; format: SceneFileFormat; bytes: number; url: string }[];
 }
 
 /** Every refusal: a stable machine-readable code and a sentence for the user, plus details such as `maxBytes`. */

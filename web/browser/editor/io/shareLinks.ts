@@ -93,15 +93,16 @@ export class ShareLinks {
    * scene file it names — asking first when it would replace the user's work. Resolves true
    * when the document is open afterwards.
    */
-  async offer(shared: CameraDocument, hasWork: boolean, source: 'link' | 'published', sceneFile: File | null = null): Promise<boolean> {
+  async offer(shared: CameraDocument, hasWork: boolean, source: 'link' | 'published', sceneFile: File | null = null, partFiles: readonly { file: File; sha256: string }[] = []): Promise<boolean> {
     const { editor, loader } = this;
     const what = source === 'link' ? 'shared document' : 'published shot';
     const provideScene = () => {
       if (sceneFile && shared.scene.kind === 'file') loader.provideSceneFile(sceneFile, shared.scene.sha256);
+      for (const part of partFiles) loader.provideSceneFile(part.file, part.sha256);
     };
     if (sameDocument(shared, editor.doc)) {
       provideScene();
-      if (sceneFile) await loader.showScene();
+      if (sceneFile || partFiles.length > 0) await loader.showScene();
       editor.setStatus(`The ${what} is already open.`, 'info');
       return true;
     }
@@ -121,8 +122,12 @@ export class ShareLinks {
     provideScene();
     await loader.replace(source === 'link' ? 'Open shared link' : 'Open published shot', shared, true);
     const opened = `Opened the ${what}`;
-    if (shared.scene.kind === 'file' && source === 'link') {
-      loader.report(`${opened} (${plural(shared.keyframes.length, 'keyframe')}). It was made for the scene file "${shared.scene.name}", which links cannot carry: open that file with Open scene… to see it.`, 'warning');
+    const unshown = loader.unshownSceneFiles();
+    if (unshown.length > 0) {
+      const one = unshown.length === 1;
+      const names = unshown.map((f) => `"${f.name}"`).join(', ');
+      const how = shared.scene.kind === 'file' && unshown[0]!.sha256 === shared.scene.sha256 ? 'Open scene… (and Add to scene… for added files)' : 'Add to scene…';
+      loader.report(`${opened} (${plural(shared.keyframes.length, 'keyframe')}). It was made for the scene file${one ? '' : 's'} ${names}, which ${source === 'link' ? 'links cannot carry' : 'this page does not have'}: open ${one ? 'it' : 'them'} with ${how} to see ${one ? 'it' : 'them'}.`, 'warning');
     } else if (shared.scene.kind === 'sample' && !loader.isKnownSample(shared.scene)) {
       loader.report(`${opened} (${plural(shared.keyframes.length, 'keyframe')}); its sample scene (${sceneName}) is not available in this editor.`, 'warning');
     } else {
