@@ -20,8 +20,12 @@ test('Render video: portrait with a safe frame, transparent refuses MP4, the est
   const page = editor.page;
   await page.getByRole('combobox', { name: 'Scene' }).selectOption('fig4-gap');
   const confirm = page.getByRole('dialog').getByRole('button', { name: 'Load sample path' });
-  await expect.poll(async () => (await confirm.isVisible()) || (await editor.document()).scene.kind === 'sample').toBe(true);
+  // Either the sample asks to replace the path, or (no keyframes to keep) it opened at once; the
+  // Tabletop the editor starts with is a sample too, so wait for this one by its id.
+  const isFig4 = async () => { const scene = (await editor.document()).scene; return scene.kind === 'sample' && scene.id === 'fig4-gap'; };
+  await expect.poll(async () => (await confirm.isVisible()) || (await isFig4())).toBe(true);
   if (await confirm.isVisible()) await confirm.click();
+  await expect.poll(isFig4).toBe(true);
   await expect.poll(async () => (await editor.document()).keyframes.length).toBeGreaterThan(1);
   expect((await editor.document()).render).toBeUndefined();
   const cameraView = editor.button('Camera view');

@@ -81,7 +81,7 @@ test('Render video: Fig. 4 at 640×360 as MP4 (H.264) plays back with every fram
   const formats = await dialog.getByRole('combobox', { name: 'Format' }).locator('option').allTextContents();
   expect(formats[0]).toBe('MP4 (H.264)');
   expect(formats).toContain('PNG sequence (.zip)');
-  await expect(dialog.getByRole('combobox', { name: 'Resolution' })).toHaveValue('720');
+  await expect(dialog.getByRole('combobox', { name: 'Resolution' })).toHaveValue('h720');
   const resolutions = await dialog.getByRole('combobox', { name: 'Resolution' }).locator('option').allTextContents();
   expect(resolutions.slice(0, 3)).toEqual(['640×360 (360p)', '1280×720 (720p)', '1920×1080 (1080p)']);
   await expect(dialog.getByText('30 fps (the document')).toBeVisible();
@@ -126,8 +126,8 @@ test('Render video: Fig. 4 at 640×360 as MP4 (H.264) plays back with every fram
   expect(s.nonDominantShare, 'the middle frame is mostly one colour').toBeGreaterThan(0.2);
   expect(psnr(first, centre), 'the middle frame looks like the first').toBeLessThan(20);
 
-  // The editor's document, view and canvas did not change.
-  expect(await editor.document()).toEqual(doc);
+  // The editor's document (but for the render settings it saves), view and canvas did not change.
+  expect(await editor.document()).toEqual({ ...doc, render: expect.objectContaining({ size: { width: 640, height: 360 } }) });
   expect(await editor.view()).toEqual(viewBefore);
   expect(await editor.canvas.boundingBox()).toEqual(canvasBefore);
 

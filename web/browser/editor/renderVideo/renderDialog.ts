@@ -41,7 +41,10 @@ export function playheadFrame(doc: CameraDocument, playhead: number, frameCount:
 function progressBar(): { element: HTMLElement; fill: HTMLElement; text: HTMLElement } {
   const fill = el('div', { className: 'render-progress-fill' });
   const text = el('div', { className: 'render-progress-text' });
-  const element = el('div', { className: 'render-progress', role: 'progressbar', 'aria-label': 'Render progress', 'aria-valuemin': 0, hidden: true }, el('div', { className: 'render-progress-track' }, fill), text);
+  const element = el('div', { className: 'render-progress', role: 'progressbar', 'aria-label': 'Render progress', 'aria-valuemin': 0 }, el('div', { className: 'render-progress-track' }, fill), text);
+  // Invisible but keeping its place (not `hidden`, which the page styles as display: none), so the
+  // centred dialog does not jump when a render starts.
+  element.style.visibility = 'hidden';
   return { element, fill, text };
 }
 
@@ -110,7 +113,7 @@ export function openRenderDialog(host: HTMLElement, editor: Editor, shots: Edito
   }
 
   function showProgress(p: RenderProgress): void {
-    progress.element.hidden = false;
+    progress.element.style.visibility = 'visible';
     progress.element.setAttribute('aria-valuemax', String(p.total));
     progress.element.setAttribute('aria-valuenow', String(p.done));
     const text = describeProgress(p);
@@ -154,7 +157,7 @@ export function openRenderDialog(host: HTMLElement, editor: Editor, shots: Edito
     }
     running = null;
     busy = false;
-    progress.element.hidden = true;
+    progress.element.style.visibility = 'hidden';
     form.setBusy(false);
     refresh();
   }
@@ -192,6 +195,7 @@ export function openRenderDialog(host: HTMLElement, editor: Editor, shots: Edito
   modal.dialog.focus();
   void formatAvailability(aspect, fps, maxDimension).then((availability) => {
     form.setAvailability(availability, maxDimension);
-    if (document.activeElement === modal.dialog) modal.dialog.querySelector<HTMLSelectElement>('select:not(:disabled)')?.focus();
+    // Resolution is what a user picks first (the projection row above it is rarely changed).
+    if (document.activeElement === modal.dialog) (form.resolution.disabled ? modal.dialog.querySelector<HTMLSelectElement>('select:not(:disabled)') : form.resolution)?.focus();
   });
 }
