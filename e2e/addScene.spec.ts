@@ -88,7 +88,7 @@ test('a glTF added to a splat scene shows with it, takes a picked POI, and Remov
   await panel.getByRole('button', { name: 'Remove green-box.glb from the scene' }).click();
   await expect(editor.status).toContainText('Removed "green-box.glb" from the scene');
   const removed = await editor.document();
-  expect(removed.version).toBe(2);
+  expect(removed.version).toBe(3);
   expect(removed.scene).not.toHaveProperty('parts');
   await expect(panel).toBeHidden();
   await expect.poll(async () => (await shoot(editor, 'removed')).green, { message: 'no green box after Remove' }).toBeLessThan(0.0005);

@@ -196,7 +196,7 @@ test('a share link made by the version-1 editor still opens, migrated to POI + e
   const other = await openAt(await context.newPage(), `/${fragment}`);
   await expect(other.status).toContainText('Opened the shared document: 2 keyframes');
   const doc = await other.document();
-  expect(doc.version).toBe(2);
+  expect(doc.version).toBe(3);
   expect(doc.keyframes.map((k) => [k.poi, k.eyeOffset, eyeOf(k)])).toEqual([
     [[0, 0, 0], [0, 2, 8], [0, 2, 8]],
     [[5, 0, 0], [1, 1, 2], [6, 1, 2]],
