@@ -187,7 +187,7 @@ test('npm run render takes the added files with --add and renders every part', a
     format: 'optflowcam-document',
     version: 3,
     scene: { kind: 'file', name: 'ball.spz', sha256: sha(SPLAT), parts: [{ name: 'green-box.glb', sha256: sha(BOX) }] },
-    settings: { method: 'optflowcam', parametrization: 'centripetal', rho: Math.SQRT2, fps: 30, aspect: 16 / 9, timing: { mode: 'keyframes', ease: 'none' } },
+    settings: { method: 'optflowcam', parametrization: 'centripetal', rho: Math.SQRT2, fps: 30, aspect: 16 / 9, timing: { mode: 'keyframes' } },
     keyframes: [look(0, [1.5, 1.5, 8]), look(1, [2.5, 1.5, 8])],
   };
   const project = join(OUT, 'parts.json');
