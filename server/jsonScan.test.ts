@@ -30,7 +30,10 @@ describe('JsonScanner', () => {
       fc.property(fc.json(), fc.integer({ min: 1, max: 7 }), (text, piece) => {
         expect(scan(text, piece).ok).toBe(true);
       }),
+      // Found in CI: two equal pieces in a row (':"' then ':"') once shared their quote positions.
+      { examples: [['{" ":4.182667445997273e-286,":":""}', 2]] },
     );
+    expect(scan('{"a":"b",":":":"}', 2).ok).toBe(true);
     const pieces = fc.constantFrom('{', '}', '[', ']', ',', ':', '"a"', '"\\u00e9"', '"\\x"', '1', '-0.5e3', '01', 'true', 'nul', ' ', '\n', '"', '\\', '\u0001');
     fc.assert(
       fc.property(fc.array(pieces, { maxLength: 12 }), fc.integer({ min: 1, max: 5 }), (parts, piece) => {

@@ -52,8 +52,7 @@ export class JsonScanner {
   private isKey = false;
   private unicode = '';
   private position = 0;
-  /** The chunk being read, and the positions of its next quote and backslash (Infinity: none). */
-  private chunk = '';
+  /** The positions of the next quote and backslash in the chunk being read (Infinity: none). */
   private nextQuote = -1;
   private nextBackslash = -1;
 
@@ -65,6 +64,9 @@ export class JsonScanner {
 
   /** Feeds the next piece of text. Throws a JsonSyntaxError at the first error. */
   push(chunk: string): void {
+    // Each piece is a new chunk, even one equal to the last (comparing the strings would keep
+    // the previous piece's quote and backslash positions for it).
+    this.nextQuote = this.nextBackslash = -1;
     let i = 0;
     while (i < chunk.length) {
       if (this.mode === 'string') {
@@ -87,10 +89,6 @@ export class JsonScanner {
   private readString(chunk: string, from: number): number {
     // The next quote and backslash of this chunk, found once each (native, memchr-fast) and
     // reused until passed, so a long string costs two searches and one control-character test.
-    if (this.chunk !== chunk) {
-      this.chunk = chunk;
-      this.nextQuote = this.nextBackslash = -1;
-    }
     if (this.nextQuote < from && this.nextQuote !== Infinity) this.nextQuote = indexOrInfinity(chunk, '"', from);
     if (this.nextBackslash < from && this.nextBackslash !== Infinity) this.nextBackslash = indexOrInfinity(chunk, '\\', from);
     const stop = Math.min(this.nextQuote, this.nextBackslash, chunk.length);
