@@ -70,6 +70,47 @@ test('Orbit: one full turn around the POI is a closed loop that plays and export
   expect((await editor.document()).settings.loop).toBeUndefined();
 });
 
+test('Orbit: Pick centre… turns around a clicked point, keeping the fields typed before; Escape cancels the pick', async ({ editor }) => {
+  const box = (await editor.canvas.boundingBox())!;
+  const poiBefore = (await editor.page.evaluate(() => window.__optflowcamTest!.view().target)) as number[];
+  await newShot(editor, 'Orbit');
+  let dialog = editor.page.getByRole('dialog', { name: 'New shot: Orbit' });
+  await expect(dialog).toContainText('Around the current POI');
+  // Escape during the pick: nothing changes, no dialog.
+  await dialog.getByRole('button', { name: 'Pick centre…' }).click();
+  await expect(dialog).toBeHidden();
+  const bar = editor.page.getByRole('region', { name: 'Orbit: pick a point' });
+  await expect(bar).toContainText('click the point to turn around');
+  await expect(bar.getByRole('textbox', { name: 'Fly-to speed' })).toBeHidden();
+  await editor.page.keyboard.press('Escape');
+  await expect(bar).toBeHidden();
+  await expect(editor.status).toContainText('Orbit centre pick cancelled; nothing changed.');
+
+  await newShot(editor, 'Orbit');
+  await dialog.getByRole('textbox', { name: 'Turns' }).fill('2');
+  await dialog.getByRole('textbox', { name: 'Duration (s)' }).fill('6');
+  await dialog.getByRole('button', { name: 'Pick centre…' }).click();
+  await editor.page.mouse.click(box.x + box.width / 2, box.y + box.height * 0.6);
+  await expect(bar).toBeHidden();
+  dialog = editor.page.getByRole('dialog', { name: 'New shot: Orbit' });
+  await expect(dialog).toContainText('Around the picked point');
+  await expect(dialog.getByRole('textbox', { name: 'Turns' })).toHaveValue('2');
+  await expect(dialog.getByRole('textbox', { name: 'Duration (s)' })).toHaveValue('6');
+  await dialog.getByRole('button', { name: 'Create' }).click();
+  await expect(dialog).toBeHidden();
+  const doc = await editor.document();
+  expect(doc.keyframes.length).toBeGreaterThanOrEqual(8);
+  // Every keyframe looks at the picked point, at one distance; that point is not the old POI.
+  const centre = doc.keyframes[0]!.poi;
+  for (const k of doc.keyframes) for (let c = 0; c < 3; c++) expect(k.poi[c]).toBeCloseTo(centre[c]!, 9);
+  expect(Math.hypot(...centre.map((v, c) => v - poiBefore[c]!))).toBeGreaterThan(1e-3);
+  const distances = doc.keyframes.map((k) => Math.hypot(...k.eyeOffset));
+  for (const d of distances) expect(d / distances[0]!).toBeCloseTo(1, 12);
+  const end = doc.keyframes[doc.keyframes.length - 1]!.time - doc.keyframes[0]!.time;
+  expect(end + (doc.settings.loop?.closing ?? 0)).toBeCloseTo(6, 9);
+  await editor.page.screenshot({ path: join(OUT, 'orbit-picked-centre.png') });
+});
+
 test('Spiral: zooms in by its factor while turning, evenly paced', async ({ editor }) => {
   await newShot(editor, 'Spiral');
   const dialog = editor.page.getByRole('dialog', { name: 'New shot: Spiral' });

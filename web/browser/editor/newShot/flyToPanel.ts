@@ -5,6 +5,7 @@
  * in order and appends one keyframe each on "Make tour". Both pace every new segment at
  * "Fly-to speed" (metric units per second; default the current shot's mean perceived
  * speed), web/shots/flyTo.ts, as one undo entry. Escape or Cancel stops without change.
+ * The same bar picks an orbit's centre ({@link FlyToPanel.pickPoint}): the clicked surface point.
  */
 import { appendPaced, appendTour, DEFAULT_FLY_SPEED, framingView, meanSpeed, type FlyTarget } from '../../../headless/shots/flyTo';
 import { viewOf, type CameraView, type Vec3 } from '../../../headless/model/document';
@@ -13,14 +14,17 @@ import { el, formatSeconds } from '../../ui/dom';
 import type { Editor } from '../editor';
 import type { Viewport } from '../viewport/viewport';
 
-export type PickShotKind = 'fly-to' | 'tour';
+export type PickShotKind = 'fly-to' | 'tour' | 'point';
 
 export class FlyToPanel {
   readonly element: HTMLElement;
   private kind: PickShotKind = 'fly-to';
   private targets: FlyTarget[] = [];
+  /** While picking a point: what it is for (the bar's hint) and who takes it. */
+  private pointPick: { title: string; onPoint: (point: Vec3) => void } | null = null;
   private readonly hint = el('span', { className: 'fly-hint' });
   private readonly speed = el('input', { type: 'text', id: 'fly-speed', inputmode: 'decimal', className: 'num', autocomplete: 'off', spellcheck: 'false' }) as HTMLInputElement;
+  private readonly speedField = el('label', { className: 'field', for: 'fly-speed' }, el('span', { className: 'field-label', text: 'Fly-to speed' }), this.speed);
   private readonly make = el('button', { type: 'button', className: 'btn btn-primary btn-small', text: 'Make tour' });
   private readonly cancelButton = el('button', { type: 'button', className: 'btn btn-small', text: 'Cancel' });
   private readonly onKey = (event: KeyboardEvent) => {
@@ -35,7 +39,7 @@ export class FlyToPanel {
       'div',
       { className: 'fly-panel', role: 'region', 'aria-label': 'Fly to', hidden: true },
       this.hint,
-      el('label', { className: 'field', for: 'fly-speed' }, el('span', { className: 'field-label', text: 'Fly-to speed' }), this.speed),
+      this.speedField,
       this.make,
       this.cancelButton,
     );
@@ -47,11 +51,12 @@ export class FlyToPanel {
     return !this.element.hidden;
   }
 
-  start(kind: PickShotKind): void {
+  start(kind: 'fly-to' | 'tour'): void {
     const { editor } = this;
     if (!editor.core) return editor.setStatus('The interpolation core is not loaded; shots cannot be made.', 'error');
     this.kind = kind;
     this.targets = [];
+    this.pointPick = null;
     let speed: number | null = null;
     try {
       speed = meanSpeed(editor.core, editor.doc.keyframes, editor.doc.settings);
@@ -61,6 +66,25 @@ export class FlyToPanel {
     this.speed.value = String(Number((speed ?? DEFAULT_FLY_SPEED).toPrecision(4)));
     this.element.setAttribute('aria-label', kind === 'tour' ? 'Tour' : 'Fly to');
     this.make.hidden = kind !== 'tour';
+    this.speedField.hidden = false;
+    this.show();
+  }
+
+  /**
+   * Picks one point on the scene for `title` (e.g. an orbit's centre): the bar asks for a
+   * click, the surface point under it goes to `onPoint`; Escape or Cancel stops, nothing changes.
+   */
+  pickPoint(title: string, onPoint: (point: Vec3) => void): void {
+    this.kind = 'point';
+    this.targets = [];
+    this.pointPick = { title, onPoint };
+    this.element.setAttribute('aria-label', `${title}: pick a point`);
+    this.make.hidden = true;
+    this.speedField.hidden = true;
+    this.show();
+  }
+
+  private show(): void {
     this.element.hidden = false;
     this.refresh();
     this.viewport.shotPick = (target, event) => this.picked(target, event.shiftKey);
@@ -72,7 +96,9 @@ export class FlyToPanel {
     const n = this.targets.length;
     this.hint.textContent = this.kind === 'tour'
       ? `Tour: click objects (Shift+click: points) in order — ${n} picked.`
-      : 'Fly to: click an object (Shift+click: a point).';
+      : this.kind === 'point'
+        ? `${this.pointPick?.title ?? 'Pick'}: click the point to turn around (Escape cancels).`
+        : 'Fly to: click an object (Shift+click: a point).';
     this.make.disabled = n === 0;
   }
 
@@ -85,6 +111,12 @@ export class FlyToPanel {
   private picked(hit: { point: { x: number; y: number; z: number }; bounds: { center: { x: number; y: number; z: number }; radius: number } } | null, pointOnly: boolean): void {
     if (!hit) return this.editor.setStatus('Nothing under the cursor — click on the scene, or press Escape to cancel.', 'warning');
     const v = (p: { x: number; y: number; z: number }): Vec3 => [p.x, p.y, p.z];
+    if (this.kind === 'point') {
+      const take = this.pointPick?.onPoint;
+      this.stop(null);
+      take?.(v(hit.point));
+      return;
+    }
     const target: FlyTarget = pointOnly ? { center: v(hit.point), radius: null } : { center: v(hit.bounds.center), radius: hit.bounds.radius };
     if (this.kind === 'fly-to') return this.flyTo(target);
     this.targets.push(target);
@@ -134,6 +166,8 @@ export class FlyToPanel {
     this.editor.requestRefresh();
     this.element.hidden = true;
     this.targets = [];
-    if (reason) this.editor.setStatus(`${this.kind === 'tour' ? 'Tour' : 'Fly to'} cancelled; nothing changed.`, 'info');
+    const title = this.kind === 'point' ? `${this.pointPick?.title ?? 'The'} centre pick` : this.kind === 'tour' ? 'Tour' : 'Fly to';
+    this.pointPick = null;
+    if (reason) this.editor.setStatus(`${title} cancelled; nothing changed.`, 'info');
   }
 }

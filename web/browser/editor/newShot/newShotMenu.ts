@@ -7,7 +7,8 @@ import { el } from '../../ui/dom';
 import type { Editor } from '../editor';
 import type { Viewport } from '../viewport/viewport';
 import { FlyToPanel } from './flyToPanel';
-import { openOrbitDialog } from './orbitDialog';
+import { openOrbitDialog, type OrbitDraft, type OrbitKind } from './orbitDialog';
+import type { Vec3 } from '../../../headless/model/document';
 
 export function createNewShotMenu(editor: Editor, viewport: Viewport, host: HTMLElement, center: HTMLElement): HTMLElement {
   const panel = new FlyToPanel(editor, viewport);
@@ -22,9 +23,15 @@ export function createNewShotMenu(editor: Editor, viewport: Viewport, host: HTML
     return node;
   };
   const needsCore = (run: () => void) => () => (editor.core ? run() : editor.setStatus('The interpolation core is not loaded; shots cannot be made.', 'error'));
+  const orbit = (kind: OrbitKind, center?: Vec3, draft?: OrbitDraft): void =>
+    openOrbitDialog(host, editor, kind, viewport.captureView(), {
+      ...(center ? { center } : {}),
+      ...(draft ? { draft } : {}),
+      pickCentre: (kept) => panel.pickPoint(kind === 'orbit' ? 'Orbit' : 'Spiral', (point) => orbit(kind, point, kept)),
+    });
   const items = [
-    item('Orbit', needsCore(() => openOrbitDialog(host, editor, 'orbit', viewport.captureView()))),
-    item('Spiral', needsCore(() => openOrbitDialog(host, editor, 'spiral', viewport.captureView()))),
+    item('Orbit', needsCore(() => orbit('orbit'))),
+    item('Spiral', needsCore(() => orbit('spiral'))),
     item('Fly to', () => panel.start('fly-to')),
     item('Tour', () => panel.start('tour')),
   ];

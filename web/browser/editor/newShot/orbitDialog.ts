@@ -1,6 +1,8 @@
 /**
  * New shot… → Orbit / Spiral: the dialog. The centre is the current POI (what the
- * view looks at); distance and elevation default to the current view's. Create
+ * view looks at), or a point the user picks on the scene ("Pick centre…" closes the
+ * dialog for one click and reopens it around that point, the other fields as they were);
+ * distance and elevation default to the current view's from that centre. Create
  * replaces the keyframes with the generated shot (web/shots/orbitShot.ts) as one undo
  * entry; the core's measured deviation from the ideal curve is reported.
  */
@@ -28,17 +30,37 @@ function round(x: number, digits = 4): string {
   return Number(x.toPrecision(digits)).toString();
 }
 
-export function openOrbitDialog(host: HTMLElement, editor: Editor, kind: OrbitKind, view: KeyframeCamera): void {
-  const center: Vec3 = [...view.poi];
+/** The fields a "Pick centre…" round trip keeps as the user left them (distance and elevation follow the new centre). */
+export interface OrbitDraft {
+  turns: string;
+  direction: string;
+  zoom: string;
+  duration: string;
+}
+
+export interface OrbitDialogOptions {
+  /** A centre the user picked; default the view's POI. */
+  center?: Vec3;
+  /** Field values to start from (after a pick). */
+  draft?: OrbitDraft;
+  /** Offered as "Pick centre…": close the dialog, let the user click a point, reopen with it. */
+  pickCentre?: (draft: OrbitDraft) => void;
+}
+
+export function openOrbitDialog(host: HTMLElement, editor: Editor, kind: OrbitKind, view: KeyframeCamera, options: OrbitDialogOptions = {}): void {
+  const picked = options.center !== undefined;
+  const center: Vec3 = [...(options.center ?? view.poi)];
   const eye = eyeOf(view);
   const around = viewAround(center, eye);
   const seconds = editor.doc.keyframes.length >= 2 ? duration(editor.doc) : DEFAULT_ORBIT_SECONDS;
-  const turns = field('orbit-turns', 'Turns', kind === 'orbit' ? 1 : 2, kind === 'orbit' ? 'one full turn loops' : undefined);
-  const distance = field('orbit-distance', 'Distance', round(around.distance), 'from the POI; now the current distance');
+  const draft = options.draft;
+  const turns = field('orbit-turns', 'Turns', draft?.turns ?? (kind === 'orbit' ? 1 : 2), kind === 'orbit' ? 'one full turn loops' : undefined);
+  const distance = field('orbit-distance', 'Distance', round(around.distance), `from the ${picked ? 'centre' : 'POI'}; now the current distance`);
   const elevation = field('orbit-elevation', 'Elevation (°)', round(around.elevationDeg, 3));
-  const zoom = field('orbit-zoom', 'Distance factor', 0.01, 'end ÷ start distance, 1e-12 to 1e12 (< 1 zooms in)');
-  const secondsField = field('orbit-duration', 'Duration (s)', round(seconds));
+  const zoom = field('orbit-zoom', 'Distance factor', draft?.zoom ?? 0.01, 'end ÷ start distance, 1e-12 to 1e12 (< 1 zooms in)');
+  const secondsField = field('orbit-duration', 'Duration (s)', draft?.duration ?? round(seconds));
   const direction = el('select', { id: 'orbit-direction', 'aria-label': 'Direction' }, el('option', { value: '1', text: 'Counter-clockwise' }), el('option', { value: '-1', text: 'Clockwise' })) as HTMLSelectElement;
+  if (draft) direction.value = draft.direction;
   const directionRow = el('div', { className: 'setting-row' }, el('label', { for: 'orbit-direction', className: 'field-label', text: 'Direction' }), el('div', { className: 'setting-control' }, direction));
   const error = el('p', { className: 'field-error', role: 'alert', hidden: true });
   const title = kind === 'orbit' ? 'Orbit' : 'Spiral';
@@ -50,6 +72,21 @@ export function openOrbitDialog(host: HTMLElement, editor: Editor, kind: OrbitKi
   openModal(host, `New shot: ${title}`, 'orbit-dialog', (close) => {
     const create = el('button', { type: 'button', className: 'btn btn-primary', text: 'Create' });
     const cancel = el('button', { type: 'button', className: 'btn', text: 'Cancel', onclick: () => close() });
+    const pick = options.pickCentre;
+    const pickButton = pick
+      ? el('button', {
+          type: 'button',
+          className: 'btn btn-small',
+          id: 'orbit-pick-centre',
+          text: 'Pick centre…',
+          title: 'Close this dialog, click the point to turn around, and come back here',
+          onclick: () => {
+            const kept: OrbitDraft = { turns: turns.input.value, direction: direction.value, zoom: zoom.input.value, duration: secondsField.input.value };
+            close();
+            pick(kept);
+          },
+        })
+      : null;
     create.addEventListener('click', () => {
       const core = editor.core;
       if (!core) {
@@ -83,7 +120,7 @@ export function openOrbitDialog(host: HTMLElement, editor: Editor, kind: OrbitKi
       }
     });
     return [
-      el('p', { text: `Around the current POI (${center.map((c) => round(c)).join(', ')}), starting from the current view.` }),
+      el('p', { className: 'orbit-centre' }, el('span', { id: 'orbit-centre-text', text: `Around ${picked ? 'the picked point' : 'the current POI'} (${center.map((c) => round(c)).join(', ')}), starting from the current view.` }), pickButton ? ' ' : null, pickButton),
       turns.row,
       distance.row,
       elevation.row,
