@@ -19,6 +19,7 @@ mod gaps;
 mod geodesic;
 mod lane_math;
 mod lanes;
+mod lens;
 pub mod input;
 mod knots;
 mod limits;

@@ -27,6 +27,7 @@
 
 use crate::baselines::{linear_eye_poi, locate, transformation, EuclideanCatmullRom};
 use crate::camera::{focal_from_vfov, Camera};
+use crate::lens::{lens_of, scalar_catmull_rom_ends};
 use crate::limits::out_of_range;
 use crate::user_error::UserError;
 use crate::spline::CatmullRom;
@@ -410,42 +411,8 @@ fn constant_vfov(keys: &[UserKey]) -> Option<f64> {
     keys.iter().all(|k| k.vfov == keys[0].vfov).then_some(keys[0].vfov)
 }
 
-/// `ln tan(vfov/2)`, the FOV as interpolated.
-fn lens_of(vfov: f64) -> f64 {
-    (0.5 * vfov).tan().ln()
-}
-
 fn sorted(times: &[f64]) -> bool {
     times.windows(2).all(|w| w[0] <= w[1])
-}
-
-/// Barry–Goldman Catmull-Rom of scalars with the end conditions of Eqs. (38)/(39).
-pub(crate) fn scalar_catmull_rom(values: &[f64], knots: &[f64], t: f64) -> f64 {
-    scalar_catmull_rom_ends(values, knots, t, false)
-}
-
-/// [`scalar_catmull_rom`], or with `periodic` the closed spline's wrapped
-/// neighbours (`values[n−1]` repeats `values[0]` at the loop end, as in `crate::spline`).
-fn scalar_catmull_rom_ends(values: &[f64], knots: &[f64], t: f64, periodic: bool) -> f64 {
-    let n = values.len();
-    let (i, _) = locate(knots, t);
-    let t = t.clamp(knots[0], knots[n - 1]);
-    let (p1, p2) = (values[i], values[i + 1]);
-    let (t1, t2) = (knots[i], knots[i + 1]);
-    let (p0, t0) = match (i, periodic) {
-        (0, false) => (p1, 2.0 * t1 - t2),
-        (0, true) => (values[n - 2], t1 - (knots[n - 1] - knots[n - 2])),
-        _ => (values[i - 1], knots[i - 1]),
-    };
-    let (p3, t3) = match (i + 2 == n, periodic) {
-        (true, false) => (p2, 2.0 * t2 - t1),
-        (true, true) => (values[1], t2 + (knots[1] - knots[0])),
-        _ => (values[i + 2], knots[i + 2]),
-    };
-    let lerp = |a: f64, b: f64, ta: f64, tb: f64| a + (b - a) * ((t - ta) / (tb - ta));
-    let (a0, a1, a2) = (lerp(p0, p1, t0, t1), lerp(p1, p2, t1, t2), lerp(p2, p3, t2, t3));
-    let (b0, b1) = (lerp(a0, a1, t0, t2), lerp(a1, a2, t1, t3));
-    lerp(b0, b1, t1, t2)
 }
 
 #[cfg(test)]

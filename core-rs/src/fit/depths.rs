@@ -13,7 +13,7 @@
 
 use super::fitter::{segments_of, Fitter, MAX_LN_DEPTH};
 use super::{view_chart, Key, VIEW_CHART};
-use crate::path::scalar_catmull_rom;
+use crate::lens::scalar_catmull_rom;
 use std::ops::Range;
 
 /// Samples per segment in the residuals.

@@ -11,7 +11,7 @@ use crate::camera::Camera;
 use super::kinks::kink_candidates;
 use super::{deviation, Fit, FitOptions, Key, RecordedCamera};
 use crate::gaps::find_gaps;
-use crate::path::scalar_catmull_rom;
+use crate::lens::scalar_catmull_rom;
 use crate::spline::CatmullRom;
 use std::ops::RangeInclusive;
 

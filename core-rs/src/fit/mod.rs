@@ -68,6 +68,7 @@ mod fitter;
 mod kinks;
 
 use crate::camera::{focal_from_vfov, Camera};
+use crate::lens::lens_of;
 use crate::rotation::{angle_between, to_positive_hemisphere};
 use glam::{DMat3, DVec3};
 
@@ -124,7 +125,7 @@ impl RecordedCamera {
     /// A paper camera with its vertical FOV (rad) at `time`.
     #[must_use]
     pub fn from_camera(time: f64, camera: Camera, vfov: f64, aspect: f64) -> Self {
-        Self { time, camera, lens: (0.5 * vfov).tan().ln(), focal: focal_from_vfov(vfov, aspect) }
+        Self { time, camera, lens: lens_of(vfov), focal: focal_from_vfov(vfov, aspect) }
     }
 }
 
@@ -232,7 +233,7 @@ pub fn fit_keyframes(recorded: &[RecordedCamera], options: FitOptions) -> Fit {
 mod tests {
     use super::*;
     use crate::geodesic::{distance, PAPER_RHO};
-    use crate::path::scalar_catmull_rom;
+    use crate::lens::scalar_catmull_rom;
     use crate::spline::CatmullRom;
 
     const ASPECT: f64 = 16.0 / 9.0;
