@@ -2,7 +2,6 @@ import { describe, expect, it } from 'vitest';
 import {
   DOCUMENT_VERSION,
   LIMITS,
-  PARTS_VERSION,
   parseDocument,
   savedDocument,
   sceneFilesOf,
@@ -22,7 +21,7 @@ const part = (name: string, c: string): ScenePart => ({ name, sha256: sha(c) });
 const SPLAT = { kind: 'file' as const, name: 'capture.spz', sha256: sha('a') };
 
 /** A document for `scene` with parts, as untrusted JSON at `version`. */
-function withParts(parts: unknown, version: number = PARTS_VERSION, scene: Record<string, unknown> = SPLAT): Record<string, unknown> {
+function withParts(parts: unknown, version: number = DOCUMENT_VERSION, scene: Record<string, unknown> = SPLAT): Record<string, unknown> {
   return { ...asJson(testDocument()), version, scene: { ...scene, parts } };
 }
 
@@ -31,41 +30,39 @@ function issuesOf(input: unknown): { path: string; message: string }[] {
   return result.ok ? [] : result.issues;
 }
 
-describe('scene parts in the document (version 3)', () => {
-  it('reads a file scene and a sample scene with parts, in the order added, as version 3', () => {
+describe('scene parts in the document', () => {
+  it('reads a file scene and a sample scene with parts, in the order added', () => {
     const parts = [part('tree.glb', 'b'), part('scan.ply', 'c')];
     for (const scene of [SPLAT, { kind: 'sample', id: 'garden' }]) {
-      const result = parseDocument(withParts(parts, PARTS_VERSION, scene));
+      const result = parseDocument(withParts(parts, DOCUMENT_VERSION, scene));
       expect(result.ok ? [] : result.issues).toEqual([]);
       if (!result.ok) continue;
-      expect(result.document.version).toBe(PARTS_VERSION);
+      expect(result.document.version).toBe(DOCUMENT_VERSION);
       expect(scenePartsOf(result.document.scene)).toEqual(parts);
       expect(result).not.toHaveProperty('migratedFrom');
     }
   });
 
-  it('leaves documents without parts as they were: version 2, no parts member', () => {
+  it('leaves documents without parts as they were: no parts member', () => {
     const doc = testDocument();
     const result = parseDocument(asJson(doc));
     expect(result).toEqual({ ok: true, document: doc });
-    expect(result.ok && result.document.version).toBe(DOCUMENT_VERSION);
     expect(result.ok && 'parts' in result.document.scene).toBe(false);
   });
 
-  it('reads a version-3 document whose parts list is empty as the version-2 document it is', () => {
+  it('reads a document whose parts list is empty as one without parts', () => {
     const result = parseDocument(withParts([]));
-    expect(result.ok && result.document.version).toBe(DOCUMENT_VERSION);
     expect(result.ok && result.document.scene).toEqual(SPLAT);
   });
 
-  it('reads parts in a version-2 document as version 3 (version 2 migrates; no editor wrote parts at 2)', () => {
+  it('reads parts in a version-2 document, migrated to the current version (no editor wrote parts at 2)', () => {
     const result = parseDocument(withParts([part('tree.glb', 'b')], 2));
     expect(result.ok && result.document.version).toBe(DOCUMENT_VERSION);
     expect(result.ok && scenePartsOf(result.document.scene).map((p) => p.name)).toEqual(['tree.glb']);
   });
 
   it('refuses parts on a document without a scene', () => {
-    const issues = issuesOf({ ...asJson(testDocument()), version: PARTS_VERSION, scene: { kind: 'none', parts: [part('tree.glb', 'b')] } });
+    const issues = issuesOf({ ...asJson(testDocument()), version: DOCUMENT_VERSION, scene: { kind: 'none', parts: [part('tree.glb', 'b')] } });
     expect(issues.map((i) => i.path)).toEqual(['scene.parts']);
   });
 
@@ -90,29 +87,26 @@ describe('scene parts in the document (version 3)', () => {
     expect(issues[0]!.message).toContain(`at most ${LIMITS.maxSceneParts}`);
   });
 
-  it('an editor that reads only version 2 would refuse a version-3 document as newer (the message an older editor shows)', () => {
-    // This editor's own refusal of a document newer than it reads is the same rule.
-    const issues = issuesOf({ ...withParts([part('tree.glb', 'b')]), version: PARTS_VERSION + 1 });
-    expect(issues[0]!.message).toMatch(new RegExp(`newer version ${PARTS_VERSION + 1} of the editor`));
+  it('refuses a document with parts from a newer editor, saying so', () => {
+    const issues = issuesOf({ ...withParts([part('tree.glb', 'b')]), version: DOCUMENT_VERSION + 1 });
+    expect(issues[0]!.message).toMatch(new RegExp(`newer version ${DOCUMENT_VERSION + 1} of the editor`));
   });
 });
 
 describe('editing and saving scene parts', () => {
   const base: CameraDocument = { ...testDocument(), scene: SPLAT };
 
-  it('withScene sets the version the scene needs, both ways', () => {
+  it('withScene adds and removes parts; removing the last leaves the scene as it was', () => {
     const added = withScene(base, withSceneParts(base.scene, [part('tree.glb', 'b')]));
-    expect(added.version).toBe(PARTS_VERSION);
+    expect(added.version).toBe(DOCUMENT_VERSION);
     expect(sceneFilesOf(added.scene).map((f) => f.name)).toEqual(['capture.spz', 'tree.glb']);
     const removed = withScene(added, withSceneParts(added.scene, []));
-    expect(removed.version).toBe(DOCUMENT_VERSION);
     expect(removed.scene).toEqual(SPLAT);
   });
 
-  it('savedDocument writes the version from the content whatever the object says', () => {
-    const stale = { ...base, scene: withSceneParts(base.scene, [part('tree.glb', 'b')]) };
-    expect(stale.version).toBe(DOCUMENT_VERSION);
-    expect(savedDocument(stale).version).toBe(PARTS_VERSION);
+  it('savedDocument writes the current version whatever the object says', () => {
+    const stale = { ...base, version: 2 } as unknown as CameraDocument;
+    expect(savedDocument(stale).version).toBe(DOCUMENT_VERSION);
     expect(savedDocument(base)).toBe(base);
   });
 
@@ -125,7 +119,7 @@ describe('editing and saving scene parts', () => {
   it('JSON files and share links keep the parts and read back equal', () => {
     const doc = withScene(base, withSceneParts(base.scene, [part('tree.glb', 'b'), part('scan.pcd', 'c')]));
     const text = documentFileText(doc);
-    expect(JSON.parse(text).version).toBe(PARTS_VERSION);
+    expect(JSON.parse(text).version).toBe(DOCUMENT_VERSION);
     const read = parseDocumentText(text);
     expect(read.ok && read.document).toEqual(doc);
     const shared = decodeShareFragment(encodeShareFragment(doc));

@@ -23,8 +23,6 @@ export const DOCUMENT_FORMAT = 'optflowcam-document';
  * (migrate.ts), and an older editor refuses a version-3 document as "from a newer version".
  */
 export const DOCUMENT_VERSION = 3;
-/** The first version whose scenes can have added parts. */
-export const PARTS_VERSION = 3;
 /** The newest version this editor reads. */
 export const NEWEST_DOCUMENT_VERSION = DOCUMENT_VERSION;
 export type DocumentVersion = typeof DOCUMENT_VERSION;
@@ -172,7 +170,7 @@ export type SceneRef =
 
 export interface CameraDocument {
   format: typeof DOCUMENT_FORMAT;
-  /** {@link DOCUMENT_VERSION}, or {@link PARTS_VERSION} exactly when the scene has parts. */
+  /** {@link DOCUMENT_VERSION}: every document is written at the current version. */
   version: DocumentVersion;
   scene: SceneRef;
   settings: DocumentSettings;
