@@ -97,6 +97,25 @@ test('Draco, meshopt and KTX2 files open and render, each decoder loaded from th
   expect(offSite(requests)).toEqual([]);
 });
 
+test('Undo of Open scene… shows the scene before again (the view kept), Redo the opened file', async ({ editor }) => {
+  const before = await editor.document();
+  await chooseFiles(editor, [join(ROOT, 'e2e/fixtures/orange-cube.glb')]);
+  await expect(editor.status).toContainText('Opened "orange-cube.glb"');
+  const cube = await shoot(editor, 'undo-open-0-cube');
+  const pixels = cube.width * cube.height;
+
+  await editor.button('Undo').click();
+  expect((await editor.document()).scene).toEqual(before.scene);
+  await expect(editor.page.getByRole('combobox', { name: 'Scene' })).toHaveValue(before.scene.kind === 'sample' ? before.scene.id : '');
+  // The sample is on screen again, seen from where the view was: most of the picture changed.
+  await expect.poll(async () => differingPixels(cube, await shoot(editor, 'undo-open-1-undone')) / pixels, { timeout: 30_000 }).toBeGreaterThan(0.2);
+
+  await editor.button('Redo').click();
+  expect((await editor.document()).scene).toMatchObject({ kind: 'file', name: 'orange-cube.glb' });
+  // The cube again, from the same view: the picture it had.
+  await expect.poll(async () => differingPixels(cube, await shoot(editor, 'undo-open-2-redone')) / pixels, { timeout: 30_000 }).toBeLessThan(0.01);
+});
+
 test('a .gltf opens with its .bin and texture chosen together; a missing .bin is named and changes nothing', async ({ editor }) => {
   const requests = recordRequests(editor.page);
   const { gltf, bin, texture } = fixtures.multi;

@@ -8,7 +8,8 @@
  * default path when the document is empty, ask before replacing keyframes made
  * for another scene). The added parts on screen follow the document's
  * `scene.parts` (ScenePartsView), so Undo and Redo of an add or a removal work
- * like any edit. Every scene file opened or added is kept in this browser
+ * like any edit; so does the scene itself (`followScene`): after an Undo or Redo of Open
+ * scene… or a sample choice, the viewport shows the document's scene again, the view kept. Every scene file opened or added is kept in this browser
  * (SceneFileStore), so a reload shows the autosaved document's whole scene.
  */
 
@@ -61,6 +62,12 @@ export class SceneController {
   private openingScene = 0;
   /** Which scene the viewport shows as the scene itself (baseKey), null for the empty stage. */
   private shownBase: string | null = null;
+  /** Scene changes under way that show the new scene before the document names it (the viewport must not follow the document meanwhile). */
+  private changingScene = 0;
+  /** Set once the startup document's scene is shown: from then on the viewport follows the document's scene. */
+  private following = false;
+  /** The document scene followScene last tried and could not show (tried once until the document's scene changes). */
+  private followedBase: string | null | undefined = undefined;
 
   constructor(
     private readonly editor: Editor,
@@ -89,7 +96,38 @@ export class SceneController {
       showsDocumentScene: () => this.showsDocumentScene(),
     });
     this.installDrop(viewport.element);
-    editor.onRefresh(() => this.syncSelect());
+    editor.onRefresh(() => {
+      this.syncSelect();
+      void this.followScene();
+    });
+  }
+
+  /**
+   * Shows the document's scene when the viewport shows another (an Undo or Redo of Open
+   * scene… or of a sample choice): the file from this page or the browser's store, the sample
+   * rebuilt; the navigation view is kept. A scene that cannot be shown is tried once.
+   */
+  private async followScene(): Promise<void> {
+    if (!this.following || this.changingScene > 0 || this.openingScene > 0) return;
+    const key = baseKey(this.editor.doc.scene);
+    if (key === this.shownBase) {
+      this.followedBase = undefined;
+      return;
+    }
+    if (key === this.followedBase) return;
+    this.followedBase = key;
+    await this.changing(() => this.showBaseScene(null, false));
+    await this.parts.follow();
+  }
+
+  /** Runs a scene change during which the viewport and the document may name different scenes (the viewport does not follow the document meanwhile). */
+  async changing<T>(run: () => Promise<T>): Promise<T> {
+    this.changingScene++;
+    try {
+      return await run();
+    } finally {
+      this.changingScene--;
+    }
   }
 
   /** The scene on screen, when there is one to include in an export (not the empty stage). */
@@ -159,7 +197,8 @@ export class SceneController {
 
   /** Shows the scene the (restored) document refers to, at startup. */
   async showDocumentScene(manifestView: SceneManifest['initialView'] | null): Promise<void> {
-    await this.showBaseScene(manifestView);
+    await this.changing(() => this.showBaseScene(manifestView));
+    this.following = true;
     await this.parts.follow();
   }
 
@@ -174,8 +213,8 @@ export class SceneController {
     return this.shownBase !== null && this.shownBase === baseKey(this.editor.doc.scene);
   }
 
-  /** The document's scene without its added parts. */
-  private async showBaseScene(manifestView: SceneManifest['initialView'] | null): Promise<void> {
+  /** The document's scene without its added parts; `frame` false keeps the navigation view. */
+  private async showBaseScene(manifestView: SceneManifest['initialView'] | null, frame = true): Promise<void> {
     const scene = this.editor.doc.scene;
     const token = ++this.loadToken;
     const file = scene.kind === 'file' ? await this.restoreFile(scene.sha256) : null;
@@ -184,7 +223,7 @@ export class SceneController {
       try {
         const opened = await this.openScene(file.name, (progress) => openSceneFiles([{ path: file.name, file }], this.viewport.renderer, progress));
         if (token !== this.loadToken) return opened.content.dispose();
-        this.showBase(opened.content, `file:${scene.kind === 'file' ? scene.sha256 : ''}`, true);
+        this.showBase(opened.content, `file:${scene.kind === 'file' ? scene.sha256 : ''}`, frame);
         return;
       } catch (error) {
         this.editor.setStatus(`Could not show the scene "${file.name}": ${errorMessage(error)}`, 'error');
@@ -194,19 +233,23 @@ export class SceneController {
       try {
         const content = await this.openScene(scene.id, (progress) => loadSampleScene(scene.id, this.viewport.renderer, progress));
         if (token !== this.loadToken) return content.dispose();
-        this.showBase(content, `sample:${scene.id}`, manifestView === null);
+        this.showBase(content, `sample:${scene.id}`, frame && manifestView === null);
         if (manifestView) this.viewport.goTo(manifestView);
         return;
       } catch (error) {
         this.editor.setStatus(`The scene "${scene.id}" could not be built: ${errorMessage(error)}`, 'error');
       }
     }
-    this.showBase(buildEmptyStage(), null, true);
+    this.showBase(buildEmptyStage(), null, frame);
     if (scene.kind === 'file') this.editor.setStatus(`This document was made for "${scene.name}"${this.parts.andParts(scene)}. Open it with Open scene… to see it again; the keyframes are kept.`, 'warning');
   }
 
   /** The user picked a sample in the Scene select. */
-  async chooseSample(id: string): Promise<void> {
+  chooseSample(id: string): Promise<void> {
+    return this.changing(() => this.chooseSampleNow(id));
+  }
+
+  private async chooseSampleNow(id: string): Promise<void> {
     const token = ++this.loadToken;
     const { editor } = this;
     let manifest: SceneManifest;
@@ -267,7 +310,11 @@ export class SceneController {
    * cleaned before the document stores it (control characters removed, at most 255
    * characters), so every document the editor writes reads back.
    */
-  async openFiles(files: readonly ChosenFile[]): Promise<void> {
+  openFiles(files: readonly ChosenFile[]): Promise<void> {
+    return this.changing(() => this.openFilesNow(files));
+  }
+
+  private async openFilesNow(files: readonly ChosenFile[]): Promise<void> {
     const token = ++this.loadToken;
     const first = sanitizeSceneFileName(files[0]!.file.name);
     this.editor.setStatus(files.length === 1 ? `Opening "${first}"…` : `Opening the scene among ${files.length} files…`);

@@ -55,9 +55,15 @@ export class DocumentLoader {
    */
   async replace(label: string, doc: CameraDocument, showScene: boolean): Promise<void> {
     const { editor } = this;
-    editor.history.replace(label, doc);
-    editor.setState({ selectedId: null, playhead: doc.keyframes[0]?.time ?? 0 });
-    if (showScene) await this.showScene();
+    const apply = () => {
+      editor.history.replace(label, doc);
+      editor.setState({ selectedId: null, playhead: doc.keyframes[0]?.time ?? 0 });
+    };
+    if (!showScene) return apply();
+    await this.scenes.changing(async () => {
+      apply();
+      await this.showScene();
+    });
   }
 
   /** Hands over the checked scene file a document names (a published shot's), so showScene can show it. */
