@@ -45,7 +45,8 @@ test('the editor, its dialogs and its keyframe list have no serious or critical 
 
   // Switching scenes asks what to do with the path (a confirm dialog).
   await page.getByRole('combobox', { name: 'Scene' }).selectOption('solar');
-  await expect(page.getByRole('dialog')).toBeVisible();
+  // The question comes once the Solar sample is built (CI measured > 15 s for that under load).
+  await expect(page.getByRole('dialog')).toBeVisible({ timeout: 60_000 });
   expect(await seriousViolations(page), 'the scene-switch dialog').toEqual([]);
   await page.getByRole('dialog').getByRole('button', { name: 'Load sample path' }).click();
   await expect(page.getByRole('dialog')).toHaveCount(0);
