@@ -42,6 +42,29 @@ describe('runEase', () => {
     expect(integral).toBeCloseTo(1, 6);
   });
 
+  it('a strength too small to square (a denormal) eases nothing and stays finite', () => {
+    for (const [a, b] of [[5e-324, 0], [5e-324, 0.5], [0.6, 1e-200], [1e-160, 1e-160]] as const) {
+      const e = runEase(a, b);
+      for (let i = 0; i <= 100; i++) {
+        const x = i / 100;
+        expect(Number.isFinite(e.at(x)) && Number.isFinite(e.slope(x)), `a = ${a}, b = ${b}, x = ${x}`).toBe(true);
+        expect(Math.abs(e.at(e.inverse(x)) - x)).toBeLessThanOrEqual(1e-14);
+      }
+    }
+    expect(runEase(5e-324, 5e-324).identity).toBe(true);
+  });
+
+  it('inverts in one sweep: a guess near the answer gives the same x', () => {
+    const e = runEase(0.6, 0.6);
+    let x = 0;
+    for (let i = 1; i < 1000; i++) {
+      const y = i / 1000;
+      const swept = e.inverse(y, x);
+      expect(Math.abs(swept - e.inverse(y))).toBeLessThanOrEqual(4 * Number.EPSILON);
+      x = swept;
+    }
+  });
+
   it('a weaker ease is shorter: with strength 0.25 the speed is even from x = 0.25 to 0.75', () => {
     const e = runEase(0.25, 0.25);
     const cruise = e.slope(0.5);
