@@ -57,25 +57,37 @@ export interface LimitedClock {
 
 /** The run's clock under `maxSpeed` (metric units per second), or null where the limit never binds. */
 export function limitRun(run: LimitRun, table: ArcLengthTable, maxSpeed: number): LimitedClock | null {
-  const xs = runNodes(run, table);
+  const { xs, nodes } = runNodes(run, table);
   const n = xs.length;
   const target = maxSpeed * SPEED_LIMIT_HEADROOM;
   const { ease, base } = run;
   const spanT = run.t1 - run.t0;
   const spanS = run.s1 - run.s0;
   const constant = run.mode === 'constant-speed';
-  // Per node: arc length and path time; per interval: the stretch factor.
+  const { times, lengths, startSpeeds, endSpeeds } = table;
+  // Per node: arc length and path time (a table node's own, read from the table); per interval: the stretch factor.
   const s = new Float64Array(n);
   const t = new Float64Array(n);
   for (let k = 0; k < n; k++) {
-    const y = ease.at(xs[k]!);
-    if (constant) s[k] = run.s0 + y * spanS;
-    else {
-      t[k] = k === 0 ? run.t0 : k === n - 1 ? run.t1 : run.t0 + spanT * y;
+    const j = nodes[k]!;
+    if (constant) s[k] = run.s0 + ease.at(xs[k]!) * spanS;
+    else if (j >= 0) {
+      t[k] = times[j]!;
+      s[k] = lengths[j]!;
+    } else {
+      t[k] = k === 0 ? run.t0 : k === n - 1 ? run.t1 : run.t0 + spanT * ease.at(xs[k]!);
       s[k] = arcLengthAt(table, t[k]!);
     }
   }
-  const speedAt = (k: number, side: Side): number => (constant ? (spanS / base) * ease.slope(xs[k]!) : pathSpeed(table, t[k]!, side) * (spanT / base) * ease.slope(xs[k]!));
+  const last = times.length - 1;
+  /** The path's speed at node k; at a table node, the interval on `side` (one-sided at keyframes). */
+  const nodeSpeed = (k: number, side: Side): number => {
+    const j = nodes[k]!;
+    if (j < 0) return pathSpeed(table, t[k]!, side);
+    if (side === 'after') return j < last ? startSpeeds[j]! : endSpeeds[last - 1]!;
+    return j > 0 ? endSpeeds[j - 1]! : startSpeeds[0]!;
+  };
+  const speedAt = (k: number, side: Side): number => (constant ? (spanS / base) * ease.slope(xs[k]!) : nodeSpeed(k, side) * (spanT / base) * ease.slope(xs[k]!));
   const stretch = new Float64Array(n - 1);
   let binds = false;
   for (let k = 0; k < n - 1; k++) {
@@ -120,30 +132,43 @@ export function limitRun(run: LimitRun, table: ArcLengthTable, maxSpeed: number)
   };
 }
 
-/** Sorted x nodes of the run, 0 and 1 included: the table's nodes inside it and, if eased, EASE_NODES steps. */
-function runNodes(run: LimitRun, table: ArcLengthTable): Float64Array {
+/**
+ * Sorted x nodes of the run, 0 and 1 included: the table's nodes inside it and, if eased,
+ * EASE_NODES steps; with each node's index in the table (−1 for the ends and the steps).
+ */
+function runNodes(run: LimitRun, table: ArcLengthTable): { xs: Float64Array; nodes: Int32Array } {
   const { times, lengths } = table;
-  const inner: number[] = [];
   const spanT = run.t1 - run.t0;
   const spanS = run.s1 - run.s0;
-  let j = firstAbove(times, run.t0);
-  for (; j < times.length && times[j]! < run.t1; j++) {
+  const from = firstAbove(times, run.t0);
+  let to = from;
+  while (to < times.length && times[to]! < run.t1) to++;
+  const inner = new Float64Array(to - from);
+  let x = 0;
+  for (let j = from; j < to; j++) {
     const y = run.mode === 'constant-speed' ? (spanS > 0 ? (lengths[j]! - run.s0) / spanS : 0) : (times[j]! - run.t0) / spanT;
-    inner.push(run.ease.identity ? y : run.ease.inverse(y));
+    // The nodes are sorted, so the previous node's x starts the next inversion.
+    x = run.ease.identity ? y : run.ease.inverse(y, x);
+    inner[j - from] = x;
   }
-  const steps = run.ease.identity ? [] : Array.from({ length: EASE_NODES - 1 }, (_, k) => (k + 1) / EASE_NODES);
-  const merged = new Float64Array(inner.length + steps.length + 2);
+  const steps = run.ease.identity ? 0 : EASE_NODES - 1;
+  const xs = new Float64Array(inner.length + steps + 2);
+  const nodes = new Int32Array(xs.length).fill(-1);
   let a = 0;
-  let b = 0;
+  let b = 1;
   let m = 1;
-  while (a < inner.length || b < steps.length) {
-    const next = b >= steps.length || (a < inner.length && inner[a]! <= steps[b]!) ? inner[a++]! : steps[b++]!;
+  while (a < inner.length || b <= steps) {
+    const step = b / EASE_NODES;
+    const takeInner = b > steps || (a < inner.length && inner[a]! <= step);
+    const next = takeInner ? inner[a]! : step;
+    if (takeInner) nodes[m] = from + a++;
+    else b++;
     // Clamped to stay nondecreasing in [0, 1] whatever the inverse's last ulp.
-    merged[m] = Math.min(1, Math.max(merged[m - 1]!, next));
+    xs[m] = Math.min(1, Math.max(xs[m - 1]!, next));
     m++;
   }
-  merged[m] = 1;
-  return merged;
+  xs[m] = 1;
+  return { xs, nodes };
 }
 
 type Side = 'before' | 'after';

@@ -260,18 +260,37 @@ function runWarp(keys: readonly Keyframe[], points: readonly TimingPoint[], timi
     const y = r.ease.at(x);
     return constant ? timeAtArcLength(table, r.s0 + y * (r.s1 - r.s0)) : r.t0 + (r.t1 - r.t0) * y;
   };
-  const pathTime = (u: number): number => {
-    if (runs.length === 0 || !(u > runs[0]!.u0)) return start;
-    // The last run starting at or before u; past its end the camera holds at its last point.
-    let lo = 0;
+  /** The last run starting at or before u (u > the first run's start); `from` is a run at or before it (a sorted sweep's last). */
+  const runAt = (u: number, from: number): number => {
+    let lo = from;
+    // A few steps forward first: consecutive samples mostly stay in a run or enter the next.
+    for (let k = 0; k < 4 && lo + 1 < runs.length && runs[lo + 1]!.u0 <= u; k++) lo++;
+    if (lo + 1 >= runs.length || runs[lo + 1]!.u0 > u) return lo;
     let hi = runs.length - 1;
     while (lo < hi) {
       const mid = (lo + hi + 1) >>> 1;
       if (runs[mid]!.u0 <= u) lo = mid;
       else hi = mid - 1;
     }
-    const r = runs[lo]!;
-    return u >= runEnd(r) ? r.t1 : pathTimeInRun(r, u);
+    return lo;
+  };
+  // Past a run's end the camera holds at its last point.
+  const inRun = (r: Run, u: number): number => (u >= runEnd(r) ? r.t1 : pathTimeInRun(r, u));
+  const pathTime = (u: number): number => (runs.length === 0 || !(u > runs[0]!.u0) ? start : inRun(runs[runAt(u, 0)]!, u));
+  const pathTimes = (us: Float64Array): Float64Array => {
+    const out = new Float64Array(us.length);
+    let at = 0;
+    for (let i = 0; i < us.length; i++) {
+      const u = us[i]!;
+      if (runs.length === 0 || !(u > runs[0]!.u0)) {
+        out[i] = start;
+        continue;
+      }
+      if (runs[at]!.u0 > u) at = 0; // not sorted: search from the start
+      at = runAt(u, at);
+      out[i] = inRun(runs[at]!, u);
+    }
+    return out;
   };
   /** Playback time at which the camera arrives at timing point `i`. */
   const arrival = (i: number): number => {
@@ -297,7 +316,7 @@ function runWarp(keys: readonly Keyframe[], points: readonly TimingPoint[], timi
     metricLength: total,
     limit: timing.maxSpeed === undefined ? null : { maxSpeed: timing.maxSpeed, extension, bound },
     pathTime,
-    pathTimes: (us) => us.map(pathTime),
+    pathTimes,
     playbackTimeOfKey: (i) => arrival(checkedIndex(keys, i)),
     leaveTimeOfKey: (i) => arrival(checkedIndex(keys, i)) + hold(i),
     retimable: (i) => !constant && timing.maxSpeed === undefined && (isRest(points, checkedIndex(keys, i)) || runs[runOfPoint[i]!]!.ease.identity),
