@@ -9,8 +9,9 @@
  * for another scene). The added parts on screen follow the document's
  * `scene.parts` (ScenePartsView), so Undo and Redo of an add or a removal work
  * like any edit; so does the scene itself (`followScene`): after an Undo or Redo of Open
- * scene… or a sample choice, the viewport shows the document's scene again, the view kept. Every scene file opened or added is kept in this browser
- * (SceneFileStore), so a reload shows the autosaved document's whole scene.
+ * scene… or of a sample choice, the viewport shows the document's scene again, the view
+ * kept. Every scene file opened or added is kept in this browser (SceneFileStore), so a
+ * reload shows the autosaved document's whole scene.
  */
 
 import { scenePartsOf, withScene, type CameraDocument, type ScenePart, type SceneRef } from '../../headless/model/document';
@@ -66,7 +67,7 @@ export class SceneController {
   private changingScene = 0;
   /** Set once the startup document's scene is shown: from then on the viewport follows the document's scene. */
   private following = false;
-  /** The document scene followScene last tried and could not show (tried once until the document's scene changes). */
+  /** The document scene followScene last tried: not tried again until the document's scene changes (one that cannot be shown is tried once). */
   private followedBase: string | null | undefined = undefined;
 
   constructor(
