@@ -54,14 +54,17 @@ export interface RunEase {
   inverse(y: number, near?: number): number;
   /** True for a = b = 0: at(x) === x. */
   readonly identity: boolean;
+  /** An upper bound of slope(x) over [0, 1] (the peak speed relative to the run's average). */
+  readonly maxSlope: number;
 }
 
 export function runEase(strengthA: number, strengthB: number): RunEase {
   // A strength whose square underflows (below 1.5e-154) eases nothing visible, and would divide by 0.
   const a = strengthA * strengthA > 0 ? strengthA : 0;
   const b = strengthB * strengthB > 0 ? strengthB : 0;
-  if (!(a > 0) && !(b > 0)) return { at: (x) => clamp01(x), slope: (x) => (x >= 0 && x <= 1 ? 1 : 0), inverse: (y) => clamp01(y), identity: true };
-  if (a >= 1 && b >= 1) return { at: smootherstep, slope: smootherstepSlope, inverse: inverseSmootherstep, identity: false };
+  if (!(a > 0) && !(b > 0)) return { at: (x) => clamp01(x), slope: (x) => (x >= 0 && x <= 1 ? 1 : 0), inverse: (y) => clamp01(y), identity: true, maxSlope: 1 };
+  // smootherstep′ = 30x²(1 − x)² peaks at x = ½: 30/16.
+  if (a >= 1 && b >= 1) return { at: smootherstep, slope: smootherstepSlope, inverse: inverseSmootherstep, identity: false, maxSlope: 30 / 16 };
   return new RampEase(a, b);
 }
 
@@ -75,6 +78,8 @@ const NEWTON_STEPS = 80;
  */
 class RampEase implements RunEase {
   readonly identity = false;
+  /** g = r_a · r_b ≤ 1, so the slope g / G(1) is at most 1 / G(1). */
+  readonly maxSlope: number;
   /** G on [0, lo] is the start ramp alone, on [hi, 1] the end ramp alone; between them even speed or (a > 1 − b) both ramps. */
   private readonly lo: number;
   private readonly hi: number;
@@ -97,6 +102,7 @@ class RampEase implements RunEase {
     this.gLo = this.head(this.lo);
     this.gHi = this.gLo + this.middle(this.hi);
     this.total = this.primitive(1);
+    this.maxSlope = 1 / this.total;
   }
 
   /** On [0, lo]: only the start ramp (or nothing, when a = 0 there: lo = 0). */

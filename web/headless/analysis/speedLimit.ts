@@ -57,9 +57,11 @@ export interface LimitedClock {
 
 /** The run's clock under `maxSpeed` (metric units per second), or null where the limit never binds. */
 export function limitRun(run: LimitRun, table: ArcLengthTable, maxSpeed: number): LimitedClock | null {
+  const target = maxSpeed * SPEED_LIMIT_HEADROOM;
+  // A run that cannot reach the limit anywhere needs no nodes (most runs of a long shot).
+  if (peakBound(run, table) < target * (1 - BOUND_MARGIN)) return null;
   const { xs, nodes } = runNodes(run, table);
   const n = xs.length;
-  const target = maxSpeed * SPEED_LIMIT_HEADROOM;
   const { ease, base } = run;
   const spanT = run.t1 - run.t0;
   const spanS = run.s1 - run.s0;
@@ -130,6 +132,29 @@ export function limitRun(run: LimitRun, table: ArcLengthTable, maxSpeed: number)
       return dx > 0 ? ws[k]! + ((x - xs[k]!) / dx) * (ws[k + 1]! - ws[k]!) : ws[k]!;
     },
   };
+}
+
+/** Relative room left for rounding between {@link peakBound} and the per-interval peaks it bounds. */
+const BOUND_MARGIN = 1e-9;
+
+/**
+ * An upper bound of every peak limitRun estimates in the run: the run's playback speed is
+ * v(t) · (Δt / P) · e′(x) (keyframes) or (ΔS / P) · e′(x) (constant speed), and each estimate
+ * is a node speed or a chord, so it is at most the largest table speed or table chord over the
+ * intervals the run touches, times Δt / P, times the ease's largest slope.
+ */
+function peakBound(run: LimitRun, table: ArcLengthTable): number {
+  const { ease, base } = run;
+  if (run.mode === 'constant-speed') return ((run.s1 - run.s0) / base) * ease.maxSlope;
+  const { times, lengths, startSpeeds, endSpeeds } = table;
+  const intervals = times.length - 1;
+  let v = 0;
+  for (let j = Math.min(intervals - 1, Math.max(0, firstAbove(times, run.t0) - 1)); j < intervals && times[j]! < run.t1; j++) {
+    const dt = times[j + 1]! - times[j]!;
+    const chord = dt > 0 ? (lengths[j + 1]! - lengths[j]!) / dt : 0;
+    v = Math.max(v, startSpeeds[j]!, endSpeeds[j]!, chord);
+  }
+  return v * ((run.t1 - run.t0) / base) * ease.maxSlope;
 }
 
 /**
