@@ -165,7 +165,8 @@ class RampEase implements RunEase {
     let x = near > 0 && near < 1 ? near : y;
     for (let i = 0; i < NEWTON_STEPS && hi - lo > Number.EPSILON; i++) {
       const r = this.at(x) - y;
-      if (r === 0) return x;
+      // Within an ulp of y (at's own rounding): no step can do better.
+      if (Math.abs(r) <= Number.EPSILON * y) return x;
       if (r < 0) lo = x;
       else hi = x;
       const d = this.slope(x);
