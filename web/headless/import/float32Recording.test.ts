@@ -8,7 +8,6 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, test } from 'vitest';
 import * as THREE from 'three';
-import { GLTFExporter } from 'three/examples/jsm/exporters/GLTFExporter.js';
 import { loadCoreSync, DEFAULT_FIT_TOLERANCE } from '../core/index';
 import { exportDocument, exportText } from '../export/exportDocument';
 import { parseBakedCsv } from '../export/baked';
@@ -16,21 +15,9 @@ import { fitRecording, precisionFloor, PRECISION_MARGIN } from './fitRecording';
 import { snapToFrameGrid } from './gltfCamera';
 import { openRecording } from './openRecording';
 import { choosePoi } from './poi';
+import { threeGlb } from './testing';
 
 const core = loadCoreSync(readFileSync(new URL('../core/pkg/optflowcam_core_bg.wasm', import.meta.url)));
-
-/** GLTFExporter reads its output blobs with FileReader, which Node 20 lacks: the two calls it makes. */
-class NodeFileReader {
-  result: ArrayBuffer | string | null = null;
-  onloadend: (() => void) | null = null;
-  readAsArrayBuffer(blob: Blob): void {
-    void blob.arrayBuffer().then((b) => ((this.result = b), this.onloadend?.()));
-  }
-  readAsDataURL(blob: Blob): void {
-    void blob.arrayBuffer().then((b) => ((this.result = `data:${blob.type || 'application/octet-stream'};base64,${Buffer.from(b).toString('base64')}`), this.onloadend?.()));
-  }
-}
-(globalThis as { FileReader?: unknown }).FileReader ??= NodeFileReader;
 
 const FPS = 30;
 
@@ -56,8 +43,7 @@ async function keyedEveryFrame(first: number, last: number, centre: THREE.Vector
     new THREE.VectorKeyframeTrack('shot.position', times, positions),
     new THREE.QuaternionKeyframeTrack('shot.quaternion', times, quaternions),
   ]);
-  const glb = await new GLTFExporter().parseAsync(scene, { binary: true, animations: [clip] });
-  return new Uint8Array(glb as ArrayBuffer);
+  return threeGlb(scene, [clip]);
 }
 
 describe('float32 key times', () => {

@@ -6,27 +6,14 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, test } from 'vitest';
 import * as THREE from 'three';
-import { GLTFExporter } from 'three/examples/jsm/exporters/GLTFExporter.js';
 import { loadCoreSync, DEFAULT_FIT_TOLERANCE } from '../core/index';
 import { parseDocument } from '../model/document';
 import { fitRecording } from './fitRecording';
 import { openRecording } from './openRecording';
 import { choosePoi } from './poi';
+import { threeGlb } from './testing';
 
 const core = loadCoreSync(readFileSync(new URL('../core/pkg/optflowcam_core_bg.wasm', import.meta.url)));
-
-/** GLTFExporter reads its output blobs with FileReader, which Node 20 lacks: the two calls it makes. */
-class NodeFileReader {
-  result: ArrayBuffer | string | null = null;
-  onloadend: (() => void) | null = null;
-  readAsArrayBuffer(blob: Blob): void {
-    void blob.arrayBuffer().then((b) => ((this.result = b), this.onloadend?.()));
-  }
-  readAsDataURL(blob: Blob): void {
-    void blob.arrayBuffer().then((b) => ((this.result = `data:${blob.type || 'application/octet-stream'};base64,${Buffer.from(b).toString('base64')}`), this.onloadend?.()));
-  }
-}
-(globalThis as { FileReader?: unknown }).FileReader ??= NodeFileReader;
 
 function animatedCameraScene(): { scene: THREE.Scene; camera: THREE.PerspectiveCamera; clip: THREE.AnimationClip } {
   const scene = new THREE.Scene();
@@ -61,7 +48,7 @@ function animatedCameraScene(): { scene: THREE.Scene; camera: THREE.PerspectiveC
 describe('a glTF written by three.js GLTFExporter', () => {
   test('imports with what three.js plays, and fits within the tolerance', async () => {
     const { scene, camera, clip } = animatedCameraScene();
-    const glb = new Uint8Array((await new GLTFExporter().parseAsync(scene, { binary: true, animations: [clip] })) as ArrayBuffer);
+    const glb = await threeGlb(scene, [clip]);
     const source = openRecording('three.glb', glb);
     expect(source.choices).toEqual(['Camera "shot", animation "fly" (4.00 s)']);
     const rec = source.record(0);
